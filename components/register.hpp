@@ -1,0 +1,13 @@
+// The explicit registration list of every shipped component type (a static
+// library would drop self-registering objects).
+#pragma once
+
+#include "core/registry.hpp"
+
+namespace hydronet {
+
+void register_hydraulic_components(Registry& registry);
+// All shipped types; built once, immutable, thread-safe to read.
+const Registry& default_registry();
+
+}  // namespace hydronet

@@ -1,0 +1,65 @@
+// Diagnostics: user-input errors collected while reading, reported all at once.
+//
+// Every message names where the problem is (file, JSON Pointer), which component
+// (type and name) and what rule the value breaks, e.g.
+//   net.json: /components/3/params/diameter: Pipe 'line_fl': diameter = -0.012 violates diameter > 0
+// User errors (InputError, exit code 2) are kept apart from internal errors
+// (any other exception, exit code 1).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hydronet {
+
+struct Diagnostic {
+  std::string file;       // path as given by the user; may be empty (command line)
+  std::string pointer;    // RFC 6901 JSON Pointer into `file`; may be empty
+  std::string component;  // "Type 'name'" of the culprit; may be empty
+  std::string message;    // what is wrong, with the value and the rule
+
+  std::string str() const;
+};
+
+// An ordered list of diagnostics. Readers add to it and keep going; the caller
+// throws once at the end with throw_if_any().
+class Diagnostics {
+ public:
+  void error(std::string file, std::string pointer, std::string component, std::string message);
+  void add(Diagnostic d) { items_.push_back(std::move(d)); }
+  void append(const Diagnostics& other);
+  bool empty() const { return items_.empty(); }
+  std::size_t size() const { return items_.size(); }
+  const std::vector<Diagnostic>& items() const { return items_; }
+  std::string str() const;  // one diagnostic per line
+  void throw_if_any() const;
+
+ private:
+  std::vector<Diagnostic> items_;
+};
+
+// Bad user input: a netlist, a vehicle, a command-line value. what() holds all
+// diagnostics, one per line.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(const Diagnostics& d);
+  explicit InputError(const std::string& single_message);
+  const std::vector<Diagnostic>& diagnostics() const { return diags_; }
+
+ private:
+  std::vector<Diagnostic> diags_;
+};
+
+// Formats a double the way messages show values: shortest round-trip form.
+std::string format_number(double v);
+
+}  // namespace hydronet
+
+namespace hydronet {
+// " (did you mean 'x'?)" for the closest candidate within a small edit distance,
+// or "" when none is close.
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
+// "a, b, c"
+std::string join(const std::vector<std::string>& items, const std::string& sep = ", ");
+}  // namespace hydronet

@@ -1,0 +1,67 @@
+// Netlist reader: JSON file(s) -> Network. Format: docs/netlist-format.md.
+//
+//   Netlist nl = Netlist::load("circuit.json");   // file + includes, parameters
+//   nl.set("R_A", 1.6e9);                          // same as --set R_A=1.6e9
+//   Network net = nl.build(default_registry());    // validated, immutable
+//
+// Every problem in the files is collected and reported at once (InputError),
+// each naming file, JSON Pointer, component, value and the rule it breaks.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/fluid.hpp"
+#include "core/network.hpp"
+#include "core/parameter.hpp"
+#include "core/registry.hpp"
+
+namespace hydronet {
+
+struct ComponentEntry {
+  nlohmann::json json;
+  std::string file;
+  std::string pointer;  // e.g. "/components/3"
+};
+
+class Netlist {
+ public:
+  // Reads `path` and its includes. Throws InputError.
+  static Netlist load(const std::string& path);
+  // Same from text already in memory (tests); includes resolve against base_dir.
+  static Netlist parse(const std::string& text, const std::string& file_label,
+                       const std::string& base_dir = ".");
+
+  // Overrides a named parameter. Throws InputError if the netlist defines no
+  // parameter of that name (names the file and the defined names).
+  void set(const std::string& name, double value);
+  // "NAME=VALUE" as given to --set.
+  void set_from_string(const std::string& assignment);
+
+  // Builds the network. Throws InputError with every problem found.
+  Network build(const Registry& registry, const BuildOptions& options = {}) const;
+  // The fluid as read (after parameters); throws InputError if invalid.
+  Fluid fluid() const;
+
+  const std::string& file() const { return file_; }
+  const std::string& description() const { return description_; }
+  const ParameterTable& parameters() const { return parameters_; }
+  const std::vector<ComponentEntry>& components() const { return components_; }
+
+ private:
+  void read_document(const nlohmann::json& doc, const std::string& file,
+                     const std::string& base_dir, bool is_main, std::vector<std::string>& stack,
+                     Diagnostics& diags);
+
+  std::string file_;
+  std::string description_;
+  ParameterTable parameters_;
+  nlohmann::json fluid_;
+  std::string fluid_file_;
+  bool has_fluid_ = false;
+  std::vector<ComponentEntry> components_;
+};
+
+}  // namespace hydronet
