@@ -1,2 +1,20 @@
+# One GoogleTest executable for the whole suite; every tests/**/*_test.cpp is in it.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+file(GLOB_RECURSE HYDRONET_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(hydronet_tests ${HYDRONET_TEST_SOURCES} support/test_support.cpp)
+target_link_libraries(hydronet_tests PRIVATE hydronet_components GTest::gtest GTest::gtest_main
+  hydronet_warnings)
+target_include_directories(hydronet_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(hydronet_tests PRIVATE
+  HYDRONET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HYDRONET_CLI="$<TARGET_FILE:hydronet>")
+add_dependencies(hydronet_tests hydronet)
+gtest_discover_tests(hydronet_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# Every shipped netlist validates against the generated JSON Schema.
+file(GLOB_RECURSE HYDRONET_SHIPPED_NETLISTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/netlists/*.json)
+add_test(NAME schema.shipped_netlists
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_schema.py
+          ${PROJECT_SOURCE_DIR}/docs/netlist.schema.json ${HYDRONET_SHIPPED_NETLISTS})

@@ -1,0 +1,255 @@
+#include "cli/commands.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "components/register.hpp"
+#include "core/ac_solver.hpp"
+#include "core/frequency_grid.hpp"
+#include "core/json_io.hpp"
+#include "core/netlist.hpp"
+#include "core/reference_docs.hpp"
+
+namespace hydronet::cli {
+
+using nlohmann::json;
+
+namespace {
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty() || !out.empty()) out.push_back(cur);
+  return out;
+}
+
+void add_frequency_options(CLI::App* cmd, FrequencyOptions& f) {
+  auto* list = cmd->add_option("--freq-hz", f.list, "Frequencies F1,F2,... [Hz]");
+  auto* sweep = cmd->add_option("--sweep-hz", f.sweep, "Sweep START:STOP:COUNT[:log|:lin] [Hz]");
+  list->excludes(sweep);
+}
+
+std::vector<double> frequencies(const FrequencyOptions& f) {
+  if (f.list.empty() && f.sweep.empty())
+    throw InputError("give the frequencies with --freq-hz F1,F2,... or --sweep-hz START:STOP:COUNT[:log]");
+  return f.list.empty() ? parse_frequency_sweep(f.sweep) : parse_frequency_list(f.list);
+}
+
+Netlist load_with_overrides(const std::string& path, const std::vector<std::string>& sets) {
+  Netlist nl = Netlist::load(path);
+  for (const auto& s : sets) nl.set_from_string(s);
+  return nl;
+}
+
+json parameters_json(const Netlist& nl) {
+  json p = json::object();
+  for (const auto& kv : nl.parameters()) p[kv.first] = kv.second.value;
+  return p;
+}
+
+json cplx_json(cplx z) { return json::array({z.real(), z.imag()}); }
+
+double phase_deg(cplx z) { return std::arg(z) * 180.0 / M_PI; }
+
+}  // namespace
+
+Commands::Commands(CLI::App& app) {
+  impedance_ = app.add_subcommand("impedance", "Port impedance matrix Z(f) of a netlist (p = Z q)");
+  impedance_->add_option("NETLIST", netlist_, "Netlist JSON file")->required();
+  impedance_->add_option("--ports", ports_, "Port nodes N1,N2,...")->required();
+  add_frequency_options(impedance_, freq_);
+  impedance_->add_option("--set", sets_, "Override a named parameter NAME=VALUE (repeatable)");
+  impedance_->add_option("--json", json_out_, "Write results as JSON to FILE");
+  impedance_->add_option("--csv", csv_out_, "Write results as CSV to FILE");
+  impedance_->add_flag("--quiet", quiet_, "Do not print the table");
+
+  transfer_ = app.add_subcommand("transfer", "Pressure transfer ratios p_to/p_from for a flow injected at --from");
+  transfer_->add_option("NETLIST", netlist_, "Netlist JSON file")->required();
+  transfer_->add_option("--from", from_, "Node where the flow is injected")->required();
+  transfer_->add_option("--to", to_, "Nodes N1,N2,... whose pressure is compared")->required();
+  add_frequency_options(transfer_, freq_);
+  transfer_->add_option("--set", sets_, "Override a named parameter NAME=VALUE (repeatable)");
+  transfer_->add_option("--json", json_out_, "Write results as JSON to FILE");
+  transfer_->add_flag("--quiet", quiet_, "Do not print the table");
+
+  check_ = app.add_subcommand("check", "Validate a netlist and summarise it");
+  check_->add_option("NETLIST", netlist_, "Netlist JSON file")->required();
+  check_->add_option("--set", sets_, "Override a named parameter NAME=VALUE (repeatable)");
+
+  components_ = app.add_subcommand("components", "List component types, or print the generated reference");
+  auto* md = components_->add_flag("--markdown", markdown_, "Print docs/components.md");
+  auto* sc = components_->add_flag("--schema", schema_, "Print docs/netlist.schema.json");
+  md->excludes(sc);
+}
+
+int Commands::run() {
+  if (*impedance_) return run_impedance();
+  if (*transfer_) return run_transfer();
+  if (*check_) return run_check();
+  if (*components_) return run_components();
+  return 2;
+}
+
+int Commands::run_impedance() {
+  const Netlist nl = load_with_overrides(netlist_, sets_);
+  const std::vector<double> freqs = frequencies(freq_);
+  const Network net = nl.build(default_registry());
+  const std::vector<std::string> ports = split_list(ports_);
+  PortImpedance pz(net, ports);
+
+  // Solve everything first: a failure leaves no output file behind.
+  std::vector<Eigen::MatrixXcd> z(freqs.size());
+  for (std::size_t k = 0; k < freqs.size(); ++k) pz.compute(cplx(0.0, 2.0 * M_PI * freqs[k]), z[k]);
+
+  const int np = pz.num_ports();
+  if (!quiet_) {
+    std::printf("# port impedance of %s (p = Z q, q injected into the network)\n", netlist_.c_str());
+    std::printf("%14s %-12s %-12s %16s %16s %16s %10s\n", "f [Hz]", "port i", "port j",
+                "Re Z [Pa s/m^3]", "Im Z [Pa s/m^3]", "|Z| [Pa s/m^3]", "arg [deg]");
+    for (std::size_t k = 0; k < freqs.size(); ++k)
+      for (int i = 0; i < np; ++i)
+        for (int j = 0; j < np; ++j) {
+          const cplx v = z[k](i, j);
+          std::printf("%14.6g %-12s %-12s %16.8e %16.8e %16.8e %10.4f\n", freqs[k], ports[i].c_str(),
+                      ports[j].c_str(), v.real(), v.imag(), std::abs(v), phase_deg(v));
+        }
+  }
+  if (!json_out_.empty()) {
+    json out;
+    out["netlist"] = netlist_;
+    out["parameters"] = parameters_json(nl);
+    out["units"] = {{"frequencies_hz", "Hz"}, {"impedance", "Pa s m^-3"}};
+    out["frequencies_hz"] = freqs;
+    out["ports"] = ports;
+    json imp = json::array();
+    for (const auto& zk : z) {
+      json m = json::array();
+      for (int i = 0; i < np; ++i) {
+        json row = json::array();
+        for (int j = 0; j < np; ++j) row.push_back(cplx_json(zk(i, j)));
+        m.push_back(row);
+      }
+      imp.push_back(m);
+    }
+    out["impedance"] = imp;
+    write_file_atomic(json_out_, out.dump() + "\n");
+  }
+  if (!csv_out_.empty()) {
+    std::ostringstream csv;
+    csv.precision(17);
+    csv << "frequency_hz,port_i,port_j,re_pa_s_per_m3,im_pa_s_per_m3\n";
+    for (std::size_t k = 0; k < freqs.size(); ++k)
+      for (int i = 0; i < np; ++i)
+        for (int j = 0; j < np; ++j)
+          csv << freqs[k] << ',' << ports[i] << ',' << ports[j] << ',' << z[k](i, j).real() << ','
+              << z[k](i, j).imag() << '\n';
+    write_file_atomic(csv_out_, csv.str());
+  }
+  return 0;
+}
+
+int Commands::run_transfer() {
+  const Netlist nl = load_with_overrides(netlist_, sets_);
+  const std::vector<double> freqs = frequencies(freq_);
+  const Network net = nl.build(default_registry());
+  const std::vector<std::string> to = split_list(to_);
+  TransferRatio tr(net, from_, to);
+  std::vector<Eigen::VectorXcd> h(freqs.size());
+  for (std::size_t k = 0; k < freqs.size(); ++k) tr.compute(cplx(0.0, 2.0 * M_PI * freqs[k]), h[k]);
+  if (!quiet_) {
+    std::printf("# pressure transfer p_to/p_from, flow injected at %s\n", from_.c_str());
+    std::printf("%14s %-12s %16s %16s %16s %10s\n", "f [Hz]", "to", "Re H", "Im H", "|H|", "arg [deg]");
+    for (std::size_t k = 0; k < freqs.size(); ++k)
+      for (std::size_t i = 0; i < to.size(); ++i) {
+        const cplx v = h[k][i];
+        std::printf("%14.6g %-12s %16.8e %16.8e %16.8e %10.4f\n", freqs[k], to[i].c_str(), v.real(),
+                    v.imag(), std::abs(v), phase_deg(v));
+      }
+  }
+  if (!json_out_.empty()) {
+    json out;
+    out["netlist"] = netlist_;
+    out["parameters"] = parameters_json(nl);
+    out["frequencies_hz"] = freqs;
+    out["from"] = from_;
+    out["to"] = to;
+    json t = json::array();
+    for (const auto& hk : h) {
+      json row = json::array();
+      for (Eigen::Index i = 0; i < hk.size(); ++i) row.push_back(cplx_json(hk[i]));
+      t.push_back(row);
+    }
+    out["transfer"] = t;
+    write_file_atomic(json_out_, out.dump() + "\n");
+  }
+  return 0;
+}
+
+int Commands::run_check() {
+  const Netlist nl = load_with_overrides(netlist_, sets_);
+  const Network net = nl.build(default_registry());
+  const Fluid fluid = nl.fluid();
+  std::map<std::string, int> by_type;
+  for (const auto& c : net.components()) ++by_type[c->type()];
+  // Nodes touched by one port only: legal (a blocked line end, an injection
+  // point) but worth a look, since a misspelt node name also looks like this.
+  std::map<std::string, int> uses;
+  for (const auto& e : nl.components())
+    if (e.json.contains("ports"))
+      for (auto it = e.json["ports"].begin(); it != e.json["ports"].end(); ++it)
+        if (it->is_string()) ++uses[it->get<std::string>()];
+  std::printf("%s: OK\n", netlist_.c_str());
+  if (!nl.description().empty()) std::printf("  %s\n", nl.description().c_str());
+  std::printf("  components: %zu (", net.components().size());
+  bool first = true;
+  for (const auto& kv : by_type) {
+    std::printf("%s%d %s", first ? "" : ", ", kv.second, kv.first.c_str());
+    first = false;
+  }
+  std::printf(")\n  nodes: %zu plus tank; unknowns: %d; matrix non-zeros: %d\n", net.node_names().size(),
+              net.size(), net.pattern().nnz());
+  std::printf("  fluid: rho = %g kg/m^3, nu = %g m^2/s, beta_e = %g Pa\n", fluid.density,
+              fluid.kinematic_viscosity, fluid.effective_bulk_modulus());
+  if (!nl.parameters().empty()) {
+    std::printf("  parameters:\n");
+    for (const auto& kv : nl.parameters())
+      std::printf("    %-16s = %-14s%s%s\n", kv.first.c_str(), format_number(kv.second.value).c_str(),
+                  kv.second.overridden ? " (--set)" : "",
+                  kv.second.doc.empty() ? "" : ("  " + kv.second.doc).c_str());
+  }
+  for (const auto& kv : uses)
+    if (kv.second == 1 && kv.first != kTankNode)
+      std::printf("  note: node '%s' has a single connection (a closed end or an injection point)\n",
+                  kv.first.c_str());
+  return 0;
+}
+
+int Commands::run_components() {
+  const Registry& reg = default_registry();
+  if (markdown_) {
+    std::cout << components_markdown(reg);
+    return 0;
+  }
+  if (schema_) {
+    std::cout << netlist_schema(reg).dump(2) << "\n";
+    return 0;
+  }
+  for (const auto& kv : reg.types()) std::printf("%-16s %s\n", kv.first.c_str(), kv.second.summary.c_str());
+  return 0;
+}
+
+}  // namespace hydronet::cli

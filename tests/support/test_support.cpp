@@ -1,0 +1,84 @@
+#include "support/test_support.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "components/register.hpp"
+
+namespace hydronet::test {
+
+std::string source_path(const std::string& relative) {
+  return std::string(HYDRONET_SOURCE_DIR) + "/" + relative;
+}
+
+Network build_text(const std::string& json_text, const std::vector<std::string>& sets) {
+  nlohmann::json doc = nlohmann::json::parse(json_text);
+  if (!doc.contains("fluid"))
+    doc["fluid"] = {{"density", 870.0}, {"kinematic_viscosity", 3.2e-5}, {"bulk_modulus", 1.1e9}};
+  Netlist nl = Netlist::parse(doc.dump(), "test.json");
+  for (const auto& s : sets) nl.set_from_string(s);
+  return nl.build(default_registry());
+}
+
+namespace {
+std::string temp_dir() {
+  static const std::string dir = [] {
+    std::string base = std::filesystem::temp_directory_path().string() + "/hydronet-tests-" +
+                       std::to_string(::getpid());
+    std::filesystem::create_directories(base);
+    return base;
+  }();
+  return dir;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += "'\\''";
+    else out += c;
+  }
+  return out + "'";
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = temp_dir() + "/" + name;
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  std::ofstream(path) << text;
+  return path;
+}
+
+CliResult run_cli(const std::vector<std::string>& args) {
+  static int counter = 0;
+  const std::string base = temp_dir() + "/cli" + std::to_string(counter++);
+  std::string cmd = shell_quote(HYDRONET_CLI);
+  for (const auto& a : args) cmd += " " + shell_quote(a);
+  cmd += " >" + shell_quote(base + ".out") + " 2>" + shell_quote(base + ".err");
+  const int status = std::system(cmd.c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(base + ".out");
+  r.err = slurp(base + ".err");
+  return r;
+}
+
+double rel_err(std::complex<double> a, std::complex<double> b, double floor) {
+  return std::abs(a - b) / std::max(std::abs(b), floor);
+}
+
+}  // namespace hydronet::test

@@ -1,0 +1,34 @@
+// Helpers shared by the tests.
+#pragma once
+
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "core/netlist.hpp"
+#include "core/network.hpp"
+
+namespace hydronet::test {
+
+// Absolute path of a file in the source tree.
+std::string source_path(const std::string& relative);
+
+// Builds a network from netlist JSON text (default registry). The text may omit
+// "fluid": a standard oil (rho 870, nu 3.2e-5, beta 1.1e9) is added.
+Network build_text(const std::string& json_text, const std::vector<std::string>& sets = {});
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+// Runs the hydronet executable with the given arguments (each shell-quoted).
+CliResult run_cli(const std::vector<std::string>& args);
+
+// Writes text to a fresh file under the test temp dir; returns its path.
+std::string write_temp(const std::string& name, const std::string& text);
+
+// max |a - b| / max(|b|, floor)
+double rel_err(std::complex<double> a, std::complex<double> b, double floor = 0.0);
+
+}  // namespace hydronet::test
