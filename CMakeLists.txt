@@ -60,4 +60,9 @@ if(HYDRONET_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+option(HYDRONET_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+if(HYDRONET_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
 add_subdirectory(examples)

@@ -1,1 +1,6 @@
-add_custom_target(examples_placeholder)
+# Programs that use the library the way a user would. Built with the project;
+# tests/examples run them so they keep working.
+add_executable(example_port_impedance port_impedance.cpp)
+target_link_libraries(example_port_impedance PRIVATE hydronet_components hydronet_warnings)
+add_executable(example_custom_component custom_component.cpp)
+target_link_libraries(example_custom_component PRIVATE hydronet_components hydronet_warnings)

@@ -18,3 +18,8 @@ file(GLOB_RECURSE HYDRONET_SHIPPED_NETLISTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_D
 add_test(NAME schema.shipped_netlists
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_schema.py
           ${PROJECT_SOURCE_DIR}/docs/netlist.schema.json ${HYDRONET_SHIPPED_NETLISTS})
+
+# The examples run as a user would run them.
+add_test(NAME examples.port_impedance
+  COMMAND example_port_impedance ${PROJECT_SOURCE_DIR}/netlists/examples/strut_accumulator_line.json chamber R_T=2e9)
+add_test(NAME examples.custom_component COMMAND example_custom_component)

@@ -1,0 +1,3 @@
+find_package(benchmark REQUIRED)
+add_executable(hydronet_bench impedance_bench.cpp)
+target_link_libraries(hydronet_bench PRIVATE hydronet_components benchmark::benchmark hydronet_warnings)
