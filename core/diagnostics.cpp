@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <cstring>
 
 namespace hydronet {
 
@@ -47,11 +48,17 @@ InputError::InputError(const std::string& single_message)
 std::string format_number(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[32];
+  // Shortest %g form that reads back exactly; plain digits (10, not 1e+01)
+  // for magnitudes in [1e-4, 1e6).
+  const double a = std::fabs(v);
+  const bool plain = a == 0.0 || (a >= 1e-4 && a < 1e6);
+  char buf[40];
   for (int prec = 1; prec <= 17; ++prec) {
     std::snprintf(buf, sizeof buf, "%.*g", prec, v);
-    if (std::strtod(buf, nullptr) == v) break;
+    if (plain && std::strchr(buf, 'e')) continue;
+    if (std::strtod(buf, nullptr) == v) return buf;
   }
+  std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
 

@@ -112,6 +112,9 @@ FactorStatus DenseSolver::factor(const cplx* values) {
   for (int i = 0; i < p.n; ++i) {
     if (u(i, i) == cplx(0.0)) {
       st.ok = false;
+      // PA = LU permutes rows only: the first zero pivot means column i depends
+      // on columns 0..i-1, so unknown i is the one to name (as KLU's singular_col).
+      st.singular_unknown = i;
       st.message = "the system matrix is singular";
       return st;
     }
