@@ -5,6 +5,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -61,6 +62,32 @@ json parameters_json(const Netlist& nl) {
   return p;
 }
 
+// Runs the per-frequency solves; a singular network is reported against the netlist file.
+template <class F>
+void solve_all(const std::string& netlist, F&& solve) {
+  try {
+    solve();
+  } catch (const SingularError& e) {
+    throw InputError(netlist + ": " + e.what());
+  }
+}
+
+// Writes every output, or none: when a later file cannot be written the
+// earlier ones are removed again, so a failed run leaves no output behind.
+void write_outputs(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::string> written;
+  try {
+    for (const auto& f : files) {
+      if (f.first.empty()) continue;
+      write_file_atomic(f.first, f.second);
+      written.push_back(f.first);
+    }
+  } catch (...) {
+    for (const auto& w : written) std::remove(w.c_str());
+    throw;
+  }
+}
+
 json cplx_json(cplx z) { return json::array({z.real(), z.imag()}); }
 
 double phase_deg(cplx z) { return std::arg(z) * 180.0 / M_PI; }
@@ -113,9 +140,12 @@ int Commands::run_impedance() {
 
   // Solve everything first: a failure leaves no output file behind.
   std::vector<Eigen::MatrixXcd> z(freqs.size());
-  for (std::size_t k = 0; k < freqs.size(); ++k) pz.compute(cplx(0.0, 2.0 * M_PI * freqs[k]), z[k]);
+  solve_all(netlist_, [&] {
+    for (std::size_t k = 0; k < freqs.size(); ++k) pz.compute(cplx(0.0, 2.0 * M_PI * freqs[k]), z[k]);
+  });
 
   const int np = pz.num_ports();
+  std::string json_text, csv_text;
   if (!quiet_) {
     std::printf("# port impedance of %s (p = Z q, q injected into the network)\n", netlist_.c_str());
     std::printf("%14s %-12s %-12s %16s %16s %16s %10s\n", "f [Hz]", "port i", "port j",
@@ -146,7 +176,7 @@ int Commands::run_impedance() {
       imp.push_back(m);
     }
     out["impedance"] = imp;
-    write_file_atomic(json_out_, out.dump() + "\n");
+    json_text = out.dump() + "\n";
   }
   if (!csv_out_.empty()) {
     std::ostringstream csv;
@@ -157,8 +187,9 @@ int Commands::run_impedance() {
         for (int j = 0; j < np; ++j)
           csv << freqs[k] << ',' << ports[i] << ',' << ports[j] << ',' << z[k](i, j).real() << ','
               << z[k](i, j).imag() << '\n';
-    write_file_atomic(csv_out_, csv.str());
+    csv_text = csv.str();
   }
+  write_outputs({{json_out_, json_text}, {csv_out_, csv_text}});
   return 0;
 }
 
@@ -169,7 +200,9 @@ int Commands::run_transfer() {
   const std::vector<std::string> to = split_list(to_);
   TransferRatio tr(net, from_, to);
   std::vector<Eigen::VectorXcd> h(freqs.size());
-  for (std::size_t k = 0; k < freqs.size(); ++k) tr.compute(cplx(0.0, 2.0 * M_PI * freqs[k]), h[k]);
+  solve_all(netlist_, [&] {
+    for (std::size_t k = 0; k < freqs.size(); ++k) tr.compute(cplx(0.0, 2.0 * M_PI * freqs[k]), h[k]);
+  });
   if (!quiet_) {
     std::printf("# pressure transfer p_to/p_from, flow injected at %s\n", from_.c_str());
     std::printf("%14s %-12s %16s %16s %16s %10s\n", "f [Hz]", "to", "Re H", "Im H", "|H|", "arg [deg]");

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "core/diagnostics.hpp"
@@ -14,6 +16,19 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "hydronet 0.1.0");
   hydronet::cli::Commands commands(app);
+  // CLI11 reports a misspelt subcommand as "A subcommand is required"; name it.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const auto* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+    bool known = false;
+    for (const auto& n : names) known = known || n == argv[1];
+    if (!known) {
+      std::cerr << "hydronet: error: unknown subcommand '" << argv[1] << "'"
+                << hydronet::did_you_mean(argv[1], names)
+                << "; subcommands: " << hydronet::join(names) << "\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
 #include "components/register.hpp"
 
 #include "components/hydraulic/hydraulic.hpp"
+#include "components/transducers/transducers.hpp"
 
 namespace hydronet {
 
@@ -15,10 +16,13 @@ void register_hydraulic_components(Registry& registry) {
   registry.add(volume_type());
 }
 
+void register_transducer_components(Registry& registry) { registry.add(cylinder_type()); }
+
 const Registry& default_registry() {
   static const Registry registry = [] {
     Registry r;
     register_hydraulic_components(r);
+    register_transducer_components(r);
     return r;
   }();
   return registry;

@@ -7,6 +7,7 @@
 namespace hydronet {
 
 void register_hydraulic_components(Registry& registry);
+void register_transducer_components(Registry& registry);  // Cylinder
 // All shipped types; built once, immutable, thread-safe to read.
 const Registry& default_registry();
 

@@ -1,6 +1,8 @@
 #include "core/json_io.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -47,6 +49,49 @@ struct PathTracker {
   }
 };
 
+// Deeper nesting than any netlist needs; nlohmann-json's dump() and copies
+// recurse, so unbounded nesting would overflow the stack.
+constexpr std::size_t kMaxNesting = 200;
+struct TooDeep {};
+
+// "line:col" of a 1-based byte position (nlohmann-json's error position).
+std::string line_col(const std::string& text, std::size_t byte) {
+  std::size_t line = 1, col = 1;
+  const std::size_t end = std::min<std::size_t>(byte > 0 ? byte - 1 : 0, text.size());
+  for (std::size_t i = 0; i < end; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  return std::to_string(line) + ":" + std::to_string(col);
+}
+
+// A SAX pass that only records where parsing fails (for errors such as number
+// overflow, whose exception carries no position).
+struct ErrorPosition : nlohmann::json_sax<nlohmann::json> {
+  std::size_t position = 0;  // 1-based byte of the offending token's start
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t pos, const std::string& token,
+                   const nlohmann::detail::exception&) override {
+    position = pos >= token.size() ? pos - token.size() + 1 : pos;
+    return false;
+  }
+};
+
 }  // namespace
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& file_label) {
@@ -57,10 +102,12 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file_
       case json::parse_event_t::object_start:
         t.element();
         t.stack.push_back({});
+        if (t.stack.size() > kMaxNesting) throw TooDeep{};
         break;
       case json::parse_event_t::array_start:
         t.element();
         t.stack.push_back({true, -1, "", {}});
+        if (t.stack.size() > kMaxNesting) throw TooDeep{};
         break;
       case json::parse_event_t::object_end:
       case json::parse_event_t::array_end:
@@ -88,22 +135,24 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file_
   try {
     doc = json::parse(text, cb);
   } catch (const json::parse_error& e) {
-    // Translate the byte offset into line:column.
-    std::size_t line = 1, col = 1;
-    const std::size_t end = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    for (std::size_t i = 0; i < end; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
     std::string what = e.what();
     const auto pos = what.find("syntax error");
     if (pos != std::string::npos) what = what.substr(pos);
-    throw InputError(file_label + ":" + std::to_string(line) + ":" + std::to_string(col) +
-                     ": invalid JSON: " + what);
+    throw InputError(file_label + ":" + line_col(text, e.byte) + ": invalid JSON: " + what);
+  } catch (const TooDeep&) {
+    std::string where = t.pointer();
+    if (where.size() > 60) where = where.substr(0, 57) + "...";
+    throw InputError(file_label + ": " + where + ": invalid netlist: arrays and objects nested " +
+                     "deeper than " + std::to_string(kMaxNesting) + " levels");
+  } catch (const json::exception& e) {
+    // E.g. out_of_range 406 "number overflow parsing '1e400'": find where.
+    ErrorPosition ep;
+    json::sax_parse(text, &ep);
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    throw InputError(file_label + ":" + line_col(text, ep.position) + ": invalid JSON: " + what +
+                     (e.id == 406 ? " (a number must be within +-1.8e308)" : ""));
   }
   if (!t.duplicates.empty()) {
     Diagnostics d;
@@ -115,6 +164,9 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file_
 }
 
 nlohmann::json read_json_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": is a directory, not a JSON file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   std::ostringstream ss;

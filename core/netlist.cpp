@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <set>
+#include <map>
 
 #include "core/json_io.hpp"
 
@@ -52,6 +52,15 @@ void check_keys(const json& obj, const std::vector<std::string>& allowed, const 
   }
 }
 
+// Identity of a file for include-cycle detection. Never throws: a path the OS
+// rejects (too long, ...) falls back to its lexical form and fails on reading.
+std::string file_key(const fs::path& p) {
+  std::error_code ec;
+  fs::path k = fs::weakly_canonical(p, ec);
+  if (ec) k = p.lexically_normal();
+  return k.string();
+}
+
 }  // namespace
 
 Netlist Netlist::load(const std::string& path) {
@@ -59,7 +68,7 @@ Netlist Netlist::load(const std::string& path) {
   Netlist nl;
   nl.file_ = path;
   Diagnostics d;
-  std::vector<std::string> stack{fs::weakly_canonical(path).string()};
+  std::vector<std::string> stack{file_key(path)};
   nl.read_document(doc, path, fs::path(path).parent_path().string(), true, stack, d);
   d.throw_if_any();
   return nl;
@@ -111,11 +120,13 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
           continue;
         }
         const fs::path p = fs::path(base_dir) / inc[i].get<std::string>();
-        const std::string key = fs::weakly_canonical(p).string();
+        const std::string key = file_key(p);
         bool cycle = false;
         for (const auto& s : stack) cycle = cycle || s == key;
         if (cycle) {
-          d.error(file, ptr, "", "include cycle: '" + p.string() + "' includes itself");
+          d.error(file, ptr, "", "include cycle: '" + p.string() +
+                                     "' is already being read (it includes itself, directly or "
+                                     "through the files it includes)");
           continue;
         }
         json sub;
@@ -124,8 +135,14 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
         } catch (const InputError& e) {
           for (const auto& x : e.diagnostics()) {
             Diagnostic y = x;
-            if (y.file.empty() && y.pointer.empty()) y.message = p.string() + ": " + y.message;
-            y.message += " (included from " + file + ptr + ")";
+            if (y.file.empty() && y.pointer.empty()) {
+              // "cannot open", syntax errors: the message starts with the
+              // included path; locate it at the include entry.
+              y.file = file;
+              y.pointer = ptr;
+            } else {
+              y.message += " (included from " + file + ": " + ptr + ")";
+            }
             d.add(y);
           }
           continue;
@@ -175,7 +192,7 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
         auto existing = parameters_.find(it.key());
         if (existing != parameters_.end() && !is_main) {
           d.error(file, ptr, "", "parameter " + it.key() + " is already defined in " +
-                                     existing->second.file + existing->second.pointer +
+                                     existing->second.file + ": " + existing->second.pointer +
                                      "; define it once, or override it in the main netlist");
           continue;
         }
@@ -254,7 +271,7 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
   Diagnostics d;
   const Fluid fluid = Fluid::read(fluid_, {fluid_file_, "/fluid", "fluid"}, parameters_, d);
   NetworkBuilder builder;
-  std::set<std::string> names;
+  std::map<std::string, std::string> names;  // component name -> pointer of its first use
   const std::vector<std::string> type_names = registry.names();
 
   for (const auto& entry : components_) {
@@ -276,8 +293,11 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
                                            " must be a non-empty string without spaces, '$' or '/'");
     } else {
       name = c["name"].get<std::string>();
-      if (!names.insert(name).second)
-        d.error(file, ptr + "/name", "", "duplicate component name '" + name + "'");
+      const auto first = names.emplace(name, ptr);
+      if (!first.second)
+        d.error(file, ptr + "/name", "'" + name + "'",
+                "duplicate component name '" + name + "' (already used by " + first.first->second +
+                    "); component names must be unique");
     }
     std::string type_name;
     const ComponentType* type = nullptr;

@@ -178,6 +178,11 @@ Network NetworkBuilder::finish(const std::string& file) {
   }
   pending_.clear();
 
+  // Mechanical nodes always get a diagonal entry: analyses that prescribe a
+  // strut's motion replace its row by delta = value (StrutStiffness).
+  for (int i = 0; i < static_cast<int>(net.unknowns_.size()); ++i)
+    if (net.unknowns_[i].is_node && net.unknowns_[i].domain == Domain::Mechanical) entries.emplace_back(i, i);
+
   // 4. Fixed CSC pattern; map each reserved slot to its value position.
   const int n = static_cast<int>(net.unknowns_.size());
   std::vector<std::vector<int>> rows_of_col(n);

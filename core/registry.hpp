@@ -26,6 +26,9 @@ struct BuildOptions {
   // 0: distributed lines stay distributed (exact, frequency domain only).
   // N > 0: every distributed line is realised as N lumped Pi segments (modal analysis).
   int distributed_as_lumped_segments = 0;
+  // Remove every resistance (valves, orifices, line friction, leakage, seal
+  // friction) for undamped modal analysis.
+  bool lossless = false;
 };
 
 // What a factory gets: the resolved parameters, the fluid, and a way to report

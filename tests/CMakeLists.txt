@@ -14,7 +14,8 @@ add_dependencies(hydronet_tests hydronet)
 gtest_discover_tests(hydronet_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # Every shipped netlist validates against the generated JSON Schema.
-file(GLOB_RECURSE HYDRONET_SHIPPED_NETLISTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/netlists/*.json)
+file(GLOB HYDRONET_SHIPPED_NETLISTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/netlists/circuits/*.json
+  ${PROJECT_SOURCE_DIR}/netlists/examples/*.json ${PROJECT_SOURCE_DIR}/netlists/common/*.json)
 add_test(NAME schema.shipped_netlists
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_schema.py
           ${PROJECT_SOURCE_DIR}/docs/netlist.schema.json ${HYDRONET_SHIPPED_NETLISTS})

@@ -1,0 +1,289 @@
+#include "core/modes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+
+#include "core/diagnostics.hpp"
+
+namespace hydronet {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+namespace {
+
+// Parlett-Reinsch balancing by powers of two: D^-1 A D with comparable row and
+// column norms; returns D. Hydraulic and mechanical unknowns differ by ~20
+// orders of magnitude before this.
+VectorXd balance(MatrixXd& a) {
+  const Eigen::Index n = a.rows();
+  VectorXd d = VectorXd::Ones(n);
+  bool converged = false;
+  for (int iter = 0; iter < 200 && !converged; ++iter) {
+    converged = true;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double c = 0, r = 0;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        if (j == i) continue;
+        c += std::abs(a(j, i));
+        r += std::abs(a(i, j));
+      }
+      if (c == 0.0 || r == 0.0) continue;
+      double f = 1.0;
+      const double s = c + r;
+      while (c < r / 2.0) {
+        c *= 2.0;
+        r /= 2.0;
+        f *= 2.0;
+      }
+      while (c >= r * 2.0) {
+        c /= 2.0;
+        r *= 2.0;
+        f /= 2.0;
+      }
+      if ((c + r) < 0.95 * s) {
+        converged = false;
+        d[i] *= f;
+        a.row(i) /= f;
+        a.col(i) *= f;
+      }
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
+std::vector<Mode> compute_modes(const SystemModel& system, const ModeOptions& options) {
+  return compute_modes(system.vehicle, system.lumped_network.get(), system.attachments, options);
+}
+
+std::vector<Mode> compute_modes(const VehicleModel& vehicle, const Network* network,
+                                const std::vector<Attachment>& attachments, const ModeOptions& options) {
+  const int n = vehicle.num_dofs();
+  MatrixXd mass = vehicle.mass;
+  MatrixXd damp = options.undamped ? MatrixXd::Zero(n, n) : vehicle.damping;
+  MatrixXd stiff = vehicle.stiffness;
+
+  // Network blocks: G_h, C_h dense over all unknowns.
+  int nh_all = 0;
+  std::vector<int> hyd;           // network unknowns kept as h
+  std::vector<int> strut_of(0);   // network unknown -> attachment index or -1
+  MatrixXd gh, ch, gmap;          // gmap: attachment k -> row g_k^T
+  if (network) {
+    nh_all = network->size();
+    const SparsePattern& p = network->pattern();
+    std::vector<double> gv(p.nnz()), cv(p.nnz());
+    std::string culprit;
+    if (!network->assemble_gc(gv.data(), cv.data(), &culprit))
+      throw InputError(culprit + " is not lumped: build the network with lumped segments for modal analysis");
+    gh = MatrixXd::Zero(nh_all, nh_all);
+    ch = MatrixXd::Zero(nh_all, nh_all);
+    for (int c = 0; c < p.n; ++c)
+      for (int k = p.col_ptr[c]; k < p.col_ptr[c + 1]; ++k) {
+        gh(p.row_idx[k], c) += gv[k];
+        ch(p.row_idx[k], c) += cv[k];
+      }
+    strut_of.assign(nh_all, -1);
+    gmap = MatrixXd::Zero(static_cast<Eigen::Index>(attachments.size()), n);
+    for (std::size_t k = 0; k < attachments.size(); ++k) {
+      const int idx = network->node_index(attachments[k].node);
+      if (idx < 0) throw InputError("attachment node '" + attachments[k].node + "' is not in the network");
+      strut_of[idx] = static_cast<int>(k);
+      gmap.row(k) = vehicle.struts.at(attachments[k].strut).g.transpose();
+    }
+    for (int i = 0; i < nh_all; ++i)
+      if (strut_of[i] < 0) {
+        if (network->unknowns()[i].domain == Domain::Mechanical)
+          throw InputError("mechanical node '" + network->unknowns()[i].name + "' is not attached to the vehicle");
+        hyd.push_back(i);
+      }
+    // Strut rows: force f_k = sum_c (G + sC)[k, c] u_c acts on the vehicle as -g_k f_k.
+    for (int r = 0; r < nh_all; ++r) {
+      const int kr = strut_of[r];
+      if (kr < 0) continue;
+      for (int c = 0; c < nh_all; ++c) {
+        const int kc = strut_of[c];
+        if (kc < 0) continue;
+        stiff += gmap.row(kr).transpose() * gh(r, c) * gmap.row(kc);
+        if (!options.undamped) damp += gmap.row(kr).transpose() * ch(r, c) * gmap.row(kc);
+      }
+    }
+  }
+  const int nh = static_cast<int>(hyd.size());
+  const int nz = 2 * n + nh;
+  MatrixXd e = MatrixXd::Zero(nz, nz), a = MatrixXd::Zero(nz, nz);
+  e.topLeftCorner(n, n).setIdentity();
+  a.block(0, n, n, n).setIdentity();
+  e.block(n, n, n, n) = mass;
+  a.block(n, 0, n, n) = -stiff;
+  a.block(n, n, n, n) = -damp;
+  for (int jr = 0; jr < nh; ++jr) {
+    const int r = hyd[jr];
+    for (int jc = 0; jc < nh; ++jc) {
+      const int c = hyd[jc];
+      e(2 * n + jr, 2 * n + jc) = ch(r, c);
+      a(2 * n + jr, 2 * n + jc) = -gh(r, c);
+    }
+    for (int c = 0; c < nh_all; ++c) {
+      const int kc = strut_of[c];
+      if (kc < 0) continue;
+      // hydraulic row, strut column: G delta = G g^T x; s C delta = C g^T v
+      a.block(2 * n + jr, 0, 1, n) -= gh(r, c) * gmap.row(kc);
+      a.block(2 * n + jr, n, 1, n) -= ch(r, c) * gmap.row(kc);
+    }
+  }
+  for (int r = 0; r < nh_all; ++r) {
+    const int kr = strut_of.empty() ? -1 : strut_of[r];
+    if (kr < 0) continue;
+    for (int jc = 0; jc < nh; ++jc) {
+      const int c = hyd[jc];
+      // strut row, hydraulic column: force from pressures (G) and their rates (C)
+      a.block(n, 2 * n + jc, n, 1) -= gmap.row(kr).transpose() * gh(r, c);
+      e.block(n, 2 * n + jc, n, 1) += gmap.row(kr).transpose() * ch(r, c);
+    }
+  }
+
+  // Massless DOFs without damping: condense statically (x_j and v_j go).
+  std::vector<bool> keep(nz, true);
+  std::vector<int> condensed;
+  for (int j = 0; j < n; ++j) {
+    const bool massless = mass.row(j).isZero(0.0) && e.row(n + j).isZero(0.0);
+    if (!massless) continue;
+    if (a.row(n + j).segment(n, n).isZero(0.0)) {
+      if (!a.row(n + j).segment(2 * n, nh).isZero(0.0) || stiff(j, j) == 0.0)
+        throw InputError("massless DOF '" + vehicle.dofs[j] + "' has neither damping nor a stiffness of its own");
+      condensed.push_back(j);
+      keep[j] = false;
+      keep[n + j] = false;
+    }
+  }
+  // Static condensation of x_j: row n+j reads 0 = -K_j. x (with v absent).
+  // Substitute x_j = -(K_jj)^-1 K_j,rest x_rest in every other row.
+  for (int j : condensed) {
+    const VectorXd row = a.row(n + j);  // -K_j. on x columns
+    const double piv = row[j];
+    for (int i = 0; i < nz; ++i) {
+      if (i == n + j || a(i, j) == 0.0) continue;
+      a.row(i) -= (a(i, j) / piv) * row.transpose();
+    }
+  }
+  // Algebraic variables: zero E column among the kept; algebraic equations:
+  // zero E row.
+  std::vector<int> dif_var, alg_var, dif_eq, alg_eq;
+  for (int i = 0; i < nz; ++i) {
+    if (!keep[i]) continue;
+    bool col_zero = true, row_zero = true;
+    for (int k = 0; k < nz; ++k) {
+      if (!keep[k]) continue;
+      col_zero = col_zero && e(k, i) == 0.0;
+      row_zero = row_zero && e(i, k) == 0.0;
+    }
+    (col_zero ? alg_var : dif_var).push_back(i);
+    (row_zero ? alg_eq : dif_eq).push_back(i);
+  }
+  if (alg_var.size() != alg_eq.size())
+    throw InputError("the coupled system is not an index-1 DAE (" + std::to_string(alg_var.size()) +
+                     " algebraic variables, " + std::to_string(alg_eq.size()) + " algebraic equations)");
+  auto sub = [](const MatrixXd& m, const std::vector<int>& r, const std::vector<int>& c) {
+    MatrixXd out(r.size(), c.size());
+    for (std::size_t i = 0; i < r.size(); ++i)
+      for (std::size_t j = 0; j < c.size(); ++j) out(i, j) = m(r[i], c[j]);
+    return out;
+  };
+  // Each equation may be scaled freely (E z' = A z row by row): bring every
+  // row to unit size so the rank decisions below are scale-free (hydraulic
+  // compliances ~1e-13 sit next to masses ~1e4).
+  for (int i = 0; i < nz; ++i) {
+    const double scale = std::max(e.row(i).cwiseAbs().maxCoeff(), a.row(i).cwiseAbs().maxCoeff());
+    if (scale > 0) {
+      const double r = std::max(e.row(i).cwiseAbs().maxCoeff(), 0.0);
+      const double f = 1.0 / (r > 0 ? r : scale);
+      e.row(i) *= f;
+      a.row(i) *= f;
+    }
+  }
+  MatrixXd a_dd = sub(a, dif_eq, dif_var);
+  const MatrixXd e_dd = sub(e, dif_eq, dif_var);
+  MatrixXd recover;  // z_alg = recover * z_dif
+  if (!alg_var.empty()) {
+    MatrixXd a_aa = sub(a, alg_eq, alg_var);
+    // Column equilibration of the algebraic variables (undone in recover).
+    VectorXd cs(a_aa.cols());
+    for (Eigen::Index j = 0; j < a_aa.cols(); ++j) {
+      const double m = a_aa.col(j).cwiseAbs().maxCoeff();
+      cs[j] = m > 0 ? 1.0 / m : 1.0;
+    }
+    a_aa = a_aa * cs.asDiagonal();
+    Eigen::FullPivLU<MatrixXd> lu(a_aa);
+    lu.setThreshold(1e-13);
+    if (!lu.isInvertible())
+      throw InputError("the algebraic part of the coupled system is singular (a floating or ideal-loop part?)");
+    recover = -(cs.asDiagonal() * lu.solve(sub(a, alg_eq, dif_var)));
+    a_dd += sub(a, dif_eq, alg_var) * recover;
+  }
+  Eigen::FullPivLU<MatrixXd> elu(e_dd);
+  elu.setThreshold(1e-13);
+  if (!elu.isInvertible()) throw InputError("the coupled system's mass/compliance matrix is singular");
+  MatrixXd sys = elu.solve(a_dd);
+  const VectorXd d = balance(sys);
+  Eigen::EigenSolver<MatrixXd> es(sys);
+  if (es.info() != Eigen::Success) throw std::runtime_error("eigenvalue computation did not converge");
+
+  // Position of each vehicle DOF x_j among the differential / algebraic variables.
+  std::vector<int> pos_dif(nz, -1), pos_alg(nz, -1);
+  for (std::size_t i = 0; i < dif_var.size(); ++i) pos_dif[dif_var[i]] = static_cast<int>(i);
+  for (std::size_t i = 0; i < alg_var.size(); ++i) pos_alg[alg_var[i]] = static_cast<int>(i);
+
+  std::vector<Mode> modes;
+  for (Eigen::Index k = 0; k < es.eigenvalues().size(); ++k) {
+    const std::complex<double> lam = es.eigenvalues()[k];
+    const double f_hz = std::abs(lam) / (2.0 * M_PI);
+    if (lam.imag() <= 1e-9 * std::abs(lam) || f_hz < options.min_frequency_hz) continue;
+    const Eigen::VectorXcd zd = d.cast<std::complex<double>>().cwiseProduct(es.eigenvectors().col(k));
+    Eigen::VectorXcd za;
+    if (recover.size()) za = recover.cast<std::complex<double>>() * zd;
+    Eigen::VectorXcd x(n);
+    for (int j = 0; j < n; ++j) x[j] = pos_dif[j] >= 0 ? zd[pos_dif[j]] : (pos_alg[j] >= 0 ? za[pos_alg[j]] : 0.0);
+    for (int j : condensed) {
+      std::complex<double> acc = 0.0;
+      for (int i = 0; i < n; ++i)
+        if (i != j) acc += stiff(j, i) * x[i];
+      x[j] = -acc / stiff(j, j);
+    }
+    Mode m;
+    m.eigenvalue = lam;
+    m.frequency_hz = f_hz;
+    m.damping_ratio = -lam.real() / std::abs(lam);
+    int dom = -1;
+    double best = 0, total = 0;
+    for (int j = 0; j < n; ++j) {
+      const double ke = mass(j, j) * std::norm(x[j]);
+      total += ke;
+      if (ke > best) {
+        best = ke;
+        dom = j;
+      }
+    }
+    // Hydraulic energy scale for comparison: none is easy to define in
+    // general, so "hydraulic" means the vehicle does not move at all.
+    if (dom < 0 || total == 0.0) {
+      m.dominant_dof = "hydraulic";
+      dom = 0;
+      for (int j = 1; j < n; ++j)
+        if (std::abs(x[j]) > std::abs(x[dom])) dom = j;
+    } else {
+      m.dominant_dof = vehicle.dofs[dom];
+    }
+    const std::complex<double> ref = x[dom] == 0.0 ? 1.0 : x[dom];
+    for (int j = 0; j < n; ++j) m.shape.push_back(x[j] / ref);
+    modes.push_back(m);
+  }
+  std::sort(modes.begin(), modes.end(), [](const Mode& l, const Mode& r) { return l.frequency_hz < r.frequency_hz; });
+  return modes;
+}
+
+}  // namespace hydronet
