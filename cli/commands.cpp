@@ -1,4 +1,5 @@
 #include "cli/commands.hpp"
+#include "cli/cli_util.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -21,78 +22,6 @@ namespace hydronet::cli {
 
 using nlohmann::json;
 
-namespace {
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  if (!cur.empty() || !out.empty()) out.push_back(cur);
-  return out;
-}
-
-void add_frequency_options(CLI::App* cmd, FrequencyOptions& f) {
-  auto* list = cmd->add_option("--freq-hz", f.list, "Frequencies F1,F2,... [Hz]");
-  auto* sweep = cmd->add_option("--sweep-hz", f.sweep, "Sweep START:STOP:COUNT[:log|:lin] [Hz]");
-  list->excludes(sweep);
-}
-
-std::vector<double> frequencies(const FrequencyOptions& f) {
-  if (f.list.empty() && f.sweep.empty())
-    throw InputError("give the frequencies with --freq-hz F1,F2,... or --sweep-hz START:STOP:COUNT[:log]");
-  return f.list.empty() ? parse_frequency_sweep(f.sweep) : parse_frequency_list(f.list);
-}
-
-Netlist load_with_overrides(const std::string& path, const std::vector<std::string>& sets) {
-  Netlist nl = Netlist::load(path);
-  for (const auto& s : sets) nl.set_from_string(s);
-  return nl;
-}
-
-json parameters_json(const Netlist& nl) {
-  json p = json::object();
-  for (const auto& kv : nl.parameters()) p[kv.first] = kv.second.value;
-  return p;
-}
-
-// Runs the per-frequency solves; a singular network is reported against the netlist file.
-template <class F>
-void solve_all(const std::string& netlist, F&& solve) {
-  try {
-    solve();
-  } catch (const SingularError& e) {
-    throw InputError(netlist + ": " + e.what());
-  }
-}
-
-// Writes every output, or none: when a later file cannot be written the
-// earlier ones are removed again, so a failed run leaves no output behind.
-void write_outputs(const std::vector<std::pair<std::string, std::string>>& files) {
-  std::vector<std::string> written;
-  try {
-    for (const auto& f : files) {
-      if (f.first.empty()) continue;
-      write_file_atomic(f.first, f.second);
-      written.push_back(f.first);
-    }
-  } catch (...) {
-    for (const auto& w : written) std::remove(w.c_str());
-    throw;
-  }
-}
-
-json cplx_json(cplx z) { return json::array({z.real(), z.imag()}); }
-
-double phase_deg(cplx z) { return std::arg(z) * 180.0 / M_PI; }
-
-}  // namespace
 
 Commands::Commands(CLI::App& app) {
   impedance_ = app.add_subcommand("impedance", "Port impedance matrix Z(f) of a netlist (p = Z q)");
@@ -121,6 +50,7 @@ Commands::Commands(CLI::App& app) {
   auto* md = components_->add_flag("--markdown", markdown_, "Print docs/components.md");
   auto* sc = components_->add_flag("--schema", schema_, "Print docs/netlist.schema.json");
   md->excludes(sc);
+  add_system_commands(app);
 }
 
 int Commands::run() {
@@ -128,6 +58,8 @@ int Commands::run() {
   if (*transfer_) return run_transfer();
   if (*check_) return run_check();
   if (*components_) return run_components();
+  if (*modes_) return run_modes();
+  if (*frf_) return run_frf();
   return 2;
 }
 

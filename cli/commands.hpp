@@ -24,11 +24,16 @@ class Commands {
   int run_transfer();
   int run_check();
   int run_components();
+  void add_system_commands(CLI::App& app);  // system_commands.cpp
+  int run_modes();
+  int run_frf();
 
   CLI::App* impedance_ = nullptr;
   CLI::App* transfer_ = nullptr;
   CLI::App* check_ = nullptr;
   CLI::App* components_ = nullptr;
+  CLI::App* modes_ = nullptr;
+  CLI::App* frf_ = nullptr;
 
   std::string netlist_;
   std::vector<std::string> sets_;
@@ -40,6 +45,11 @@ class Commands {
   bool quiet_ = false;
   bool markdown_ = false;
   bool schema_ = false;
+  std::string system_;
+  bool undamped_ = false;
+  int segments_ = 0;
+  std::string outputs_;
+  std::string road_;
 };
 
 }  // namespace hydronet::cli

@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 
 #include "core/diagnostics.hpp"
 
@@ -208,26 +209,51 @@ std::vector<Mode> compute_modes(const VehicleModel& vehicle, const Network* netw
   }
   MatrixXd a_dd = sub(a, dif_eq, dif_var);
   const MatrixXd e_dd = sub(e, dif_eq, dif_var);
-  MatrixXd recover;  // z_alg = recover * z_dif
-  if (!alg_var.empty()) {
-    MatrixXd a_aa = sub(a, alg_eq, alg_var);
-    // Column equilibration of the algebraic variables (undone in recover).
-    VectorXd cs(a_aa.cols());
-    for (Eigen::Index j = 0; j < a_aa.cols(); ++j) {
-      const double m = a_aa.col(j).cwiseAbs().maxCoeff();
-      cs[j] = m > 0 ? 1.0 / m : 1.0;
-    }
-    a_aa = a_aa * cs.asDiagonal();
-    Eigen::FullPivLU<MatrixXd> lu(a_aa);
-    lu.setThreshold(1e-13);
-    if (!lu.isInvertible())
-      throw InputError("the algebraic part of the coupled system is singular (a floating or ideal-loop part?)");
-    recover = -(cs.asDiagonal() * lu.solve(sub(a, alg_eq, dif_var)));
-    a_dd += sub(a, dif_eq, alg_var) * recover;
-  }
   Eigen::FullPivLU<MatrixXd> elu(e_dd);
   elu.setThreshold(1e-13);
   if (!elu.isInvertible()) throw InputError("the coupled system's mass/compliance matrix is singular");
+  MatrixXd recover;  // z_alg = recover * z_dif
+  if (!alg_var.empty()) {
+    // Algebraic equations A_ed z_d + A_ea z_a = 0. With A_ea = U S V^T, the
+    // part of z_a in range(V1) is determined; the rest (V2 mu) are Lagrange
+    // multipliers of the constraints U2^T A_ed z_d = 0 (ideal connections of a
+    // lossless network make such index-2 constraints). Differentiating them
+    // once gives mu; the constrained directions become zero eigenvalues,
+    // which are discarded with the rigid roots.
+    MatrixXd a_ea = sub(a, alg_eq, alg_var);
+    VectorXd cs(a_ea.cols());
+    for (Eigen::Index j = 0; j < a_ea.cols(); ++j) {
+      const double m = a_ea.col(j).cwiseAbs().maxCoeff();
+      cs[j] = m > 0 ? 1.0 / m : 1.0;
+    }
+    a_ea = a_ea * cs.asDiagonal();
+    Eigen::BDCSVD<MatrixXd> svd(a_ea, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const VectorXd& sv = svd.singularValues();
+    Eigen::Index rank = 0;
+    while (rank < sv.size() && sv[rank] > 1e-11 * sv[0]) ++rank;
+    const Eigen::Index m = a_ea.rows();
+    const MatrixXd u1 = svd.matrixU().leftCols(rank), u2 = svd.matrixU().rightCols(m - rank);
+    const MatrixXd v1 = svd.matrixV().leftCols(rank), v2 = svd.matrixV().rightCols(m - rank);
+    const MatrixXd a_ed = sub(a, alg_eq, dif_var);
+    const MatrixXd a_da = sub(a, dif_eq, alg_var) * cs.asDiagonal();
+    const MatrixXd w_map = -(sv.head(rank).cwiseInverse().asDiagonal() * (u1.transpose() * a_ed));
+    recover = v1 * w_map;  // z_a (scaled) from z_d, before the multipliers
+    a_dd += a_da * recover;
+    if (m > rank) {
+      const MatrixXd c = u2.transpose() * a_ed;  // constraints C z_d = 0
+      const MatrixXd b = a_da * v2;              // multipliers enter as B mu
+      const MatrixXd einv_a = elu.solve(a_dd), einv_b = elu.solve(b);
+      Eigen::FullPivLU<MatrixXd> klu(c * einv_b);
+      klu.setThreshold(1e-11);
+      if (!klu.isInvertible())
+        throw InputError("the algebraic part of the coupled system is singular (a floating part, or a loop of "
+                         "ideal connections?)");
+      const MatrixXd mu_map = -klu.solve(c * einv_a);
+      a_dd += b * mu_map;
+      recover += v2 * mu_map;
+    }
+    recover = cs.asDiagonal() * recover;
+  }
   MatrixXd sys = elu.solve(a_dd);
   const VectorXd d = balance(sys);
   Eigen::EigenSolver<MatrixXd> es(sys);

@@ -47,13 +47,17 @@ std::vector<OutputDef> standard_outputs(const VehicleModel& v) {
   const WheelStations& ws = v.wheel_stations;
   if (ws.defined) {
     const auto& names = WheelStations::mode_names();
+    // Conjugate pairs: F_TCM rows are force, moment (pitch, roll, slave
+    // pitches) and moment x length (warp).
+    const char* disp_unit[6] = {"m", "rad", "rad", "m^-1", "rad", "rad"};
+    const char* force_unit[6] = {"N", "N m", "N m", "N m^2", "N m", "N m"};
     for (int m = 0; m < 6; ++m) {
-      auto d = blank(v, nr, "wheel_station_displacement." + names[m], m == 0 ? "m" : "m (mode coordinate)");
+      auto d = blank(v, nr, "wheel_station_displacement." + names[m], disp_unit[m]);
       for (int c = 0; c < 6; ++c) d.c0 += ws.dv_tcm(m, c) * sws[ws.struts[c]].c0;
       out.push_back(d);
     }
     for (int m = 0; m < 6; ++m) {
-      auto d = blank(v, nr, "wheel_station_force." + names[m], m == 0 ? "N" : "N (mode coordinate)");
+      auto d = blank(v, nr, "wheel_station_force." + names[m], force_unit[m]);
       for (int c = 0; c < 6; ++c) {
         const OutputDef& t = tyre[ws.tyres[c]];
         d.c0 += ws.f_tcm(m, c) * t.c0;

@@ -22,6 +22,12 @@ System System::load(const std::string& path) {
   const json doc = read_json_file(path);
   Diagnostics d;
   if (!doc.is_object()) throw InputError(path + ": a system file must be a JSON object");
+  if (doc.contains("bodies")) {
+    System s;
+    s.file_ = path;
+    s.vehicle_ = Vehicle::load(path);
+    return s;
+  }
   const std::vector<std::string> keys{"$schema", "description", "vehicle", "netlist", "attach",
                                       "parameters", "operating_point", "modes"};
   for (auto it = doc.begin(); it != doc.end(); ++it) {
@@ -35,6 +41,7 @@ System System::load(const std::string& path) {
   const fs::path base = fs::path(path).parent_path();
   System s;
   s.file_ = path;
+
   if (doc.contains("description") && doc["description"].is_string()) s.description_ = doc["description"];
   if (!doc.contains("vehicle") || !doc["vehicle"].is_string())
     throw InputError(path + ": missing key 'vehicle' (path of a vehicle file, relative to this file)");

@@ -50,6 +50,8 @@ class System {
   // Overrides a parameter of the netlist and/or the vehicle (whichever defines it).
   void set(const std::string& name, double value);
   void set_from_string(const std::string& assignment);
+  // Lumped segments per distributed line for modal analysis.
+  void set_lumped_segments(int n) { lumped_segments_ = n; }
   // lossless: build the network with its resistances removed (undamped modes).
   SystemModel build(const Registry& registry, bool lossless = false) const;
   const std::string& file() const { return file_; }

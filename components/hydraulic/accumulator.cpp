@@ -109,7 +109,7 @@ ComponentType accumulator_type() {
     const double c = accumulator_capacity(p.real("precharge_pressure"), p.real("precharge_volume"),
                                           p.real("working_pressure"), p.real("polytropic_index"),
                                           p.choice("gas_law") == "polytropic");
-    return std::make_unique<Accumulator>(ctx.name(), c, p.real("neck_loss_coefficient"),
+    return std::make_unique<Accumulator>(ctx.name(), c, ctx.options().lossless ? 0.0 : p.real("neck_loss_coefficient"),
                                          p.real("neck_inertance"));
   };
   return t;

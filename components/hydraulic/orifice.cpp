@@ -46,7 +46,8 @@ ComponentType orifice_type() {
     const double rho = ctx.fluid().density;
     const double q0 = by_flow ? std::abs(p.real("operating_flow"))
                               : cda * std::sqrt(2.0 * p.real("operating_pressure_drop") / rho);
-    return std::make_unique<SeriesBranch>("Orifice", ctx.name(), rho * q0 / (cda * cda), 0.0);
+    const double r = ctx.options().lossless ? 0.0 : rho * q0 / (cda * cda);
+    return std::make_unique<SeriesBranch>("Orifice", ctx.name(), r, 0.0);
   };
   return t;
 }

@@ -158,7 +158,7 @@ ComponentType pipe_type() {
                                                      : fluid.effective_bulk_modulus());
     if (p.given("wall_thickness")) inv_beta += d / (p.real("wall_modulus") * p.real("wall_thickness"));
     const double beta = 1.0 / inv_beta;
-    const line::Friction f = friction == "lossless"  ? line::Friction::Lossless
+    const line::Friction f = friction == "lossless" || ctx.options().lossless ? line::Friction::Lossless
                              : friction == "linear" ? line::Friction::Linear
                                                     : line::Friction::Dissipative;
     const int lumped_n = model == "lumped" ? static_cast<int>(p.integer("segments"))

@@ -24,8 +24,8 @@ ComponentType valve_type() {
                               "Linear loss coefficient R (0: ideal connection)")
                   .at_least(0)};
   t.create = [](ComponentContext& ctx) -> std::unique_ptr<Component> {
-    return std::make_unique<SeriesBranch>("Valve", ctx.name(), ctx.params().real("loss_coefficient"),
-                                          0.0);
+    const double r = ctx.options().lossless ? 0.0 : ctx.params().real("loss_coefficient");
+    return std::make_unique<SeriesBranch>("Valve", ctx.name(), r, 0.0);
   };
   return t;
 }

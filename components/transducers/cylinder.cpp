@@ -145,8 +145,9 @@ ComponentType cylinder_type() {
     }
     const double beta = p.given("bulk_modulus") ? p.real("bulk_modulus") : ctx.fluid().effective_bulk_modulus();
     return std::make_unique<Cylinder>(ctx.name(), st, sb, p.real("dead_volume_top") / beta,
-                                      p.real("dead_volume_bottom") / beta, p.real("leakage_coefficient"),
-                                      p.real("friction_damping"));
+                                      p.real("dead_volume_bottom") / beta,
+                                      ctx.options().lossless ? 0.0 : p.real("leakage_coefficient"),
+                                      ctx.options().lossless ? 0.0 : p.real("friction_damping"));
   };
   return t;
 }

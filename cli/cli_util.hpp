@@ -1,0 +1,39 @@
+// Helpers shared by the sub-commands.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "core/ac_solver.hpp"
+#include "core/netlist.hpp"
+
+namespace hydronet::cli {
+
+std::vector<std::string> split_list(const std::string& s);
+void add_frequency_options(CLI::App* cmd, FrequencyOptions& f);
+std::vector<double> frequencies(const FrequencyOptions& f);
+Netlist load_with_overrides(const std::string& path, const std::vector<std::string>& sets);
+nlohmann::json parameters_json(const Netlist& nl);
+// Writes every output, or none: when a later file cannot be written the
+// earlier ones are removed again, so a failed run leaves no output behind.
+void write_outputs(const std::vector<std::pair<std::string, std::string>>& files);
+nlohmann::json cplx_json(cplx z);
+double phase_deg(cplx z);
+
+// Runs the per-frequency solves; a singular network is reported against the netlist file.
+template <class F>
+void solve_all(const std::string& netlist, F&& solve) {
+  try {
+    solve();
+  } catch (const SingularError& e) {
+    throw InputError(netlist + ": " + e.what());
+  }
+}
+
+}  // namespace hydronet::cli
