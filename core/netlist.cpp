@@ -1,12 +1,15 @@
 #include "core/netlist.hpp"
 
+#include <algorithm>
 #include <cctype>
+#include <deque>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 
 #include "core/json_io.hpp"
+#include "core/parameter_table.hpp"
 
 namespace hydronet {
 
@@ -31,6 +34,17 @@ bool is_name(const std::string& s) {
     if (std::isspace(u) || !std::isprint(u) || c == '$' || c == '/') return false;
   }
   return true;
+}
+
+// Generated names inside sub-circuit instances: segments joined by '/'.
+bool is_path_name(const std::string& s) {
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t slash = s.find('/', start);
+    if (!is_name(s.substr(start, slash == std::string::npos ? std::string::npos : slash - start))) return false;
+    if (slash == std::string::npos) return true;
+    start = slash + 1;
+  }
 }
 
 std::string show(const json& v) {
@@ -93,11 +107,11 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
     return;
   }
   const std::vector<std::string> main_keys = {"$schema", "description", "include", "fluid",
-                                              "parameters", "components"};
+                                              "parameters", "subcircuits", "components"};
   const std::vector<std::string> include_keys = {"$schema", "description", "include", "fluid",
-                                                 "parameters"};
+                                                 "parameters", "subcircuits"};
   check_keys(doc, is_main ? main_keys : include_keys, file, "", "",
-             is_main ? "a netlist" : "an included file (it may hold fluid, parameters, include)",
+             is_main ? "a netlist" : "an included file (it may hold fluid, parameters, subcircuits, include)",
              d);
 
   if (doc.contains("description")) {
@@ -154,49 +168,25 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
     }
   }
 
-  if (doc.contains("parameters")) {
-    const json& ps = doc["parameters"];
-    if (!ps.is_object()) {
-      d.error(file, "/parameters", "", "parameters must be an object of NAME: number, got " + show(ps));
+  if (doc.contains("parameters")) read_parameter_table(doc["parameters"], file, is_main, parameters_, d);
+
+  if (doc.contains("subcircuits")) {
+    const json& subs = doc["subcircuits"];
+    if (!subs.is_object()) {
+      d.error(file, "/subcircuits", "", "subcircuits must be an object {NAME: {ports, parameters, components}}");
     } else {
-      for (auto it = ps.begin(); it != ps.end(); ++it) {
-        const std::string ptr = "/parameters/" + json_pointer_escape(it.key());
+      for (auto it = subs.begin(); it != subs.end(); ++it) {
+        const std::string ptr = "/subcircuits/" + json_pointer_escape(it.key());
         if (!is_identifier(it.key())) {
-          d.error(file, ptr, "", "parameter name '" + it.key() +
-                                     "' must be an identifier (letters, digits, _; not starting "
-                                     "with a digit)");
+          d.error(file, ptr, "", "sub-circuit name '" + it.key() + "' must be an identifier");
           continue;
         }
-        NamedParameter np;
-        np.file = file;
-        np.pointer = ptr;
-        const json& v = it.value();
-        if (v.is_number()) {
-          np.value = v.get<double>();
-        } else if (v.is_object() && v.contains("value") && v["value"].is_number()) {
-          np.value = v["value"].get<double>();
-          check_keys(v, {"value", "doc"}, file, ptr, "", "a parameter definition", d);
-          if (v.contains("doc")) {
-            if (v["doc"].is_string()) np.doc = v["doc"].get<std::string>();
-            else d.error(file, ptr + "/doc", "", "doc must be a string");
-          }
-        } else {
-          d.error(file, ptr, "", "parameter " + it.key() + " = " + show(v) +
-                                     " must be a number or {\"value\": number, \"doc\": text}");
+        if (subcircuits_.count(it.key())) {
+          d.error(file, ptr, "", "sub-circuit '" + it.key() + "' is already defined in " +
+                                     subcircuits_[it.key()].file + ": " + subcircuits_[it.key()].pointer);
           continue;
         }
-        if (!std::isfinite(np.value)) {
-          d.error(file, ptr, "", "parameter " + it.key() + " must be finite");
-          continue;
-        }
-        auto existing = parameters_.find(it.key());
-        if (existing != parameters_.end() && !is_main) {
-          d.error(file, ptr, "", "parameter " + it.key() + " is already defined in " +
-                                     existing->second.file + ": " + existing->second.pointer +
-                                     "; define it once, or override it in the main netlist");
-          continue;
-        }
-        parameters_[it.key()] = np;
+        read_subcircuit(it.key(), it.value(), file, ptr, d);
       }
     }
   }
@@ -229,6 +219,157 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
     if (!has_fluid_)
       d.error(file, "", "", "missing key 'fluid' (density, kinematic_viscosity, bulk_modulus), "
                             "here or in an included file");
+  }
+}
+
+void Netlist::read_subcircuit(const std::string& name, const json& def, const std::string& file,
+                              const std::string& ptr, Diagnostics& d) {
+  if (!def.is_object()) {
+    d.error(file, ptr, "", "a sub-circuit must be an object {ports, parameters, components, doc}");
+    return;
+  }
+  check_keys(def, {"doc", "ports", "parameters", "components"}, file, ptr, "sub-circuit '" + name + "'",
+             "a sub-circuit", d);
+  SubcircuitDef sc;
+  sc.name = name;
+  sc.file = file;
+  sc.pointer = ptr;
+  if (def.contains("doc") && def["doc"].is_string()) sc.doc = def["doc"].get<std::string>();
+  if (!def.contains("ports") || !def["ports"].is_array() || def["ports"].empty()) {
+    d.error(file, ptr, "sub-circuit '" + name + "'", "needs \"ports\": [NODE, ...], the nodes it shares with the outside");
+  } else {
+    for (std::size_t i = 0; i < def["ports"].size(); ++i) {
+      const json& p = def["ports"][i];
+      if (!p.is_string() || !is_name(p.get<std::string>()) || p.get<std::string>() == kTankNode)
+        d.error(file, ptr + "/ports/" + std::to_string(i), "sub-circuit '" + name + "'",
+                "a port must name an inner node (not 'tank'), got " + show(p));
+      else
+        sc.ports.push_back(p.get<std::string>());
+    }
+  }
+  if (def.contains("parameters"))
+    read_parameter_table(def["parameters"], file, true, sc.parameters, d, ptr + "/parameters");
+  if (!def.contains("components") || !def["components"].is_array() || def["components"].empty()) {
+    d.error(file, ptr, "sub-circuit '" + name + "'", "needs a non-empty \"components\" array");
+  } else {
+    for (std::size_t i = 0; i < def["components"].size(); ++i)
+      sc.components.push_back({def["components"][i], file, ptr + "/components/" + std::to_string(i)});
+  }
+  subcircuits_[name] = std::move(sc);
+}
+
+struct Expanded {
+  json c;                         // component with generated name and nodes
+  std::string file, pointer;
+  const ParameterTable* table;    // scope for "$NAME"
+  bool generated;                 // inside a sub-circuit instance
+};
+
+// Flattens sub-circuit instances: an instance "I" of sub-circuit S gives
+// components "I/<name>"; S's port nodes become the instance's port nodes and
+// its other nodes "I/<node>" ("tank" stays the reference). Its parameters
+// default to S's values, which the instance's "params" override; "$NAME"
+// inside S looks there first, then in the enclosing scope.
+void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::string& prefix,
+                     const std::map<std::string, std::string>& port_map, const ParameterTable* table,
+                     std::vector<std::string>& stack, std::deque<ParameterTable>& tables,
+                     std::vector<Expanded>& out, Diagnostics& d, const Registry& registry) const {
+  auto rename = [&](const std::string& node) {
+    if (prefix.empty() || node == kTankNode) return node;
+    auto it = port_map.find(node);
+    return it != port_map.end() ? it->second : prefix + node;
+  };
+  for (const auto& e : entries) {
+    const json& c = e.json;
+    const std::string type = c.is_object() && c.contains("type") && c["type"].is_string() ? c["type"].get<std::string>() : "";
+    auto sc_it = subcircuits_.find(type);
+    if (sc_it == subcircuits_.end() || registry.find(type)) {
+      Expanded x{c, e.file, e.pointer, table, !prefix.empty()};
+      if (!prefix.empty() && c.is_object()) {
+        if (c.contains("name") && c["name"].is_string()) {
+          const std::string n = c["name"].get<std::string>();
+          if (is_name(n)) x.c["name"] = prefix + n;
+        }
+        if (c.contains("ports") && c["ports"].is_object())
+          for (auto it = x.c["ports"].begin(); it != x.c["ports"].end(); ++it)
+            if (it->is_string() && is_name(it->get<std::string>())) *it = rename(it->get<std::string>());
+      }
+      out.push_back(std::move(x));
+      continue;
+    }
+    // A sub-circuit instance.
+    const SubcircuitDef& sc = sc_it->second;
+    const std::string name = c.contains("name") && c["name"].is_string() ? c["name"].get<std::string>() : "";
+    const std::string label = "sub-circuit " + type + " '" + prefix + name + "'";
+    check_keys(c, {"name", "type", "ports", "params", "doc"}, e.file, e.pointer, label, "a sub-circuit instance", d);
+    if (!is_name(name)) {
+      d.error(e.file, e.pointer + "/name", label, "an instance needs a name without spaces, '$' or '/'");
+      continue;
+    }
+    if (std::find(stack.begin(), stack.end(), type) != stack.end() || stack.size() > 16) {
+      d.error(e.file, e.pointer + "/type", label, "sub-circuit '" + type + "' instantiates itself (" + join(stack, " -> ") + " -> " + type + ")");
+      continue;
+    }
+    std::map<std::string, std::string> inner_ports;
+    const json ports = c.contains("ports") && c["ports"].is_object() ? c["ports"] : json::object();
+    if (!c.contains("ports") || !c["ports"].is_object())
+      d.error(e.file, e.pointer, label, "missing \"ports\": {PORT: NODE} for ports " + join(sc.ports));
+    for (auto it = ports.begin(); it != ports.end(); ++it)
+      if (std::find(sc.ports.begin(), sc.ports.end(), it.key()) == sc.ports.end())
+        d.error(e.file, e.pointer + "/ports/" + json_pointer_escape(it.key()), label,
+                "unknown port '" + it.key() + "'" + did_you_mean(it.key(), sc.ports) + "; " + type + " has ports " + join(sc.ports));
+    bool ok = true;
+    for (const auto& p : sc.ports) {
+      if (!ports.contains(p)) {
+        if (c.contains("ports")) d.error(e.file, e.pointer + "/ports", label, "missing port '" + p + "'");
+        ok = false;
+      } else if (!ports[p].is_string() || !is_name(ports[p].get<std::string>())) {
+        d.error(e.file, e.pointer + "/ports/" + json_pointer_escape(p), label, "port " + p + " must name a node");
+        ok = false;
+      } else {
+        inner_ports[p] = rename(ports[p].get<std::string>());
+      }
+    }
+    // Parameter scope: enclosing names, then the sub-circuit's (instance values win).
+    tables.emplace_back(*table);
+    ParameterTable& scope = tables.back();
+    for (const auto& kv : sc.parameters) scope[kv.first] = kv.second;
+    if (c.contains("params")) {
+      if (!c["params"].is_object()) {
+        d.error(e.file, e.pointer + "/params", label, "params must be an object {NAME: value}");
+        ok = false;
+      } else {
+        std::vector<std::string> declared;
+        for (const auto& kv : sc.parameters) declared.push_back(kv.first);
+        for (auto it = c["params"].begin(); it != c["params"].end(); ++it) {
+          const std::string pp = e.pointer + "/params/" + json_pointer_escape(it.key());
+          if (!sc.parameters.count(it.key())) {
+            d.error(e.file, pp, label, "unknown parameter '" + it.key() + "'" + did_you_mean(it.key(), declared) +
+                                           (declared.empty() ? "; " + type + " declares none" : "; " + type + " declares " + join(declared)));
+            ok = false;
+            continue;
+          }
+          const std::vector<ParamSpec> spec{ParamSpec::real(it.key(), "", "sub-circuit parameter")};
+          json one = json::object();
+          one[it.key()] = *it;
+          const std::size_t before = d.size();
+          const ParamValues v = read_params(spec, one, {e.file, e.pointer + "/params", label}, *table, d);
+          if (d.size() != before) {
+            ok = false;
+            continue;
+          }
+          NamedParameter np = sc.parameters.at(it.key());
+          np.value = v.real(it.key());
+          np.file = e.file;
+          np.pointer = pp;
+          scope[it.key()] = np;
+        }
+      }
+    }
+    if (!ok) continue;
+    stack.push_back(type);
+    expand(sc.components, prefix + name + "/", inner_ports, &scope, stack, tables, out, d, registry);
+    stack.pop_back();
   }
 }
 
@@ -274,10 +415,18 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
   std::map<std::string, std::string> names;  // component name -> pointer of its first use
   const std::vector<std::string> type_names = registry.names();
 
-  for (const auto& entry : components_) {
-    const json& c = entry.json;
+  std::vector<Expanded> flat;
+  std::deque<ParameterTable> scopes;
+  std::vector<std::string> stack;
+  expand(components_, "", {}, &parameters_, stack, scopes, flat, d, registry);
+
+  for (const auto& entry : flat) {
+    const json& c = entry.c;
     const std::string& file = entry.file;
     const std::string& ptr = entry.pointer;
+    const auto valid_name = [&entry](const std::string& n) {
+      return entry.generated ? is_path_name(n) : is_name(n);
+    };
     if (!c.is_object()) {
       d.error(file, ptr, "", "a component must be an object {name, type, ports, params}, got " +
                                  show(c));
@@ -288,7 +437,7 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
     std::string name = "#" + ptr.substr(ptr.rfind('/') + 1);
     if (!c.contains("name")) {
       d.error(file, ptr, "", "missing key 'name'");
-    } else if (!c["name"].is_string() || !is_name(c["name"].get<std::string>())) {
+    } else if (!c["name"].is_string() || !valid_name(c["name"].get<std::string>())) {
       d.error(file, ptr + "/name", "", "name = " + show(c["name"]) +
                                            " must be a non-empty string without spaces, '$' or '/'");
     } else {
@@ -345,7 +494,7 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
         const std::string& pn = type->ports[i].name;
         if (!ports.contains(pn)) {
           d.error(file, ptr + "/ports", label, "missing port '" + pn + "' (" + type->ports[i].doc + ")");
-        } else if (!ports[pn].is_string() || !is_name(ports[pn].get<std::string>())) {
+        } else if (!ports[pn].is_string() || !valid_name(ports[pn].get<std::string>())) {
           d.error(file, ptr + "/ports/" + pn, label,
                   "port " + pn + " = " + show(ports[pn]) +
                       " must name a node: a non-empty string without spaces, '$' or '/'");
@@ -357,7 +506,7 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
 
     const json params = c.contains("params") ? c["params"] : json::object();
     const Where where{file, ptr + "/params", label};
-    const ParamValues values = read_params(type->params, params, where, parameters_, d);
+    const ParamValues values = read_params(type->params, params, where, *entry.table, d);
     if (d.size() != errors_before) continue;  // do not build on bad values
 
     ComponentContext ctx(name, values, fluid, options, where, d);

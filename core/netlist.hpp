@@ -8,6 +8,8 @@
 // each naming file, JSON Pointer, component, value and the rule it breaks.
 #pragma once
 
+#include <deque>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,17 @@ struct ComponentEntry {
   std::string file;
   std::string pointer;  // e.g. "/components/3"
 };
+
+// A reusable sub-circuit ("subcircuits": {NAME: {...}}), instantiated by a
+// component whose "type" is NAME.
+struct SubcircuitDef {
+  std::string name, file, pointer, doc;
+  std::vector<std::string> ports;  // inner nodes shared with the outside
+  ParameterTable parameters;       // defaults; an instance's params override
+  std::vector<ComponentEntry> components;
+};
+
+struct Expanded;
 
 class Netlist {
  public:
@@ -49,8 +62,15 @@ class Netlist {
   const std::string& description() const { return description_; }
   const ParameterTable& parameters() const { return parameters_; }
   const std::vector<ComponentEntry>& components() const { return components_; }
+  const std::map<std::string, SubcircuitDef>& subcircuits() const { return subcircuits_; }
 
  private:
+  void read_subcircuit(const std::string& name, const nlohmann::json& def, const std::string& file,
+                       const std::string& ptr, Diagnostics& diags);
+  void expand(const std::vector<ComponentEntry>& entries, const std::string& prefix,
+              const std::map<std::string, std::string>& port_map, const ParameterTable* table,
+              std::vector<std::string>& stack, std::deque<ParameterTable>& tables, std::vector<Expanded>& out,
+              Diagnostics& diags, const Registry& registry) const;
   void read_document(const nlohmann::json& doc, const std::string& file,
                      const std::string& base_dir, bool is_main, std::vector<std::string>& stack,
                      Diagnostics& diags);
@@ -62,6 +82,7 @@ class Netlist {
   std::string fluid_file_;
   bool has_fluid_ = false;
   std::vector<ComponentEntry> components_;
+  std::map<std::string, SubcircuitDef> subcircuits_;
 };
 
 }  // namespace hydronet

@@ -24,13 +24,13 @@ std::string show(const json& v) {
 }  // namespace
 
 void read_parameter_table(const json& ps, const std::string& file, bool override_existing,
-                          ParameterTable& table, Diagnostics& d) {
+                          ParameterTable& table, Diagnostics& d, const std::string& pointer) {
   if (!ps.is_object()) {
-    d.error(file, "/parameters", "", "parameters must be an object of NAME: number, got " + show(ps));
+    d.error(file, pointer, "", "parameters must be an object of NAME: number, got " + show(ps));
     return;
   }
   for (auto it = ps.begin(); it != ps.end(); ++it) {
-    const std::string ptr = "/parameters/" + json_pointer_escape(it.key());
+    const std::string ptr = pointer + "/" + json_pointer_escape(it.key());
     if (!is_identifier(it.key())) {
       d.error(file, ptr, "", "parameter name '" + it.key() +
                                  "' must be an identifier (letters, digits, _; not starting with a digit)");
@@ -57,9 +57,13 @@ void read_parameter_table(const json& ps, const std::string& file, bool override
                                  " must be a number or {\"value\": number, \"doc\": text}");
       continue;
     }
+    if (!std::isfinite(np.value)) {
+      d.error(file, ptr, "", "parameter " + it.key() + " must be finite");
+      continue;
+    }
     auto existing = table.find(it.key());
     if (existing != table.end() && !override_existing) {
-      d.error(file, ptr, "", "parameter " + it.key() + " is already defined in " + existing->second.file +
+      d.error(file, ptr, "", "parameter " + it.key() + " is already defined in " + existing->second.file + ": " +
                                  existing->second.pointer + "; define it once, or override it in the main file");
       continue;
     }

@@ -14,8 +14,10 @@ namespace hydronet {
 // override_existing false, a name already in the table is an error (two
 // included files define it); with true, this file's value wins (the main file
 // overrides its includes).
+// `pointer` is where `obj` sits in the file (default "/parameters").
 void read_parameter_table(const nlohmann::json& obj, const std::string& file, bool override_existing,
-                          ParameterTable& table, Diagnostics& diags);
+                          ParameterTable& table, Diagnostics& diags,
+                          const std::string& pointer = "/parameters");
 
 // Sets a parameter given as "NAME=VALUE" (--set). Throws InputError naming
 // `file` and the defined names when NAME is not defined.
