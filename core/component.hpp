@@ -139,6 +139,16 @@ class Component {
   std::string name_;
 };
 
+// Implemented by components that act on a mechanical strut through piston
+// areas (Cylinder), so analyses can form closed-form checks without knowing
+// the concrete type.
+class StrutActuator {
+ public:
+  virtual ~StrutActuator() = default;
+  virtual double area_top() const = 0;     // S_top [m^2], chamber shrinking on compression
+  virtual double area_bottom() const = 0;  // S_bottom [m^2]
+};
+
 // A component whose admittance is exactly G + sC.
 class LumpedComponent : public Component {
  public:

@@ -29,6 +29,10 @@ struct BuildOptions {
   // Remove every resistance (valves, orifices, line friction, leakage, seal
   // friction) for undamped modal analysis.
   bool lossless = false;
+  // The lumped incompressible limit of Ding et al. (2016) eqs. 10-11: lines
+  // become ideal connections (no friction, inertia or compliance), volumes and
+  // cylinder dead volumes lose their compliance; valves and accumulators stay.
+  bool incompressible_limit = false;
 };
 
 // What a factory gets: the resolved parameters, the fluid, and a way to report

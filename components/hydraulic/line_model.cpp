@@ -83,4 +83,10 @@ void nodal_admittance(const Propagation& p, cplx& y_self, cplx& y_mutual) {
   y_mutual = -2.0 * e1 / den / p.zc;
 }
 
+void pi_admittances(const Propagation& p, cplx& y_shunt, cplx& y_series) {
+  const cplx e1 = std::exp(-p.gamma);
+  y_shunt = (1.0 - e1) / (1.0 + e1) / p.zc;      // tanh(G/2)/Z_c
+  y_series = 2.0 * e1 / (1.0 - e1 * e1) / p.zc;  // csch(G)/Z_c
+}
+
 }  // namespace hydronet::line

@@ -51,6 +51,8 @@ TwoPort transfer_matrix(const Propagation& p);
 
 // y_self = coth(G)/Z_c, y_mutual = -csch(G)/Z_c, stable for large Re G.
 void nodal_admittance(const Propagation& p, cplx& y_self, cplx& y_mutual);
+// Exact Pi equivalent: y_shunt = tanh(G/2)/Z_c at each end, y_series = csch(G)/Z_c.
+void pi_admittances(const Propagation& p, cplx& y_shunt, cplx& y_series);
 
 // Ratios of modified Bessel functions of the first kind, complex argument with
 // Re z >= 0: r0 = I1(z)/I0(z), r1 = I2(z)/I1(z). Continued fraction (backward

@@ -19,6 +19,7 @@
 
 #include "components/hydraulic/hydraulic.hpp"
 #include "components/hydraulic/line_model.hpp"
+#include "components/hydraulic/series_branch.hpp"
 
 namespace hydronet {
 
@@ -28,27 +29,42 @@ class DistributedPipe final : public Component {
  public:
   DistributedPipe(std::string name, line::Geometry g, line::Friction f)
       : Component("Pipe", std::move(name)), g_(g), f_(f) {}
+  // Stamped as the exact Pi equivalent of the two-port: shunt
+  // y_sh = tanh(G/2)/Z_c at each end and a series branch of admittance
+  // y_se = csch(G)/Z_c carrying the flow q (a -> b):
+  //   row a: y_sh p_a + q    row b: y_sh p_b - q    row q: y_se (p_a - p_b) - q = 0.
+  // Same admittance as (1/Z_c)[[coth, -csch], [-csch, coth]], but the shunt is
+  // computed directly: the nodal form loses ~1/|G|^2 digits to cancellation
+  // (coth - csch) at low frequency, this does not; and no term overflows for
+  // long lossy lines.
   void setup(SetupContext& ctx) override {
     const int a = ctx.port(0), b = ctx.port(1);
+    const int q = ctx.add_unknown("q", UnknownKind::Flow);
     e_aa_ = ctx.entry(a, a);
     e_bb_ = ctx.entry(b, b);
-    e_ab_ = ctx.entry(a, b);
-    e_ba_ = ctx.entry(b, a);
+    e_aq_ = ctx.entry(a, q);
+    e_bq_ = ctx.entry(b, q);
+    e_qa_ = ctx.entry(q, a);
+    e_qb_ = ctx.entry(q, b);
+    e_qq_ = ctx.entry(q, q);
   }
   void stamp(cplx s, Stamp& out) const override {
-    cplx y_self, y_mut;
-    line::nodal_admittance(line::propagate(g_, f_, s), y_self, y_mut);
-    out.add(e_aa_, y_self);
-    out.add(e_bb_, y_self);
-    out.add(e_ab_, y_mut);
-    out.add(e_ba_, y_mut);
+    cplx y_shunt, y_series;
+    line::pi_admittances(line::propagate(g_, f_, s), y_shunt, y_series);
+    out.add(e_aa_, y_shunt);
+    out.add(e_bb_, y_shunt);
+    out.add(e_aq_, 1.0);
+    out.add(e_bq_, -1.0);
+    out.add(e_qa_, y_series);
+    out.add(e_qb_, -y_series);
+    out.add(e_qq_, -1.0);
   }
   Topology topology() const override { return {true, true}; }
 
  private:
   line::Geometry g_;
   line::Friction f_;
-  int e_aa_ = -1, e_bb_ = -1, e_ab_ = -1, e_ba_ = -1;
+  int e_aa_ = -1, e_bb_ = -1, e_aq_ = -1, e_bq_ = -1, e_qa_ = -1, e_qb_ = -1, e_qq_ = -1;
 };
 
 class LumpedPipe final : public LumpedComponent {
@@ -153,6 +169,8 @@ ComponentType pipe_type() {
       ok = false;
     }
     if (!ok) return nullptr;
+    if (ctx.options().incompressible_limit)
+      return std::make_unique<SeriesBranch>("Pipe", ctx.name(), 0.0, 0.0);
     const double d = p.real("diameter"), l = p.real("length");
     double inv_beta = 1.0 / (p.given("bulk_modulus") ? p.real("bulk_modulus")
                                                      : fluid.effective_bulk_modulus());

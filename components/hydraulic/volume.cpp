@@ -18,7 +18,7 @@ class Volume final : public LumpedComponent {
     out.c(e_, c_);
     return true;
   }
-  Topology topology() const override { return {true, true}; }
+  Topology topology() const override { return {true, c_ > 0.0}; }
 
  private:
   double c_;  // V / beta [m^3 Pa^-1]
@@ -43,7 +43,8 @@ ComponentType volume_type() {
     const ParamValues& p = ctx.params();
     const double beta =
         p.given("bulk_modulus") ? p.real("bulk_modulus") : ctx.fluid().effective_bulk_modulus();
-    return std::make_unique<Volume>(ctx.name(), p.real("volume") / beta);
+    const double c = ctx.options().incompressible_limit ? 0.0 : p.real("volume") / beta;
+    return std::make_unique<Volume>(ctx.name(), c);
   };
   return t;
 }

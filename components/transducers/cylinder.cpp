@@ -24,8 +24,10 @@
 namespace hydronet {
 
 namespace {
-class Cylinder final : public LumpedComponent {
+class Cylinder final : public LumpedComponent, public StrutActuator {
  public:
+  double area_top() const override { return st_; }
+  double area_bottom() const override { return sb_; }
   Cylinder(std::string name, double s_top, double s_bottom, double c_top, double c_bottom, double leak,
            double friction)
       : LumpedComponent("Cylinder", std::move(name)), st_(s_top), sb_(s_bottom), ct_(c_top), cb_(c_bottom),
@@ -144,8 +146,9 @@ ComponentType cylinder_type() {
       return nullptr;
     }
     const double beta = p.given("bulk_modulus") ? p.real("bulk_modulus") : ctx.fluid().effective_bulk_modulus();
-    return std::make_unique<Cylinder>(ctx.name(), st, sb, p.real("dead_volume_top") / beta,
-                                      p.real("dead_volume_bottom") / beta,
+    const double keep = ctx.options().incompressible_limit ? 0.0 : 1.0;
+    return std::make_unique<Cylinder>(ctx.name(), st, sb, keep * p.real("dead_volume_top") / beta,
+                                      keep * p.real("dead_volume_bottom") / beta,
                                       ctx.options().lossless ? 0.0 : p.real("leakage_coefficient"),
                                       ctx.options().lossless ? 0.0 : p.real("friction_damping"));
   };

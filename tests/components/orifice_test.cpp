@@ -1,0 +1,106 @@
+// Orifice: turbulent law q = C_d A sqrt(2 dp / rho) linearised at an operating
+// point. Oracles: R = rho |q0| / (C_d^2 A^2), and from dp0 the equivalent
+// R = 2 dp0 / q0 with q0 = C_d A sqrt(2 dp0 / rho); Z = R at every frequency.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "core/ac_solver.hpp"
+#include "support/test_support.hpp"
+
+namespace hydronet {
+using cplx = std::complex<double>;
+
+namespace {
+
+using test::build_text;
+using test::rel_err;
+
+const double kFreqsHz[] = {0.1, 3.0, 70.0, 900.0};
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+cplx s_at(double freq_hz) { return {0.0, 2.0 * M_PI * freq_hz}; }
+
+cplx port_z(const Network& net, const std::string& node, cplx s) {
+  PortImpedance pi(net, {node});
+  Eigen::MatrixXcd z;
+  pi.compute(s, z);
+  return z(0, 0);
+}
+
+::testing::AssertionResult fails_with(const std::string& json, const std::string& message) {
+  try {
+    build_text(json);
+  } catch (const InputError& e) {
+    if (std::string(e.what()).find(message) != std::string::npos)
+      return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "expected\n  " << message << "\ngot\n  " << e.what();
+  }
+  return ::testing::AssertionFailure() << "no InputError; expected\n  " << message;
+}
+
+// Orifice n -> tank with the given params, in a fluid of density 900.
+std::string orifice(const std::string& params) {
+  return R"({"fluid":{"density":900,"kinematic_viscosity":3.2e-5,"bulk_modulus":1.1e9},)"
+         R"("components":[{"name":"o","type":"Orifice","ports":{"a":"n","b":"tank"},"params":{)" +
+         params + "}}]}";
+}
+
+void expect_constant_impedance(const Network& net, double r) {
+  for (double f : {1e-6, 0.1, 3.0, 70.0, 900.0, 1e6})
+    EXPECT_LE(rel_err(port_z(net, "n", s_at(f)), r), 1e-12) << "f = " << f << " Hz";
+}
+
+}  // namespace
+
+// Oracle: R = rho |q0| / (C_d^2 A^2) (default C_d = 0.61); the sign of q0 is ignored.
+TEST(Orifice, ResistanceFromOperatingFlow) {
+  const double rho = 900.0, area = 1e-5, q0 = 2e-4, cd = 0.61;
+  const double r = rho * q0 / (cd * cd * area * area);
+  expect_constant_impedance(build_text(orifice(R"("area":1e-5,"operating_flow":2e-4)")), r);
+  expect_constant_impedance(build_text(orifice(R"("area":1e-5,"operating_flow":-2e-4)")), r);
+}
+
+// Oracle: R = 2 dp0 / q0, q0 = C_d A sqrt(2 dp0 / rho) (the secant form, not
+// the code's rho q0/(C_d A)^2); dp0 = 0 gives R = 0 (zero slope at rest).
+TEST(Orifice, ResistanceFromOperatingPressureDrop) {
+  const double rho = 900.0, area = 2e-5, cd = 0.7, dp0 = 3e6;
+  const double q0 = cd * area * std::sqrt(2.0 * dp0 / rho);
+  expect_constant_impedance(
+      build_text(orifice(R"("area":2e-5,"discharge_coefficient":0.7,"operating_pressure_drop":)" +
+                         num(dp0))),
+      2.0 * dp0 / q0);
+  const Network at_rest = build_text(orifice(R"("area":2e-5,"operating_pressure_drop":0)"));
+  for (double f : kFreqsHz) EXPECT_LE(std::abs(port_z(at_rest, "n", s_at(f))), 1e-6);
+}
+
+// Oracle: the messages of the alternative check and of the declared bounds.
+TEST(Orifice, ParameterErrors) {
+  EXPECT_TRUE(fails_with(orifice(R"("area":1e-5,"operating_flow":1e-4,"operating_pressure_drop":1e5)"),
+                         "test.json: /components/0/params: Orifice 'o': give only one of "
+                         "operating_flow, operating_pressure_drop (both given)"));
+  EXPECT_TRUE(fails_with(orifice(R"("area":1e-5)"),
+                         "test.json: /components/0/params: Orifice 'o': give one of "
+                         "operating_flow, operating_pressure_drop"));
+  EXPECT_TRUE(fails_with(orifice(R"("area":0,"operating_flow":1e-4)"),
+                         "test.json: /components/0/params/area: Orifice 'o': area = 0 violates "
+                         "area > 0"));
+  EXPECT_TRUE(fails_with(orifice(R"("area":1e-5,"discharge_coefficient":1.2,"operating_flow":1e-4)"),
+                         "test.json: /components/0/params/discharge_coefficient: Orifice 'o': "
+                         "discharge_coefficient = 1.2 violates 0 < discharge_coefficient <= 1"));
+  EXPECT_TRUE(fails_with(orifice(R"("area":1e-5,"operating_pressure_drop":-100)"),
+                         "test.json: /components/0/params/operating_pressure_drop: Orifice 'o': "
+                         "operating_pressure_drop = -100 violates operating_pressure_drop >= 0"));
+}
+
+}  // namespace hydronet
