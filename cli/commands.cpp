@@ -51,6 +51,7 @@ Commands::Commands(CLI::App& app) {
   auto* sc = components_->add_flag("--schema", schema_, "Print docs/netlist.schema.json");
   md->excludes(sc);
   add_system_commands(app);
+  add_design_commands(app);
 }
 
 int Commands::run() {
@@ -60,6 +61,8 @@ int Commands::run() {
   if (*components_) return run_components();
   if (*modes_) return run_modes();
   if (*frf_) return run_frf();
+  if (*stiffness_) return run_stiffness();
+  if (*design_) return run_design();
   return 2;
 }
 

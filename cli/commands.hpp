@@ -27,6 +27,9 @@ class Commands {
   void add_system_commands(CLI::App& app);  // system_commands.cpp
   int run_modes();
   int run_frf();
+  int run_stiffness();
+  void add_design_commands(CLI::App& app);  // design_commands.cpp
+  int run_design();
 
   CLI::App* impedance_ = nullptr;
   CLI::App* transfer_ = nullptr;
@@ -34,6 +37,21 @@ class Commands {
   CLI::App* components_ = nullptr;
   CLI::App* modes_ = nullptr;
   CLI::App* frf_ = nullptr;
+  CLI::App* stiffness_ = nullptr;
+  CLI::App* design_ = nullptr;
+  CLI::App* design_acc_ = nullptr;
+  CLI::App* design_areas_ = nullptr;
+  CLI::App* design_roll_ = nullptr;
+  struct DesignOptions {
+    double precharge_pressure = 0, precharge_volume = 0, working_pressure = 0, gamma = 0;
+    double roll_angle_deg = 2.0;
+    double lambda = 0, mu = 0;
+    double a_f = 0, b_m = 0, b_r = 0, l_f = 0, l_m = 0, l_r = 0;
+    double target_hz = 2.735;
+    std::string vary = "V_P";
+    std::string range;
+    bool table = false;
+  } design_opts_;
 
   std::string netlist_;
   std::vector<std::string> sets_;

@@ -8,8 +8,10 @@
 #include "cli/commands.hpp"
 #include "components/register.hpp"
 #include "core/coupled_response.hpp"
+#include "core/mode_stiffness.hpp"
 #include "core/modes.hpp"
 #include "core/outputs.hpp"
+#include "core/frequency_grid.hpp"
 #include "core/system.hpp"
 
 namespace hydronet::cli {
@@ -44,11 +46,20 @@ void Commands::add_system_commands(CLI::App& app) {
   frf_->add_option("--json", json_out_, "Write results as JSON to FILE");
   frf_->add_option("--csv", csv_out_, "Write results as CSV to FILE");
   frf_->add_flag("--quiet", quiet_, "Do not print the table");
+
+  stiffness_ = app.add_subcommand("stiffness", "Added mode stiffness and damping of a system's network (body, wheel stations)");
+  stiffness_->add_option("SYSTEM", system_, "System JSON file with a netlist")->required();
+  stiffness_->add_option("--freq-hz", freq_.list, "Frequencies F1,F2,... [Hz] (default 1)");
+  stiffness_->add_option("--set", sets_, "Override a named parameter NAME=VALUE (repeatable)");
+  stiffness_->add_option("--json", json_out_, "Write results as JSON to FILE");
+  stiffness_->add_flag("--quiet", quiet_, "Do not print the tables");
 }
 
 int Commands::run_modes() {
   const System sys = load_system(system_, sets_, segments_);
-  const SystemModel model = sys.build(default_registry(), undamped_);
+  BuildOptions build_opts;
+  build_opts.lossless = undamped_;
+  const SystemModel model = sys.build(default_registry(), build_opts);
   ModeOptions opts;
   opts.undamped = undamped_;
   std::vector<Mode> modes;
@@ -186,6 +197,113 @@ int Commands::run_frf() {
     csv_text = csv.str();
   }
   write_outputs({{json_out_, json_text}, {csv_out_, csv_text}});
+  return 0;
+}
+
+namespace {
+
+json matrix_json(const Eigen::MatrixXd& m) {
+  json rows = json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    json row = json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void print_matrix(const char* title, const Eigen::MatrixXd& m, const std::vector<std::string>& names) {
+  std::printf("  %-22s", title);
+  for (Eigen::Index j = 0; j < m.cols(); ++j) std::printf(" %15s", names[j].c_str());
+  std::printf("\n");
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    std::printf("  %22s", names[i].c_str());
+    for (Eigen::Index j = 0; j < m.cols(); ++j) std::printf(" %15.6e", m(i, j));
+    std::printf("\n");
+  }
+}
+
+}  // namespace
+
+int Commands::run_stiffness() {
+  const System sys = load_system(system_, sets_, 0);
+  const std::vector<double> freqs = parse_frequency_list(freq_.list.empty() ? "1" : freq_.list);
+  const SystemModel model = sys.build(default_registry());
+  if (!sys.netlist()) throw InputError(system_ + ": the system has no netlist: nothing adds stiffness");
+  std::vector<ModeStiffnessResult> res;
+  solve_all(system_, [&] { res = added_mode_stiffness(model, freqs); });
+  // The same projection in the paper's lumped incompressible limit, beside its closed forms.
+  BuildOptions limit_opts;
+  limit_opts.incompressible_limit = true;
+  const SystemModel limit = sys.build(default_registry(), limit_opts);
+  std::vector<ModeStiffnessResult> lim;
+  solve_all(system_, [&] { lim = added_mode_stiffness(limit, freqs); });
+  std::string why;
+  const std::optional<PaperClosedForm> cf = paper_closed_form(limit, *sys.netlist(), &why);
+
+  const std::vector<std::string> body{"bounce", "pitch", "roll"}, wsn{"bounce", "pitch", "roll", "warp"};
+  if (!quiet_) {
+    std::printf("# added mode stiffness [N/m, N m/rad] and damping [N s/m, N m s/rad] of the network in %s\n", system_.c_str());
+    std::printf("# positive = the circuit stiffens / damps the mode (Ding et al. 2016 print these negative)\n");
+    for (const auto& r : res) {
+      std::printf("\nf = %g Hz\n", r.frequency_hz);
+      print_matrix("body stiffness", r.body_stiffness, body);
+      print_matrix("body damping", r.body_damping, body);
+      if (r.has_wheel_stations) {
+        print_matrix("wheel-station stiffness", r.wheel_station_stiffness, wsn);
+        print_matrix("wheel-station damping", r.wheel_station_damping, wsn);
+      }
+    }
+    std::printf("\n# lumped incompressible limit (ideal lines, incompressible chambers) vs the paper's closed forms (eqs. 10-11)\n");
+    if (!cf) {
+      std::printf("# closed forms not available: %s\n", why.c_str());
+    } else {
+      std::printf("# C = %.6e m^3/Pa, sum S^ = %.6e m^2, sum S~ l = %.6e m^3\n", cf->capacity, cf->sum_s_hat, cf->roll_term);
+      const double kscale = cf->stiffness.cwiseAbs().maxCoeff(), cscale = cf->damping.cwiseAbs().maxCoeff();
+      for (const auto& r : lim) {
+        std::printf("f = %g Hz\n  %-26s %16s %16s %12s\n", r.frequency_hz, "term", "numeric", "closed form", "rel. diff");
+        const int ij[4][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}};
+        for (const auto& e : ij)
+          for (int kind = 0; kind < 2; ++kind) {
+            const double num = kind == 0 ? r.body_stiffness(e[0], e[1]) : r.body_damping(e[0], e[1]);
+            const double ref = kind == 0 ? cf->stiffness(e[0], e[1]) : cf->damping(e[0], e[1]);
+            const double scale = kind == 0 ? kscale : cscale;
+            const std::string term = std::string(kind == 0 ? "K " : "C ") + body[e[0]] + (e[0] == e[1] ? "" : "-" + body[e[1]]);
+            // A term that vanishes in the closed form (bounce with sum S^ = 0) is
+            // compared against the largest term of its matrix instead.
+            const bool vanishing = std::abs(ref) < 1e-9 * scale;
+            const double rel = std::abs(num - ref) / (vanishing ? scale : std::abs(ref));
+            std::printf("  %-26s %16.8e %16.8e %12.3e%s\n", term.c_str(), num, ref, rel,
+                        vanishing ? " (relative to the largest term)" : "");
+          }
+      }
+    }
+  }
+  if (!json_out_.empty()) {
+    json out;
+    out["system"] = system_;
+    out["frequencies_hz"] = freqs;
+    out["order"] = {{"body", body}, {"wheel_station", wsn}};
+    out["sign"] = "positive when the circuit stiffens or damps the mode";
+    auto pack = [&](const std::vector<ModeStiffnessResult>& rs) {
+      json list = json::array();
+      for (const auto& r : rs) {
+        json e;
+        e["body"] = {{"stiffness", matrix_json(r.body_stiffness)}, {"damping", matrix_json(r.body_damping)}};
+        if (r.has_wheel_stations)
+          e["wheel_station"] = {{"stiffness", matrix_json(r.wheel_station_stiffness)},
+                                {"damping", matrix_json(r.wheel_station_damping)}};
+        list.push_back(e);
+      }
+      return list;
+    };
+    out["results"] = pack(res);
+    out["incompressible_limit"] = pack(lim);
+    if (cf)
+      out["paper_closed_form"] = {{"body", {{"stiffness", matrix_json(cf->stiffness)}, {"damping", matrix_json(cf->damping)}}},
+                                  {"capacity", cf->capacity}, {"sum_s_hat", cf->sum_s_hat}, {"sum_s_tilde_l", cf->roll_term}};
+    write_outputs({{json_out_, out.dump() + "\n"}});
+  }
   return 0;
 }
 

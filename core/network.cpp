@@ -175,6 +175,7 @@ Network NetworkBuilder::finish(const std::string& file) {
     ctx.bind(p.component.get(), &ports);
     p.component->setup(ctx);
     net.components_.push_back(std::move(p.component));
+    net.component_ports_.push_back(ports);
   }
   pending_.clear();
 

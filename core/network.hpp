@@ -43,6 +43,9 @@ class Network {
   const std::vector<UnknownInfo>& unknowns() const { return unknowns_; }
   const std::vector<std::unique_ptr<Component>>& components() const { return components_; }
   const Component* find_component(const std::string& name) const;
+  // Unknown index of each port of component i (kGround for tank), in the
+  // order of its type's declared ports.
+  const std::vector<int>& component_ports(std::size_t i) const { return component_ports_[i]; }
   // Unknown index of a named node; kGround for "tank"; -2 when no such node.
   int node_index(const std::string& node) const;
   std::vector<std::string> node_names() const;  // named nodes, in index order (no tank)
@@ -60,6 +63,7 @@ class Network {
   friend class NetworkBuilder;
   Network() = default;
   std::vector<std::unique_ptr<Component>> components_;
+  std::vector<std::vector<int>> component_ports_;
   std::vector<UnknownInfo> unknowns_;
   std::map<std::string, int> node_index_;
   SparsePattern pattern_;

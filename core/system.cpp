@@ -135,7 +135,7 @@ void System::set_from_string(const std::string& assignment) {
   set(name, probe[name].value);
 }
 
-SystemModel System::build(const Registry& registry, bool lossless) const {
+SystemModel System::build(const Registry& registry, const BuildOptions& options) const {
   SystemModel m;
   m.file = file_;
   m.description = description_;
@@ -143,8 +143,8 @@ SystemModel System::build(const Registry& registry, bool lossless) const {
   m.operating_point = op_;
   m.lumped_segments = lumped_segments_;
   if (!netlist_) return m;
-  BuildOptions freq_opts;
-  freq_opts.lossless = lossless;
+  BuildOptions freq_opts = options;
+  freq_opts.distributed_as_lumped_segments = 0;
   m.network = std::make_shared<const Network>(netlist_->build(registry, freq_opts));
   BuildOptions lumped_opts = freq_opts;
   lumped_opts.distributed_as_lumped_segments = lumped_segments_;

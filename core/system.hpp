@@ -52,8 +52,16 @@ class System {
   void set_from_string(const std::string& assignment);
   // Lumped segments per distributed line for modal analysis.
   void set_lumped_segments(int n) { lumped_segments_ = n; }
-  // lossless: build the network with its resistances removed (undamped modes).
-  SystemModel build(const Registry& registry, bool lossless = false) const;
+  // options.lossless: the network without its resistances (undamped modes);
+  // options.incompressible_limit: the paper's lumped incompressible limit.
+  // distributed_as_lumped_segments is ignored: the lumped network uses the
+  // system's own segment count.
+  SystemModel build(const Registry& registry, const BuildOptions& options = {}) const;
+  SystemModel build(const Registry& registry, bool lossless) const {
+    BuildOptions o;
+    o.lossless = lossless;
+    return build(registry, o);
+  }
   const std::string& file() const { return file_; }
   bool has_netlist() const { return netlist_.has_value(); }
   const Netlist* netlist() const { return netlist_ ? &*netlist_ : nullptr; }
