@@ -54,6 +54,7 @@ target_link_libraries(hydronet::hydronet INTERFACE hydronet_components)
 file(GLOB HYDRONET_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(hydronet ${HYDRONET_CLI_SOURCES})
 target_link_libraries(hydronet PRIVATE hydronet_components CLI11::CLI11 hydronet_warnings)
+target_compile_definitions(hydronet PRIVATE HYDRONET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(HYDRONET_BUILD_TESTS)
   enable_testing()

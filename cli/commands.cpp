@@ -52,6 +52,7 @@ Commands::Commands(CLI::App& app) {
   md->excludes(sc);
   add_system_commands(app);
   add_design_commands(app);
+  add_response_command(app);
 }
 
 int Commands::run() {
@@ -63,6 +64,7 @@ int Commands::run() {
   if (*frf_) return run_frf();
   if (*stiffness_) return run_stiffness();
   if (*design_) return run_design();
+  if (*response_) return run_response();
   return 2;
 }
 

@@ -14,6 +14,16 @@ struct FrequencyOptions {
   std::string sweep;  // --sweep-hz
 };
 
+struct ResponseOptions {
+  double speed_kmh = 0;
+  std::string road = "gravel";
+  std::string coherence = "isotropic";
+  std::string compare;
+  std::string csv_psd;
+  std::string plot_dir;
+  double f_min_hz = 0.5, f_max_hz = 80.0;
+};
+
 class Commands {
  public:
   explicit Commands(CLI::App& app);
@@ -30,6 +40,8 @@ class Commands {
   int run_stiffness();
   void add_design_commands(CLI::App& app);  // design_commands.cpp
   int run_design();
+  void add_response_command(CLI::App& app);  // response_command.cpp
+  int run_response();
 
   CLI::App* impedance_ = nullptr;
   CLI::App* transfer_ = nullptr;
@@ -39,6 +51,8 @@ class Commands {
   CLI::App* frf_ = nullptr;
   CLI::App* stiffness_ = nullptr;
   CLI::App* design_ = nullptr;
+  CLI::App* response_ = nullptr;
+  ResponseOptions response_opts_;
   CLI::App* design_acc_ = nullptr;
   CLI::App* design_areas_ = nullptr;
   CLI::App* design_roll_ = nullptr;

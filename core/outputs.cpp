@@ -27,6 +27,14 @@ std::vector<OutputDef> standard_outputs(const VehicleModel& v) {
       d.c0[i] = 1.0;
       out.push_back(d);
     }
+  // Suspension roll: body roll relative to the mean roll of the axles, what an
+  // anti-roll device changes (at low frequency the whole vehicle follows the road).
+  if (int i = v.dof_index("roll"); i >= 0 && !v.axle_rolls.empty()) {
+    auto d = blank(v, nr, "suspension_roll_angle", "rad");
+    d.c0[i] = 1.0;
+    for (const auto& a : v.axle_rolls) d.c0 -= a / static_cast<double>(v.axle_rolls.size());
+    out.push_back(d);
+  }
   std::vector<OutputDef> sws, tyre;
   for (const auto& s : v.struts) {
     auto d = blank(v, nr, "sws." + s.name, "m");

@@ -218,6 +218,7 @@ class Reader {
     }
     const int n = static_cast<int>(dofs_.size());
     mass_ = Eigen::MatrixXd::Zero(n, n);
+    gravity_ = Eigen::VectorXd::Zero(n);
     auto unit = [&](int i) {
       Eigen::VectorXd e = zero();
       if (i >= 0) e[i] = 1.0;
@@ -287,6 +288,8 @@ class Reader {
       else if (v.real("roll_inertia") > 0 && b.contains("roll_inertia"))
         d_.error(file_, p.ptr + "/roll_inertia", p.label, "the body has no roll DOF; remove roll_inertia");
       bodies_[p.name] = k;
+      if (p.kind == "axle") axle_rolls_.push_back(k.roll);
+      gravity_ -= 9.80665 * v.real("mass") * k.heave;
     }
   }
 
@@ -497,7 +500,12 @@ class Reader {
   Diagnostics& d_;
   std::vector<std::string> dofs_;
   Eigen::MatrixXd mass_;
+  Eigen::VectorXd gravity_;
   std::map<std::string, BodyKinematics> bodies_;
+
+ public:
+  std::vector<Eigen::VectorXd> axle_rolls_;
+  const Eigen::VectorXd& gravity() const { return gravity_; }
 };
 
 }  // namespace
@@ -507,6 +515,8 @@ VehicleModel Vehicle::build() const {
   Reader reader(doc_, file_, parameters_, d);
   VehicleModel m = reader.read();
   d.throw_if_any();
+  m.axle_rolls = reader.axle_rolls_;
+  m.gravity_force = reader.gravity();
   m.parameters = parameters_;
   return m;
 }

@@ -58,6 +58,8 @@ struct VehicleModel {
   std::vector<VehicleTyre> tyres;
   std::vector<VehicleStrut> struts;
   WheelStations wheel_stations;  // optional (tri-axle trucks)
+  std::vector<Eigen::VectorXd> axle_rolls;  // roll angle map of each "axle" body [rad per x]
+  Eigen::VectorXd gravity_force;            // generalised gravity load, -g sum_b m_b heave_b [N, N m]
   ParameterTable parameters;
 
   int num_dofs() const { return static_cast<int>(dofs.size()); }

@@ -1,0 +1,228 @@
+// hydronet response: random-road ride and handling indexes of one system, or
+// two side by side (the paper's Tables 1 and 2), with JSON, PSD CSV and plots.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "cli/cli_util.hpp"
+#include "cli/commands.hpp"
+#include "components/register.hpp"
+#include "core/modes.hpp"
+#include "core/random_response.hpp"
+#include "core/system.hpp"
+
+namespace hydronet::cli {
+
+using nlohmann::json;
+
+void Commands::add_response_command(CLI::App& app) {
+  ResponseOptions& o = response_opts_;
+  response_ = app.add_subcommand("response", "Random-road RMS indexes (Tables 1-2 of Ding et al. 2016), PSDs and plots");
+  response_->add_option("SYSTEM", system_, "System JSON file")->required();
+  response_->add_option("--speed-kmh", o.speed_kmh, "Forward speed [km/h] (default: the system's operating point)");
+  response_->add_option("--road", o.road, "gravel | iso8608:A..H | table:FILE (default gravel)");
+  response_->add_option("--coherence", o.coherence, "Left/right track coherence: isotropic | full | none");
+  response_->add_option("--compare", o.compare, "A second system, shown side by side with the relative change");
+  response_->add_option("--band-hz", o.f_min_hz, "Lower end of the RMS band [Hz] (default 0.5)");
+  response_->add_option("--band-max-hz", o.f_max_hz, "Upper end of the RMS band [Hz] (default 80)");
+  response_->add_option("--set", sets_, "Override a named parameter NAME=VALUE in the system(s) (repeatable)");
+  response_->add_option("--json", json_out_, "Write results as JSON to FILE");
+  response_->add_option("--csv-psd", o.csv_psd, "Write the output PSDs as CSV to FILE");
+  response_->add_option("--plot", o.plot_dir, "Write PNG and SVG plots of the PSDs to DIR (uses --csv-psd or DIR/psd.csv)");
+}
+
+namespace {
+
+struct Run {
+  std::string file;
+  RandomResponse r;
+  double roll_hz = 0;
+  double speed_kmh = 0;
+};
+
+Run run_one(const std::string& path, const std::vector<std::string>& sets, const ResponseOptions& o) {
+  System sys = System::load(path);
+  for (const auto& a : sets) {
+    try {
+      sys.set_from_string(a);
+    } catch (const InputError&) {
+      // With --compare an override may belong to one system only.
+    }
+  }
+  const SystemModel m = sys.build(default_registry());
+  Run run;
+  run.file = path;
+  run.speed_kmh = o.speed_kmh > 0 ? o.speed_kmh : m.operating_point.speed_kmh;
+  const RoadInputs road(m.vehicle, RoadSpectrum::parse(o.road), run.speed_kmh / 3.6, parse_coherence(o.coherence));
+  RandomResponseOptions ro;
+  ro.f_min_hz = o.f_min_hz;
+  ro.f_max_hz = o.f_max_hz;
+  try {
+    run.r = random_response(m, road, ro);
+    ModeOptions mo;
+    mo.undamped = true;
+    BuildOptions bo;
+    bo.lossless = true;
+    for (const Mode& md : compute_modes(sys.build(default_registry(), bo), mo))
+      if (md.dominant_dof == "roll") {
+        run.roll_hz = md.frequency_hz;
+        break;
+      }
+  } catch (const SingularError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+  return run;
+}
+
+std::string sys_label(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+
+}  // namespace
+
+int Commands::run_response() {
+  ResponseOptions& o = response_opts_;
+  if (!(o.f_min_hz > 0) || !(o.f_max_hz > o.f_min_hz))
+    throw InputError("--band-hz / --band-max-hz: need 0 < LOW < HIGH");
+  // Validate the road and coherence first: a typo should not cost a solve.
+  (void)RoadSpectrum::parse(o.road);
+  (void)parse_coherence(o.coherence);
+  if (!sets_.empty()) {
+    // Every override must belong to at least one system.
+    for (const auto& a : sets_) {
+      bool used = false;
+      for (const std::string& path : {system_, o.compare}) {
+        if (path.empty()) continue;
+        System s = System::load(path);
+        try {
+          s.set_from_string(a);
+          used = true;
+        } catch (const InputError&) {
+        }
+      }
+      if (!used) {
+        System s = System::load(system_);
+        s.set_from_string(a);  // throws the standard message
+      }
+    }
+  }
+  std::vector<Run> runs{run_one(system_, sets_, o)};
+  if (!o.compare.empty()) runs.push_back(run_one(o.compare, sets_, o));
+
+  // Table layout of the paper: Table 1 (body and corner indexes), Table 2 (wheel-station modes).
+  const Run& a = runs[0];
+  std::vector<std::pair<std::string, std::string>> rows = {
+      {"roll_angle", "RAD body roll [rad]"},
+      {"suspension_roll_angle", "suspension roll [rad]"},
+      {"pitch_angle", "PAD pitch [rad]"},
+      {"heave_acceleration", "SMA heave accel. [m/s^2]"},
+      {"a_w", "a_w ISO 2631 [m/s^2]"}};
+  for (const auto& kv : a.r.rms)
+    if (kv.first.rfind("sws.", 0) == 0) rows.push_back({kv.first, "SWS " + kv.first.substr(4) + " [m]"});
+  for (const auto& kv : a.r.rms)
+    if (kv.first.rfind("dlc.", 0) == 0) rows.push_back({kv.first, "DLC " + kv.first.substr(4) + " [-]"});
+  std::vector<std::pair<std::string, std::string>> rows2;
+  for (const auto& m : WheelStations::mode_names()) rows2.push_back({"wheel_station_mode_displacement." + m, "disp. " + m});
+  for (const auto& m : WheelStations::mode_names()) rows2.push_back({"wheel_station_mode_force." + m, "force " + m});
+
+  auto print_table = [&](const char* title, const std::vector<std::pair<std::string, std::string>>& rs) {
+    std::printf("\n%s\n%-30s", title, "index (RMS)");
+    for (const Run& r : runs) std::printf(" %16s", sys_label(r.file).c_str());
+    if (runs.size() == 2) std::printf(" %10s", "change");
+    std::printf("\n");
+    for (const auto& row : rs) {
+      if (!a.r.rms.count(row.first)) continue;
+      std::printf("%-30s", row.second.c_str());
+      for (const Run& r : runs) {
+        auto it = r.r.rms.find(row.first);
+        if (it == r.r.rms.end()) std::printf(" %16s", "-");
+        else std::printf(" %16.5e", it->second);
+      }
+      if (runs.size() == 2 && runs[1].r.rms.count(row.first)) {
+        const double x0 = a.r.rms.at(row.first), x1 = runs[1].r.rms.at(row.first);
+        if (x0 != 0) std::printf(" %9.1f%%", 100.0 * (x1 - x0) / x0);
+      }
+      std::printf("\n");
+    }
+  };
+  std::printf("# random-road response at %g km/h on %s, left/right coherence %s, RMS over %g-%g Hz\n", a.speed_kmh,
+              RoadSpectrum::parse(o.road).description().c_str(), o.coherence.c_str(), o.f_min_hz, o.f_max_hz);
+  for (const Run& r : runs)
+    std::printf("# %s: %d frequencies, %s (last refinement changed the RMS values by %.2g %%), body roll mode %.3f Hz\n",
+                r.file.c_str(), r.r.grid_points, r.r.converged ? "converged" : "NOT converged", 100 * r.r.last_change,
+                r.roll_hz);
+  print_table("Table 1: ride and handling indexes", rows);
+  if (a.r.rms.count("wheel_station_mode_displacement.bounce"))
+    print_table("Table 2: wheel-station modes (displacement: m, rad; force: N, N m)", rows2);
+
+  // Outputs, all built before any is written.
+  std::string json_text, csv_text;
+  const std::string csv_path = !o.csv_psd.empty() ? o.csv_psd
+                               : !o.plot_dir.empty() ? (std::filesystem::path(o.plot_dir) / "psd.csv").string()
+                                                     : "";
+  if (!json_out_.empty()) {
+    json out;
+    out["inputs"] = {{"speed_kmh", a.speed_kmh},
+                     {"road", o.road},
+                     {"road_description", RoadSpectrum::parse(o.road).description()},
+                     {"coherence", o.coherence},
+                     {"band_hz", {o.f_min_hz, o.f_max_hz}}};
+    json systems = json::array();
+    for (const Run& r : runs) {
+      json rms = json::object();
+      for (const auto& kv : r.r.rms) {
+        const auto dot = kv.first.find('.');
+        if (dot == std::string::npos) rms[kv.first] = kv.second;
+        else rms[kv.first.substr(0, dot)][kv.first.substr(dot + 1)] = kv.second;
+      }
+      json loads = json::object();
+      for (const auto& kv : r.r.static_load) loads[kv.first] = kv.second;
+      systems.push_back({{"system", r.file},
+                         {"rms", rms},
+                         {"static_tyre_load_n", loads},
+                         {"modes", {{"body_roll_frequency_hz", r.roll_hz}}},
+                         {"grid", {{"points", r.r.grid_points}, {"converged", r.r.converged}, {"last_change", r.r.last_change}}}});
+    }
+    if (runs.size() == 1) {
+      json one = systems[0];
+      one["inputs"] = out["inputs"];
+      out = one;
+    } else {
+      out["systems"] = systems;
+      // Convenience: the first system's keys at the top level.
+      out["rms"] = systems[0]["rms"];
+      out["modes"] = systems[0]["modes"];
+    }
+    json_text = out.dump(1) + "\n";
+  }
+  if (!csv_path.empty()) {
+    // One row per system and frequency (the grids may differ after refinement).
+    std::ostringstream csv;
+    csv.precision(10);
+    csv << "system,frequency_hz";
+    for (const auto& kv : a.r.psd) csv << ',' << kv.first;
+    csv << '\n';
+    for (const Run& r : runs)
+      for (std::size_t k = 0; k < r.r.psd_freqs_hz.size(); ++k) {
+        csv << sys_label(r.file) << ',' << r.r.psd_freqs_hz[k];
+        for (const auto& kv : a.r.psd) {
+          auto it = r.r.psd.find(kv.first);
+          csv << ',';
+          if (it != r.r.psd.end()) csv << it->second[k];
+        }
+        csv << '\n';
+      }
+    csv_text = csv.str();
+  }
+  if (!o.plot_dir.empty()) std::filesystem::create_directories(o.plot_dir);
+  write_outputs({{json_out_, json_text}, {csv_path, csv_text}});
+  if (!o.plot_dir.empty()) {
+    const std::string script = std::string(HYDRONET_SOURCE_DIR) + "/tools/plot_response.py";
+    const std::string cmd = "/usr/bin/python3 '" + script + "' '" + csv_path + "' '" + o.plot_dir + "'";
+    if (std::system(cmd.c_str()) != 0)
+      throw InputError("--plot: the plotting script failed (" + cmd + "); is python3-matplotlib installed? (tools/setup.sh)");
+  }
+  return 0;
+}
+
+}  // namespace hydronet::cli

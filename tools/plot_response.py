@@ -1,0 +1,57 @@
+#!/usr/bin/python3
+"""Plots the PSDs written by `hydronet response --csv-psd` (one row per system
+and frequency) as PNG and SVG: the body roll angle (the paper's Fig. 5), the
+suspension roll angle, and the wheel-station roll and warp modes (Fig. 6).
+Usage: plot_response.py PSD.csv OUTDIR"""
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+FIGURES = [
+    ("psd_roll_angle", "Body roll angle (Fig. 5)", [("roll_angle", "rad$^2$/Hz")]),
+    ("psd_suspension_roll_angle", "Suspension roll angle (body relative to axles)",
+     [("suspension_roll_angle", "rad$^2$/Hz")]),
+    ("psd_wheel_station_modes", "Wheel-station roll and warp modes (Fig. 6)",
+     [("wheel_station_displacement.roll", "rad$^2$/Hz"), ("wheel_station_displacement.warp", "m$^{-2}$/Hz")]),
+]
+
+
+def main() -> int:
+    path, outdir = sys.argv[1], sys.argv[2]
+    os.makedirs(outdir, exist_ok=True)
+    data = {}
+    with open(path) as f:
+        for row in csv.DictReader(f):
+            s = data.setdefault(row["system"], {"f": []})
+            s["f"].append(float(row["frequency_hz"]))
+            for k, v in row.items():
+                if k not in ("system", "frequency_hz") and v != "":
+                    s.setdefault(k, []).append(float(v))
+    for stem, title, series in FIGURES:
+        fig, axes = plt.subplots(len(series), 1, figsize=(7, 3.2 * len(series)), squeeze=False)
+        drawn = False
+        for ax, (key, unit) in zip(axes[:, 0], series):
+            for name, s in data.items():
+                if key in s:
+                    ax.loglog(s["f"], s[key], label=name)
+                    drawn = True
+            ax.set_xlabel("frequency [Hz]")
+            ax.set_ylabel(f"PSD [{unit}]")
+            ax.set_title(f"{title}: {key}" if len(series) > 1 else title)
+            ax.grid(True, which="both", alpha=0.3)
+            ax.legend()
+        fig.tight_layout()
+        if drawn:
+            for ext in ("png", "svg"):
+                fig.savefig(os.path.join(outdir, f"{stem}.{ext}"), dpi=120)
+        plt.close(fig)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
