@@ -374,31 +374,11 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
 }
 
 void Netlist::set(const std::string& name, double value) {
-  auto it = parameters_.find(name);
-  if (it == parameters_.end()) {
-    std::vector<std::string> names;
-    for (const auto& kv : parameters_) names.push_back(kv.first);
-    throw InputError(file_ + ": --set " + name + ": the netlist defines no parameter '" + name +
-                     "'" + did_you_mean(name, names) +
-                     (names.empty() ? "; it defines no parameters" : "; defined: " + join(names)));
-  }
-  if (!std::isfinite(value))
-    throw InputError(file_ + ": --set " + name + ": value must be finite");
-  it->second.value = value;
-  it->second.overridden = true;
+  set_parameter(parameters_, file_, name, value, "the netlist");
 }
 
 void Netlist::set_from_string(const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InputError("--set " + assignment + ": expected NAME=VALUE, e.g. --set R_A=1.6e9");
-  const std::string name = assignment.substr(0, eq);
-  const std::string text = assignment.substr(eq + 1);
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end == text.c_str() || *end != '\0')
-    throw InputError("--set " + assignment + ": '" + text + "' is not a number");
-  set(name, v);
+  set_parameter_from_string(parameters_, file_, assignment, "the netlist");
 }
 
 Fluid Netlist::fluid() const {

@@ -71,21 +71,23 @@ void read_parameter_table(const json& ps, const std::string& file, bool override
   }
 }
 
-void set_parameter(ParameterTable& table, const std::string& file, const std::string& name, double value) {
+void set_parameter(ParameterTable& table, const std::string& file, const std::string& name, double value,
+                   const std::string& owner) {
   auto it = table.find(name);
   if (it == table.end()) {
     std::vector<std::string> names;
     for (const auto& kv : table) names.push_back(kv.first);
-    throw InputError(file + ": --set " + name + ": no parameter '" + name + "' is defined" +
+    throw InputError(file + ": --set " + name + ": " + owner + " defines no parameter '" + name + "'" +
                      did_you_mean(name, names) +
-                     (names.empty() ? "; none are defined" : "; defined: " + join(names)));
+                     (names.empty() ? "; it defines no parameters" : "; defined: " + join(names)));
   }
   if (!std::isfinite(value)) throw InputError(file + ": --set " + name + ": value must be finite");
   it->second.value = value;
   it->second.overridden = true;
 }
 
-void set_parameter_from_string(ParameterTable& table, const std::string& file, const std::string& assignment) {
+void set_parameter_from_string(ParameterTable& table, const std::string& file, const std::string& assignment,
+                               const std::string& owner) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set " + assignment + ": expected NAME=VALUE, e.g. --set R_A=1.6e9");
@@ -95,7 +97,7 @@ void set_parameter_from_string(ParameterTable& table, const std::string& file, c
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end == text.c_str() || *end != '\0')
     throw InputError("--set " + assignment + ": '" + text + "' is not a number");
-  set_parameter(table, file, name, v);
+  set_parameter(table, file, name, v, owner);
 }
 
 }  // namespace hydronet

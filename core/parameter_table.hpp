@@ -21,8 +21,10 @@ void read_parameter_table(const nlohmann::json& obj, const std::string& file, bo
 
 // Sets a parameter given as "NAME=VALUE" (--set). Throws InputError naming
 // `file` and the defined names when NAME is not defined.
-void set_parameter(ParameterTable& table, const std::string& file, const std::string& name, double value);
-void set_parameter_from_string(ParameterTable& table, const std::string& file,
-                               const std::string& assignment);
+// `owner` names the defining file in messages ("the netlist", "the vehicle").
+void set_parameter(ParameterTable& table, const std::string& file, const std::string& name, double value,
+                   const std::string& owner = "the file");
+void set_parameter_from_string(ParameterTable& table, const std::string& file, const std::string& assignment,
+                               const std::string& owner = "the file");
 
 }  // namespace hydronet

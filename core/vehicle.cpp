@@ -58,8 +58,10 @@ Vehicle Vehicle::parse(const std::string& text, const std::string& file_label) {
   return v;
 }
 
-void Vehicle::set(const std::string& name, double value) { set_parameter(parameters_, file_, name, value); }
-void Vehicle::set_from_string(const std::string& a) { set_parameter_from_string(parameters_, file_, a); }
+void Vehicle::set(const std::string& name, double value) {
+  set_parameter(parameters_, file_, name, value, "the vehicle");
+}
+void Vehicle::set_from_string(const std::string& a) { set_parameter_from_string(parameters_, file_, a, "the vehicle"); }
 
 namespace {
 
