@@ -53,6 +53,7 @@ Commands::Commands(CLI::App& app) {
   add_system_commands(app);
   add_design_commands(app);
   add_response_command(app);
+  add_regress_command(app);
 }
 
 int Commands::run() {
@@ -65,6 +66,7 @@ int Commands::run() {
   if (*stiffness_) return run_stiffness();
   if (*design_) return run_design();
   if (*response_) return run_response();
+  if (*regress_) return run_regress();
   return 2;
 }
 

@@ -42,6 +42,8 @@ class Commands {
   int run_design();
   void add_response_command(CLI::App& app);  // response_command.cpp
   int run_response();
+  void add_regress_command(CLI::App& app);  // regress_command.cpp
+  int run_regress();
 
   CLI::App* impedance_ = nullptr;
   CLI::App* transfer_ = nullptr;
@@ -52,6 +54,9 @@ class Commands {
   CLI::App* stiffness_ = nullptr;
   CLI::App* design_ = nullptr;
   CLI::App* response_ = nullptr;
+  CLI::App* regress_ = nullptr;
+  std::vector<std::string> golden_files_;
+  bool update_ = false;
   ResponseOptions response_opts_;
   CLI::App* design_acc_ = nullptr;
   CLI::App* design_areas_ = nullptr;

@@ -84,6 +84,9 @@ int Commands::run_response() {
   ResponseOptions& o = response_opts_;
   if (!(o.f_min_hz > 0) || !(o.f_max_hz > o.f_min_hz))
     throw InputError("--band-hz / --band-max-hz: need 0 < LOW < HIGH");
+  // speed_kmh = 0 means "the system's operating point" only when the option is absent.
+  if (response_->get_option("--speed-kmh")->count() > 0 && !(o.speed_kmh > 0 && std::isfinite(o.speed_kmh)))
+    throw InputError("--speed-kmh " + format_number(o.speed_kmh) + ": the speed must be > 0 km/h");
   // Validate the road and coherence first: a typo should not cost a solve.
   (void)RoadSpectrum::parse(o.road);
   (void)parse_coherence(o.coherence);

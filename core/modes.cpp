@@ -155,7 +155,11 @@ std::vector<Mode> compute_modes(const VehicleModel& vehicle, const Network* netw
     const bool massless = mass.row(j).isZero(0.0) && e.row(n + j).isZero(0.0);
     if (!massless) continue;
     if (a.row(n + j).segment(n, n).isZero(0.0)) {
-      if (!a.row(n + j).segment(2 * n, nh).isZero(0.0) || stiff(j, j) == 0.0)
+      // A strut on the DOF couples it to the network (forces from pressures,
+      // flows from its rate): no static condensation; the DAE reduction below
+      // treats v_j as the multiplier of the constraint 0 = -K_j. x + forces.
+      if (!a.row(n + j).segment(2 * n, nh).isZero(0.0) || !a.col(n + j).segment(2 * n, nh).isZero(0.0)) continue;
+      if (stiff(j, j) == 0.0)
         throw InputError("massless DOF '" + vehicle.dofs[j] + "' has neither damping nor a stiffness of its own");
       condensed.push_back(j);
       keep[j] = false;

@@ -81,6 +81,7 @@ Netlist Netlist::load(const std::string& path) {
   const json doc = read_json_file(path);
   Netlist nl;
   nl.file_ = path;
+  nl.files_.push_back(path);
   Diagnostics d;
   std::vector<std::string> stack{file_key(path)};
   nl.read_document(doc, path, fs::path(path).parent_path().string(), true, stack, d);
@@ -162,6 +163,7 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
           continue;
         }
         stack.push_back(key);
+        files_.push_back(p.string());
         read_document(sub, p.string(), p.parent_path().string(), false, stack, d);
         stack.pop_back();
       }
@@ -279,11 +281,28 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
     auto it = port_map.find(node);
     return it != port_map.end() ? it->second : prefix + node;
   };
+  // Names at this level (components and instances): an instance sharing its
+  // name with a sibling would merge their generated nodes silently.
+  std::map<std::string, std::string> level_names, instance_names;  // name -> pointer of its first use
+  auto duplicate = [&](const ComponentEntry& e, const std::string& label, const std::string& name,
+                       const std::string& first_use) {
+    d.error(e.file, e.pointer + "/name", label,
+            "duplicate component name '" + prefix + name + "' (already used by " + first_use +
+                "); component and instance names must be unique");
+  };
   for (const auto& e : entries) {
     const json& c = e.json;
     const std::string type = c.is_object() && c.contains("type") && c["type"].is_string() ? c["type"].get<std::string>() : "";
     auto sc_it = subcircuits_.find(type);
     if (sc_it == subcircuits_.end() || registry.find(type)) {
+      if (c.is_object() && c.contains("name") && c["name"].is_string()) {
+        const std::string n = c["name"].get<std::string>();
+        level_names.emplace(n, e.pointer);  // duplicates among plain components: build()
+        if (instance_names.count(n)) {
+          duplicate(e, "'" + prefix + n + "'", n, instance_names[n]);
+          continue;
+        }
+      }
       Expanded x{c, e.file, e.pointer, table, !prefix.empty()};
       if (!prefix.empty() && c.is_object()) {
         if (c.contains("name") && c["name"].is_string()) {
@@ -306,6 +325,12 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
       d.error(e.file, e.pointer + "/name", label, "an instance needs a name without spaces, '$' or '/'");
       continue;
     }
+    const auto first = level_names.emplace(name, e.pointer);
+    if (!first.second) {
+      duplicate(e, label, name, first.first->second);
+      continue;
+    }
+    instance_names.emplace(name, e.pointer);
     if (std::find(stack.begin(), stack.end(), type) != stack.end() || stack.size() > 16) {
       d.error(e.file, e.pointer + "/type", label, "sub-circuit '" + type + "' instantiates itself (" + join(stack, " -> ") + " -> " + type + ")");
       continue;

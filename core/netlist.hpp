@@ -59,6 +59,8 @@ class Netlist {
   Fluid fluid() const;
 
   const std::string& file() const { return file_; }
+  // Every file read: the netlist and its includes (for input hashes).
+  const std::vector<std::string>& files() const { return files_; }
   const std::string& description() const { return description_; }
   const ParameterTable& parameters() const { return parameters_; }
   const std::vector<ComponentEntry>& components() const { return components_; }
@@ -76,6 +78,7 @@ class Netlist {
                      Diagnostics& diags);
 
   std::string file_;
+  std::vector<std::string> files_;
   std::string description_;
   ParameterTable parameters_;
   nlohmann::json fluid_;

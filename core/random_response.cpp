@@ -68,7 +68,8 @@ RandomResponse random_response(const SystemModel& sys, const RoadInputs& road, c
   const int i_heave = index("heave_acceleration"), i_pitch = index("pitch_acceleration"),
             i_roll = index("roll_acceleration");
   const bool has_aw = i_heave >= 0 && i_pitch >= 0 && i_roll >= 0;
-  const std::vector<ThirdOctaveBand> bands = third_octave_bands(opt.f_min_hz, opt.f_max_hz);
+  // a_w is defined over the ISO 2631-1 bands 0.5-80 Hz, whatever the RMS band.
+  const std::vector<ThirdOctaveBand> bands = third_octave_bands(0.5, 80.0);
   const double aw_lo = bands.empty() ? opt.f_min_hz : bands.front().lower_hz;
   const double aw_hi = bands.empty() ? opt.f_max_hz : bands.back().upper_hz;
   const double f_lo = std::min(opt.f_min_hz, aw_lo), f_hi = std::max(opt.f_max_hz, aw_hi);

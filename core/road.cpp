@@ -104,10 +104,20 @@ RoadInputs::RoadInputs(const VehicleModel& v, RoadSpectrum spectrum, double spee
   if (v.road_inputs.empty()) throw InputError(v.file + ": the vehicle has no road inputs");
   double lead = -1e300;
   for (const auto& r : v.road_inputs) lead = std::max(lead, r.x);
+  double yl = 0, yr = 0;
+  int nl = 0, nr = 0;
   for (const auto& r : v.road_inputs) {
     delay_.push_back((lead - r.x) / speed);
     y_.push_back(r.y);
+    if (r.y >= 0) {
+      yl += r.y;
+      ++nl;
+    } else {
+      yr += r.y;
+      ++nr;
+    }
   }
+  if (nl > 0 && nr > 0) track_ = yl / nl - yr / nr;
 }
 
 void RoadInputs::spectral_matrix(double f_hz, Eigen::MatrixXcd& s) const {
@@ -123,7 +133,7 @@ void RoadInputs::spectral_matrix(double f_hz, Eigen::MatrixXcd& s) const {
       if (!same_track) {
         if (coherence_ == Coherence::Full) gamma = 1.0;
         else if (coherence_ == Coherence::None) gamma = 0.0;
-        else gamma = isotropic_coherence(nu, std::abs(y_[i] - y_[k]), spectrum_.waviness());
+        else gamma = isotropic_coherence(nu, track_, spectrum_.waviness());
       }
       s(i, k) = g * gamma * std::polar(1.0, -w * (delay_[i] - delay_[k]));
     }

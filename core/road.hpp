@@ -14,7 +14,10 @@
 // Multi-input: road input i (a tyre contact at x_i, y_i) sees the profile of
 // its track delayed by tau_i = (x_lead - x_i)/v; inputs on the same side
 // share a track. Cross-spectrum S_ik(f) = G_z(f) gamma_ik(n) exp(-j w (tau_i - tau_k)),
-// gamma = 1 on one track; between the left and right tracks (B = |y_i - y_k|):
+// gamma = 1 on one track; between the left and right tracks, B the distance
+// between the mean y of the left (y >= 0) and of the right inputs (one B for
+// every pair: with a per-pair |y_i - y_k| two inputs of one track would see
+// different coherences with a third input and S would not be positive semidefinite):
 //   isotropic  gamma = [2/Gamma(w/2)] (pi n B)^(w/2) K_(w/2)(2 pi n B)   (z K1(z) for w = 2)
 //   full       gamma = 1;   none   gamma = 0.
 #pragma once
@@ -69,6 +72,7 @@ class RoadInputs {
   double speed_;
   Coherence coherence_;
   std::vector<double> delay_, y_;
+  double track_ = 0;  // left/right track separation B [m]
 };
 
 }  // namespace hydronet

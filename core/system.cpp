@@ -106,6 +106,14 @@ System System::load(const std::string& path) {
   return s;
 }
 
+std::vector<std::string> System::files() const {
+  std::vector<std::string> out{file_};
+  if (vehicle_.file() != file_) out.push_back(vehicle_.file());
+  if (netlist_)
+    for (const auto& f : netlist_->files()) out.push_back(f);
+  return out;
+}
+
 void System::set(const std::string& name, double value) {
   bool done = false;
   if (netlist_ && netlist_->parameters().count(name)) {

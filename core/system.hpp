@@ -63,6 +63,8 @@ class System {
     return build(registry, o);
   }
   const std::string& file() const { return file_; }
+  // Every file read: the system file, the vehicle, the netlist and its includes.
+  std::vector<std::string> files() const;
   bool has_netlist() const { return netlist_.has_value(); }
   const Netlist* netlist() const { return netlist_ ? &*netlist_ : nullptr; }
   const Vehicle& vehicle() const { return vehicle_; }
