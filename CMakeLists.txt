@@ -56,6 +56,23 @@ add_executable(hydronet ${HYDRONET_CLI_SOURCES})
 target_link_libraries(hydronet PRIVATE hydronet_components CLI11::CLI11 hydronet_warnings)
 target_compile_definitions(hydronet PRIVATE HYDRONET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+include(HydronetRegression)
+
+# Install: the tool, the shipped netlists, and a CMake package so that user
+# projects can register golden files with hydronet_add_netlist_test().
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS hydronet EXPORT hydronetTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY netlists/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hydronet/netlists)
+install(FILES tools/plot_response.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hydronet/tools)
+install(EXPORT hydronetTargets NAMESPACE hydronet:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hydronet)
+set_target_properties(hydronet PROPERTIES EXPORT_NAME cli)
+configure_package_config_file(cmake/hydronetConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/hydronetConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hydronet)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hydronetConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hydronetConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/hydronetConfigVersion.cmake
+  cmake/HydronetRegression.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hydronet)
+
 if(HYDRONET_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

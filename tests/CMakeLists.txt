@@ -24,3 +24,16 @@ add_test(NAME schema.shipped_netlists
 add_test(NAME examples.port_impedance
   COMMAND example_port_impedance ${PROJECT_SOURCE_DIR}/netlists/examples/strut_accumulator_line.json chamber R_T=2e9)
 add_test(NAME examples.custom_component COMMAND example_custom_component)
+
+# The shipped netlists' golden results, run the way a user project runs its own.
+file(GLOB HYDRONET_GOLDEN_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.golden.json)
+foreach(golden IN LISTS HYDRONET_GOLDEN_FILES)
+  get_filename_component(stem ${golden} NAME_WE)
+  hydronet_add_netlist_test(golden.${stem} ${golden})
+endforeach()
+
+# The example user project, configured against an installed hydronet: install
+# into the build tree, configure examples/regression_project, run its ctest.
+add_test(NAME examples.regression_project
+  COMMAND ${CMAKE_COMMAND} -DHYDRONET_BUILD=${PROJECT_BINARY_DIR} -DHYDRONET_SOURCE=${PROJECT_SOURCE_DIR}
+          -P ${PROJECT_SOURCE_DIR}/examples/regression_project/run_example.cmake)
