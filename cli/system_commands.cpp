@@ -39,7 +39,7 @@ void Commands::add_system_commands(CLI::App& app) {
 
   frf_ = app.add_subcommand("frf", "Frequency responses of named outputs to each road input");
   frf_->add_option("SYSTEM", system_, "System JSON file (or a vehicle file)")->required();
-  frf_->add_option("--outputs", outputs_, "Outputs NAME1,NAME2,... (default: all; see --list)");
+  frf_->add_option("--outputs", outputs_, "Outputs NAME1,NAME2,... (default: all)");
   frf_->add_option("--road", road_, "Road input to print (default: all)");
   add_frequency_options(frf_, freq_);
   frf_->add_option("--set", sets_, "Override a named parameter NAME=VALUE (repeatable)");
@@ -134,6 +134,7 @@ int Commands::run_frf() {
     }
     diags.throw_if_any();
   }
+  if (v.road_inputs.empty()) throw InputError(v.file + ": the vehicle has no road inputs to respond to");
   std::vector<int> roads;
   for (std::size_t r = 0; r < v.road_inputs.size(); ++r)
     if (road_.empty() || v.road_inputs[r].name == road_) roads.push_back(static_cast<int>(r));

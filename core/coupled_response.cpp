@@ -29,6 +29,11 @@ void CoupledResponse::compute(cplx s, Eigen::MatrixXcd& x) {
   lu_.compute(a_);
   if (x.rows() != a_.rows() || x.cols() != b_.cols()) x.resize(a_.rows(), b_.cols());
   x.noalias() = lu_.solve(b_);
+  // Partial-pivoting LU does not report singularity; a DOF nothing restrains
+  // shows up as non-finite values.
+  if (!x.allFinite())
+    throw SingularError("the vehicle's dynamic stiffness is singular at f = " + format_number(std::abs(s) / (2 * M_PI)) +
+                        " Hz (a DOF that no spring, damper, mass or strut acts on?)");
 }
 
 MonolithicResponse::MonolithicResponse(const SystemModel& system, SolverKind kind) : sys_(system) {

@@ -278,11 +278,20 @@ std::vector<Mode> compute_modes(const VehicleModel& vehicle, const Network* netw
     if (recover.size()) za = recover.cast<std::complex<double>>() * zd;
     Eigen::VectorXcd x(n);
     for (int j = 0; j < n; ++j) x[j] = pos_dif[j] >= 0 ? zd[pos_dif[j]] : (pos_alg[j] >= 0 ? za[pos_alg[j]] : 0.0);
-    for (int j : condensed) {
-      std::complex<double> acc = 0.0;
-      for (int i = 0; i < n; ++i)
-        if (i != j) acc += stiff(j, i) * x[i];
-      x[j] = -acc / stiff(j, j);
+    if (!condensed.empty()) {
+      // K_cc x_c = -K_c,rest x_rest, all condensed DOFs together.
+      const int nc = static_cast<int>(condensed.size());
+      Eigen::MatrixXcd kcc(nc, nc);
+      Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(nc);
+      std::vector<bool> is_c(n, false);
+      for (int j : condensed) is_c[j] = true;
+      for (int a2 = 0; a2 < nc; ++a2) {
+        for (int b2 = 0; b2 < nc; ++b2) kcc(a2, b2) = stiff(condensed[a2], condensed[b2]);
+        for (int i = 0; i < n; ++i)
+          if (!is_c[i]) rhs[a2] -= stiff(condensed[a2], i) * x[i];
+      }
+      const Eigen::VectorXcd xc = kcc.fullPivLu().solve(rhs);
+      for (int a2 = 0; a2 < nc; ++a2) x[condensed[a2]] = xc[a2];
     }
     Mode m;
     m.eigenvalue = lam;
