@@ -22,7 +22,11 @@ constexpr double kDeg = M_PI / 180.0;
 double param_or(const System* sys, const std::string& name, double given, double fallback, bool required) {
   if (given > 0) return given;
   if (sys && sys->netlist() && sys->netlist()->parameters().count(name)) return sys->netlist()->parameters().at(name).value;
-  if (required) throw InputError("give --" + name + " (or a SYSTEM whose netlist defines " + name + ")");
+  if (required) {
+    const std::string option = name == "P_P" ? "--precharge-pressure" : name == "V_P" ? "--precharge-volume"
+                               : name == "P_W" ? "--working-pressure" : "--gamma";
+    throw InputError("give " + option + " (or a SYSTEM whose netlist defines " + name + ")");
+  }
   return fallback;
 }
 }  // namespace
@@ -147,14 +151,14 @@ int Commands::run_design() {
     const double now = table->at(o.vary).value;
     double lo = now / 30, hi = now * 30;
     if (!o.range.empty()) {
+      // Each side must be a whole number (the strings outlive the end pointers).
       const auto colon = o.range.find(':');
-      char* e1 = nullptr;
-      char* e2 = nullptr;
-      if (colon != std::string::npos) {
-        lo = std::strtod(o.range.substr(0, colon).c_str(), &e1);
-        hi = std::strtod(o.range.substr(colon + 1).c_str(), &e2);
-      }
-      if (colon == std::string::npos || *e1 != '\0' || *e2 != '\0')
+      const auto number = [](const std::string& text, double& v) {
+        char* end = nullptr;
+        v = std::strtod(text.c_str(), &end);
+        return !text.empty() && end != text.c_str() && *end == '\0';
+      };
+      if (colon == std::string::npos || !number(o.range.substr(0, colon), lo) || !number(o.range.substr(colon + 1), hi))
         throw InputError("--range " + o.range + ": expected LOWER:UPPER, e.g. 1e-4:1e-1");
     }
     const RollFrequencyDesign d = design_for_roll_frequency(*sys, reg, o.vary, o.target_hz, lo, hi, o.roll_angle_deg * kDeg);

@@ -270,9 +270,11 @@ int Commands::run_stiffness() {
             const double ref = kind == 0 ? cf->stiffness(e[0], e[1]) : cf->damping(e[0], e[1]);
             const double scale = kind == 0 ? kscale : cscale;
             const std::string term = std::string(kind == 0 ? "K " : "C ") + body[e[0]] + (e[0] == e[1] ? "" : "-" + body[e[1]]);
-            // A term that vanishes in the closed form (bounce with sum S^ = 0) is
-            // compared against the largest term of its matrix instead.
-            const bool vanishing = std::abs(ref) < 1e-9 * scale;
+            // A term that vanishes in the closed form (bounce with sum S^ = 0), or
+            // is so small against the largest term of its matrix that rounding
+            // (~1e-16 of that term) decides its digits, is compared against the
+            // largest term instead.
+            const bool vanishing = std::abs(ref) < 1e-6 * scale;
             const double rel = std::abs(num - ref) / (vanishing ? scale : std::abs(ref));
             std::printf("  %-26s %16.8e %16.8e %12.3e%s\n", term.c_str(), num, ref, rel,
                         vanishing ? " (relative to the largest term)" : "");

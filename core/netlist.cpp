@@ -420,6 +420,10 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
   std::map<std::string, std::string> names;  // component name -> pointer of its first use
   const std::vector<std::string> type_names = registry.names();
 
+  for (const auto& kv : subcircuits_)
+    if (registry.find(kv.first))
+      d.error(kv.second.file, kv.second.pointer, "sub-circuit '" + kv.first + "'",
+              "the name is a component type; rename the sub-circuit");
   std::vector<Expanded> flat;
   std::deque<ParameterTable> scopes;
   std::vector<std::string> stack;

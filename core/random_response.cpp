@@ -54,12 +54,33 @@ RandomResponse random_response(const SystemModel& sys, const RoadInputs& road, c
   add("pitch_angle", "pitch_angle");
   add("heave_acceleration", "heave_acceleration");
   for (const auto& s : v.struts) add("sws." + s.name, "sws." + s.name);
+  // Per road input: the sum of the forces and static loads of its tyres
+  // (several tyres may share one road input).
+  const int n_road = static_cast<int>(v.road_inputs.size());
+  std::vector<int> road_force(n_road, -1);
+  std::vector<double> road_load(n_road, 0.0);
   for (const auto& t : v.tyres) {
-    const std::string corner = v.road_inputs[t.road].name;
-    const double load = -t.stiffness * t.g.dot(xs);
-    res.static_load[corner] = load;
-    if (load > 0) add("dlc." + corner, "tyre_force." + t.name, load);
-    add("tyre_force." + corner, "tyre_force." + t.name);
+    const OutputDef d = defs[index("tyre_force." + t.name)];
+    road_load[t.road] += -t.stiffness * t.g.dot(xs);
+    if (road_force[t.road] < 0) {
+      defs.push_back(d);
+      defs.back().name = "road_force." + v.road_inputs[t.road].name;
+      road_force[t.road] = static_cast<int>(defs.size()) - 1;
+    } else {
+      OutputDef& sum = defs[road_force[t.road]];
+      sum.c0 += d.c0;
+      sum.c1 += d.c1;
+      sum.c2 += d.c2;
+      sum.w0 += d.w0;
+      sum.w1 += d.w1;
+    }
+  }
+  for (int r = 0; r < n_road; ++r) {
+    if (road_force[r] < 0) continue;
+    const std::string corner = v.road_inputs[r].name;
+    res.static_load[corner] = road_load[r];
+    if (road_load[r] > 0) metrics.push_back({"dlc." + corner, {road_force[r]}, road_load[r]});
+    metrics.push_back({"tyre_force." + corner, {road_force[r]}, 1.0});
   }
   for (const auto& m : WheelStations::mode_names()) {
     add("wheel_station_mode_displacement." + m, "wheel_station_displacement." + m);

@@ -8,7 +8,8 @@
 //     a_w^2 = sum_i (k_b W_k,i s_b,i)^2 + (k_p W_e,i s_p,i)^2 + (k_r W_e,i s_r,i)^2,
 //     s_i the band RMS of the heave, pitch and roll accelerations, W at the band
 //     centre, k_b = 1, k_p = 0.4 m/rad, k_r = 0.63 m/rad;
-//   sws.<strut> [m]; dlc.<road input> = sigma(tyre force)/static tyre load [1];
+//   sws.<strut> [m]; dlc.<road input> = sigma(tyre force)/static tyre load [1],
+//   tyre_force.<road input> [N] (both summed over the tyres on that road input);
 //   wheel_station_mode_displacement.<mode>, wheel_station_mode_force.<mode>.
 // Static tyre loads come from the vehicle's static equilibrium under gravity
 // (K x = F_g).
