@@ -211,6 +211,46 @@ std::vector<Mode> compute_modes(const VehicleModel& vehicle, const Network* netw
       a.row(i) *= f;
     }
   }
+  // So may each variable (z_i = s_i z~_i): pressures [Pa] sit next to
+  // displacements [m] and flows [m^3/s]. Without this the eliminations below
+  // (multipliers of ideal connections in particular) lose up to 9 digits: a
+  // lossless HIS got roll damping ratios of -3e-7. Alternate column and row
+  // equilibration by powers of two (exact): a differential variable's column
+  // to the geometric mean of its largest E and A entries (when A dominates),
+  // an algebraic variable's to unit A. s is undone on the mode shapes.
+  VectorXd var_scale = VectorXd::Ones(nz);
+  {
+    std::vector<bool> algebraic(nz, false);
+    for (int i : alg_var) algebraic[i] = true;
+    auto pow2 = [](double m) { return std::ldexp(1.0, -static_cast<int>(std::lround(std::log2(m)))); };
+    for (int pass = 0; pass < 6; ++pass) {
+      for (int i = 0; i < nz; ++i) {
+        if (!keep[i]) continue;
+        double me = 0, ma = 0;
+        for (int k = 0; k < nz; ++k)
+          if (keep[k]) {
+            me = std::max(me, std::abs(e(k, i)));
+            ma = std::max(ma, std::abs(a(k, i)));
+          }
+        const double m = algebraic[i] || me == 0.0 ? ma : std::sqrt(me * std::max(ma, me));
+        if (m > 0) {
+          const double f = pow2(m);
+          e.col(i) *= f;
+          a.col(i) *= f;
+          var_scale[i] *= f;
+        }
+      }
+      for (int i = 0; i < nz; ++i) {
+        const double r = e.row(i).cwiseAbs().maxCoeff();
+        const double m = r > 0 ? r : a.row(i).cwiseAbs().maxCoeff();
+        if (m > 0) {
+          const double f = pow2(m);
+          e.row(i) *= f;
+          a.row(i) *= f;
+        }
+      }
+    }
+  }
   MatrixXd a_dd = sub(a, dif_eq, dif_var);
   const MatrixXd e_dd = sub(e, dif_eq, dif_var);
   Eigen::FullPivLU<MatrixXd> elu(e_dd);
@@ -273,9 +313,13 @@ std::vector<Mode> compute_modes(const VehicleModel& vehicle, const Network* netw
     const std::complex<double> lam = es.eigenvalues()[k];
     const double f_hz = std::abs(lam) / (2.0 * M_PI);
     if (lam.imag() <= 1e-9 * std::abs(lam) || f_hz < options.min_frequency_hz) continue;
-    const Eigen::VectorXcd zd = d.cast<std::complex<double>>().cwiseProduct(es.eigenvectors().col(k));
+    Eigen::VectorXcd zd = d.cast<std::complex<double>>().cwiseProduct(es.eigenvectors().col(k));
     Eigen::VectorXcd za;
     if (recover.size()) za = recover.cast<std::complex<double>>() * zd;
+    // Back to physical variables.
+    for (std::size_t i = 0; i < dif_var.size(); ++i) zd[static_cast<Eigen::Index>(i)] *= var_scale[dif_var[i]];
+    for (std::size_t i = 0; i < alg_var.size() && za.size() > 0; ++i)
+      za[static_cast<Eigen::Index>(i)] *= var_scale[alg_var[i]];
     Eigen::VectorXcd x(n);
     for (int j = 0; j < n; ++j) x[j] = pos_dif[j] >= 0 ? zd[pos_dif[j]] : (pos_alg[j] >= 0 ? za[pos_alg[j]] : 0.0);
     if (!condensed.empty()) {
@@ -307,6 +351,14 @@ std::vector<Mode> compute_modes(const VehicleModel& vehicle, const Network* netw
         dom = j;
       }
     }
+    // Symmetric vehicles have modes shared equally by mirror DOFs (hop_ml and
+    // hop_mr): take the first of those within rounding of the largest, so the
+    // label does not depend on the last bits of the eigenvector.
+    for (int j = 0; j < n && dom >= 0; ++j)
+      if (mass(j, j) * std::norm(x[j]) >= (1.0 - 1e-6) * best) {
+        dom = j;
+        break;
+      }
     // Hydraulic energy scale for comparison: none is easy to define in
     // general, so "hydraulic" means the vehicle does not move at all.
     if (dom < 0 || total == 0.0) {

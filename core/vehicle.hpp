@@ -10,7 +10,7 @@
 // "beam" (a walking beam pivoted on a parent body: its pitch DOF is the beam's
 // absolute angle; its pivot moves with the parent).
 // Every point displacement is a linear map of the DOF vector x: z_p = g_p^T x.
-// Equation of motion: (s^2 M + s C + K) x = (K_w + s C_w) w + G^T f, w the road
+// Equation of motion: (s^2 M + s C + K) x = (K_w + s C_w) w - G^T f, w the road
 // displacements at the tyre contacts, f the strut forces. Struts: compression
 // delta = z_axle_point - z_body_point = G x (positive when the strut shortens);
 // f pushes body and axle apart. Massless DOFs (zero mass and inertia) are
