@@ -37,3 +37,5 @@ endforeach()
 add_test(NAME examples.regression_project
   COMMAND ${CMAKE_COMMAND} -DHYDRONET_BUILD=${PROJECT_BINARY_DIR} -DHYDRONET_SOURCE=${PROJECT_SOURCE_DIR}
           -P ${PROJECT_SOURCE_DIR}/examples/regression_project/run_example.cmake)
+add_test(NAME examples.truck_system
+  COMMAND example_truck_system ${PROJECT_SOURCE_DIR}/netlists/systems/tri_axle_his.json R_A=1.6e9)
