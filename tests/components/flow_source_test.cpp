@@ -19,19 +19,13 @@ using cplx = std::complex<double>;
 namespace {
 
 using test::build_text;
+using test::s_at;
+using test::port_z;
+using test::fails_with;
 using test::rel_err;
 
 const double kFreqsHz[] = {0.1, 3.0, 70.0, 900.0};
 constexpr double kBeta = 1.1e9;  // bulk modulus of build_text's default fluid
-
-cplx s_at(double freq_hz) { return {0.0, 2.0 * M_PI * freq_hz}; }
-
-cplx port_z(const Network& net, const std::string& node, cplx s) {
-  PortImpedance pi(net, {node});
-  Eigen::MatrixXcd z;
-  pi.compute(s, z);
-  return z(0, 0);
-}
 
 // Solves Y(s) x = b with b the sources' excitation; returns the pressure at `node`.
 cplx driven_pressure(const Network& net, const std::string& node, cplx s) {
@@ -41,17 +35,6 @@ cplx driven_pressure(const Network& net, const std::string& node, cplx s) {
   net.assemble_sources(x.data());
   ac.solve(x.data(), 1);
   return x[static_cast<std::size_t>(net.node_index(node))];
-}
-
-::testing::AssertionResult fails_with(const std::string& json, const std::string& message) {
-  try {
-    build_text(json);
-  } catch (const InputError& e) {
-    if (std::string(e.what()).find(message) != std::string::npos)
-      return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "expected\n  " << message << "\ngot\n  " << e.what();
-  }
-  return ::testing::AssertionFailure() << "no InputError; expected\n  " << message;
 }
 
 // Valve R = 1e9 from n to tank in parallel with a 1 L volume at n, plus `extra`.

@@ -9,12 +9,14 @@
 #include <complex>
 
 #include "components/hydraulic/line_model.hpp"
+#include "support/test_support.hpp"
 
 namespace hydronet {
 using cplx = std::complex<double>;
 
 namespace {
 
+using test::s_at;
 using line::Friction;
 using line::Geometry;
 
@@ -28,8 +30,6 @@ const double kArea = M_PI * kR * kR;
 const double kC = std::sqrt(kBeta / kRho);
 const double kZ0 = kRho * kC / kArea;
 const double kRp = 8.0 * kRho * kNu / (M_PI * std::pow(kR, 4));  // R' [Pa s m^-4]
-
-cplx s_at(double freq_hz) { return {0.0, 2.0 * M_PI * freq_hz}; }
 
 Geometry with_length(double l) { return {l, kR, kRho, kNu, kBeta}; }
 

@@ -25,18 +25,13 @@ using cplx = std::complex<double>;
 namespace {
 
 using test::build_text;
+using test::num;
+using test::s_at;
+using test::fails_with;
 using test::rel_err;
 
 const double kFreqsHz[] = {0.1, 3.0, 70.0, 900.0};
 constexpr double kRho = 870.0, kNu = 3.2e-5, kBeta = 1.1e9;  // build_text's default fluid
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-cplx s_at(double freq_hz) { return {0.0, 2.0 * M_PI * freq_hz}; }
 
 Eigen::MatrixXcd port_matrix(const Network& net, const std::vector<std::string>& ports, cplx s) {
   PortImpedance pi(net, ports);
@@ -46,17 +41,6 @@ Eigen::MatrixXcd port_matrix(const Network& net, const std::vector<std::string>&
 }
 cplx port_z(const Network& net, const std::string& node, cplx s) {
   return port_matrix(net, {node}, s)(0, 0);
-}
-
-::testing::AssertionResult fails_with(const std::string& json, const std::string& message) {
-  try {
-    build_text(json);
-  } catch (const InputError& e) {
-    if (std::string(e.what()).find(message) != std::string::npos)
-      return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "expected\n  " << message << "\ngot\n  " << e.what();
-  }
-  return ::testing::AssertionFailure() << "no InputError; expected\n  " << message;
 }
 
 // Pipe 'p' from node a to node `b` with the given params, then `extra` components.

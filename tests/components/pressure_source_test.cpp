@@ -19,19 +19,13 @@ using cplx = std::complex<double>;
 namespace {
 
 using test::build_text;
+using test::s_at;
+using test::port_z;
+using test::fails_with;
 using test::rel_err;
 
 const double kFreqsHz[] = {0.1, 3.0, 70.0, 900.0};
 constexpr double kBeta = 1.1e9;  // bulk modulus of build_text's default fluid
-
-cplx s_at(double freq_hz) { return {0.0, 2.0 * M_PI * freq_hz}; }
-
-cplx port_z(const Network& net, const std::string& node, cplx s) {
-  PortImpedance pi(net, {node});
-  Eigen::MatrixXcd z;
-  pi.compute(s, z);
-  return z(0, 0);
-}
 
 // x = Y(s)^-1 b, b the sources' excitation (all unknowns).
 std::vector<cplx> driven(const Network& net, cplx s) {
@@ -52,17 +46,6 @@ cplx at_unknown(const Network& net, const std::vector<cplx>& x, const std::strin
     if (net.unknowns()[i].name == name) return x[i];
   ADD_FAILURE() << "no unknown " << name;
   return 0.0;
-}
-
-::testing::AssertionResult fails_with(const std::string& json, const std::string& message) {
-  try {
-    build_text(json);
-  } catch (const InputError& e) {
-    if (std::string(e.what()).find(message) != std::string::npos)
-      return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "expected\n  " << message << "\ngot\n  " << e.what();
-  }
-  return ::testing::AssertionFailure() << "no InputError; expected\n  " << message;
 }
 
 // Source (ports a, b) -> node m; valve R = 1e9 from m to n; 1 L volume at n.

@@ -18,38 +18,14 @@ using cplx = std::complex<double>;
 namespace {
 
 using test::build_text;
+using test::num;
+using test::s_at;
+using test::port_z;
+using test::fails_with;
 using test::rel_err;
 
 const double kFreqsHz[] = {0.1, 3.0, 70.0, 900.0};
 constexpr double kBeta = 1.1e9;  // bulk modulus of build_text's default fluid
-
-// Shortest exact text of a double for netlist JSON.
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-cplx s_at(double freq_hz) { return {0.0, 2.0 * M_PI * freq_hz}; }
-
-cplx port_z(const Network& net, const std::string& node, cplx s) {
-  PortImpedance pi(net, {node});
-  Eigen::MatrixXcd z;
-  pi.compute(s, z);
-  return z(0, 0);
-}
-
-// Success when building `json` throws an InputError whose what() contains `message`.
-::testing::AssertionResult fails_with(const std::string& json, const std::string& message) {
-  try {
-    build_text(json);
-  } catch (const InputError& e) {
-    if (std::string(e.what()).find(message) != std::string::npos)
-      return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "expected\n  " << message << "\ngot\n  " << e.what();
-  }
-  return ::testing::AssertionFailure() << "no InputError; expected\n  " << message;
-}
 
 std::string valve_to_tank(const std::string& r) {
   return R"({"components":[{"name":"v","type":"Valve","ports":{"a":"n","b":"tank"},)"

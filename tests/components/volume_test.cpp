@@ -19,29 +19,12 @@ using cplx = std::complex<double>;
 namespace {
 
 using test::build_text;
+using test::s_at;
+using test::port_z;
+using test::fails_with;
 using test::rel_err;
 
 const double kFreqsHz[] = {0.1, 3.0, 70.0, 900.0};
-
-cplx s_at(double freq_hz) { return {0.0, 2.0 * M_PI * freq_hz}; }
-
-cplx port_z(const Network& net, const std::string& node, cplx s) {
-  PortImpedance pi(net, {node});
-  Eigen::MatrixXcd z;
-  pi.compute(s, z);
-  return z(0, 0);
-}
-
-::testing::AssertionResult fails_with(const std::string& json, const std::string& message) {
-  try {
-    build_text(json);
-  } catch (const InputError& e) {
-    if (std::string(e.what()).find(message) != std::string::npos)
-      return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "expected\n  " << message << "\ngot\n  " << e.what();
-  }
-  return ::testing::AssertionFailure() << "no InputError; expected\n  " << message;
-}
 
 // A Volume at node n; `fluid` is the fluid object's body.
 std::string volume(const std::string& params, const std::string& fluid) {

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "components/register.hpp"
+#include "core/ac_solver.hpp"
 
 namespace hydronet::test {
 
@@ -75,6 +76,31 @@ CliResult run_cli(const std::vector<std::string>& args) {
   r.out = slurp(base + ".out");
   r.err = slurp(base + ".err");
   return r;
+}
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::complex<double> s_at(double freq_hz) { return {0.0, 2.0 * M_PI * freq_hz}; }
+
+std::complex<double> port_z(const Network& net, const std::string& node, std::complex<double> s) {
+  PortImpedance pi(net, {node});
+  Eigen::MatrixXcd z;
+  pi.compute(s, z);
+  return z(0, 0);
+}
+
+::testing::AssertionResult fails_with(const std::string& json, const std::string& message) {
+  try {
+    build_text(json);
+  } catch (const InputError& e) {
+    if (std::string(e.what()).find(message) != std::string::npos) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "expected\n  " << message << "\ngot\n  " << e.what();
+  }
+  return ::testing::AssertionFailure() << "no InputError; expected\n  " << message;
 }
 
 double rel_err(std::complex<double> a, std::complex<double> b, double floor) {

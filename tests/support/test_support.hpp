@@ -1,6 +1,8 @@
 // Helpers shared by the tests.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <complex>
 #include <string>
 #include <vector>
@@ -27,6 +29,15 @@ CliResult run_cli(const std::vector<std::string>& args);
 
 // Writes text to a fresh file under the test temp dir; returns its path.
 std::string write_temp(const std::string& name, const std::string& text);
+
+// Shortest exact text of a double for netlist JSON ("%.17g").
+std::string num(double v);
+// s = j 2 pi f.
+std::complex<double> s_at(double freq_hz);
+// Z(node, node) of a one-port PortImpedance at s.
+std::complex<double> port_z(const Network& net, const std::string& node, std::complex<double> s);
+// Success when building `json` (build_text) throws an InputError whose what() contains `message`.
+::testing::AssertionResult fails_with(const std::string& json, const std::string& message);
 
 // max |a - b| / max(|b|, floor)
 double rel_err(std::complex<double> a, std::complex<double> b, double floor = 0.0);
