@@ -12,28 +12,57 @@ CoupledResponse::CoupledResponse(const SystemModel& system) : sys_(system) {
   ga_ = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(system.attachments.size()), v.num_dofs());
   for (std::size_t k = 0; k < system.attachments.size(); ++k)
     ga_.row(k) = v.struts.at(system.attachments[k].strut).g.transpose();
+  ga_nz_.resize(system.attachments.size());
+  for (Eigen::Index k = 0; k < ga_.rows(); ++k)
+    for (Eigen::Index i = 0; i < ga_.cols(); ++i)
+      if (ga_(k, i) != 0.0) ga_nz_[k].emplace_back(static_cast<int>(i), ga_(k, i));
   if (system.network) strut_ = std::make_unique<StrutStiffness>(*system.network, system.strut_nodes());
   a_.resize(v.num_dofs(), v.num_dofs());
   b_.resize(v.num_dofs(), static_cast<Eigen::Index>(v.road_inputs.size()));
   lu_ = Eigen::PartialPivLU<Eigen::MatrixXcd>(v.num_dofs());
 }
 
-void CoupledResponse::compute(cplx s, Eigen::MatrixXcd& x) {
+void CoupledResponse::factor(cplx s) {
   const VehicleModel& v = sys_.vehicle;
   a_ = (s * s) * v.mass.cast<cplx>() + s * v.damping.cast<cplx>() + v.stiffness.cast<cplx>();
   if (strut_) {
     strut_->compute(s, kh_);
-    a_.noalias() += ga_.transpose().cast<cplx>() * kh_ * ga_.cast<cplx>();
+    // A += G_a^T K_H G_a over the few non-zeros of G_a (no temporaries).
+    for (std::size_t i = 0; i < ga_nz_.size(); ++i)
+      for (std::size_t j = 0; j < ga_nz_.size(); ++j) {
+        const cplx kij = kh_(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+        for (const auto& p : ga_nz_[i])
+          for (const auto& q : ga_nz_[j]) a_(p.first, q.first) += p.second * kij * q.second;
+      }
   }
   b_ = v.road_stiffness.cast<cplx>() + s * v.road_damping.cast<cplx>();
   lu_.compute(a_);
-  if (x.rows() != a_.rows() || x.cols() != b_.cols()) x.resize(a_.rows(), b_.cols());
-  x.noalias() = lu_.solve(b_);
+}
+
+namespace {
+void check_finite(const Eigen::MatrixXcd& x, cplx s) {
   // Partial-pivoting LU does not report singularity; a DOF nothing restrains
   // shows up as non-finite values.
   if (!x.allFinite())
     throw SingularError("the vehicle's dynamic stiffness is singular at f = " + format_number(std::abs(s) / (2 * M_PI)) +
                         " Hz (a DOF that no spring, damper, mass or strut acts on?)");
+}
+}  // namespace
+
+void CoupledResponse::compute(cplx s, Eigen::MatrixXcd& x) {
+  factor(s);
+  if (x.rows() != a_.rows() || x.cols() != b_.cols()) x.resize(a_.rows(), b_.cols());
+  x.noalias() = lu_.solve(b_);
+  check_finite(x, s);
+}
+
+void CoupledResponse::compute(cplx s, const Eigen::MatrixXcd& p, Eigen::MatrixXcd& x) {
+  factor(s);
+  if (bp_.rows() != a_.rows() || bp_.cols() != p.cols()) bp_.resize(a_.rows(), p.cols());
+  bp_.noalias() = b_.lazyProduct(p);
+  if (x.rows() != a_.rows() || x.cols() != p.cols()) x.resize(a_.rows(), p.cols());
+  x.noalias() = lu_.solve(bp_);
+  check_finite(x, s);
 }
 
 MonolithicResponse::MonolithicResponse(const SystemModel& system, SolverKind kind) : sys_(system) {

@@ -29,14 +29,20 @@ class CoupledResponse {
   explicit CoupledResponse(const SystemModel& system);
   // x is resized once to n_dof x n_road. No allocation afterwards.
   void compute(cplx s, Eigen::MatrixXcd& x);
+  // x = A(s)^-1 B(s) P (n_dof x m): the response to m combinations P
+  // (n_road x m) of the road inputs, e.g. the road's track factor.
+  void compute(cplx s, const Eigen::MatrixXcd& p, Eigen::MatrixXcd& x);
   // The strut dynamic stiffness of the last compute() (n_attach x n_attach).
   const Eigen::MatrixXcd& strut_stiffness() const { return kh_; }
 
  private:
   const SystemModel& sys_;
   std::unique_ptr<StrutStiffness> strut_;
+  void factor(cplx s);
   Eigen::MatrixXd ga_;  // n_attach x n_dof
-  Eigen::MatrixXcd kh_, a_, b_;
+  // Non-zeros of each attached strut's row of G_a: (dof, coefficient).
+  std::vector<std::vector<std::pair<int, double>>> ga_nz_;
+  Eigen::MatrixXcd kh_, a_, b_, bp_;
   Eigen::PartialPivLU<Eigen::MatrixXcd> lu_;
 };
 

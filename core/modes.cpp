@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
@@ -59,6 +60,8 @@ VectorXd balance(MatrixXd& a) {
 }  // namespace
 
 std::vector<Mode> compute_modes(const SystemModel& system, const ModeOptions& options) {
+  if (system.network && !system.lumped_network)
+    throw std::logic_error("compute_modes: the system was built with skip_lumped_network");
   return compute_modes(system.vehicle, system.lumped_network.get(), system.attachments, options);
 }
 

@@ -1,5 +1,6 @@
 #include "core/random_response.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/LU>
@@ -14,21 +15,28 @@ namespace hydronet {
 namespace {
 
 struct Metric {
-  std::string key;
-  std::vector<int> outputs;  // index into the output list (a_w uses three)
-  double scale = 1.0;        // divides the RMS (DLC: the static load)
+  std::string key, unit;
+  int output = -1;     // index into Plan::defs (-1: a_w)
+  double scale = 1.0;  // divides the RMS (DLC: the static load)
 };
 
-}  // namespace
-
-RandomResponse random_response(const SystemModel& sys, const RoadInputs& road, const RandomResponseOptions& opt) {
-  const VehicleModel& v = sys.vehicle;
-  std::vector<OutputDef> defs = standard_outputs(v);
-  auto index = [&](const std::string& name) {
+// What to compute for a vehicle: the output functionals and the metrics on them.
+struct Plan {
+  std::vector<OutputDef> defs;
+  std::vector<Metric> metrics;  // in report order
+  std::map<std::string, double> static_load;
+  int heave = -1, pitch = -1, roll = -1;  // a_w inputs (accelerations)
+  bool has_aw() const { return heave >= 0 && pitch >= 0 && roll >= 0; }
+  int index(const std::string& name) const {
     for (std::size_t i = 0; i < defs.size(); ++i)
       if (defs[i].name == name) return static_cast<int>(i);
     return -1;
-  };
+  }
+};
+
+Plan make_plan(const VehicleModel& v) {
+  Plan p;
+  p.defs = standard_outputs(v);
   // Angular accelerations for a_w.
   for (const char* dof : {"pitch", "roll"})
     if (int i = v.dof_index(dof); i >= 0) {
@@ -38,21 +46,22 @@ RandomResponse random_response(const SystemModel& sys, const RoadInputs& road, c
       d.c0 = d.c1 = d.c2 = Eigen::VectorXd::Zero(v.num_dofs());
       d.c2[i] = 1.0;
       d.w0 = d.w1 = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(v.road_inputs.size()));
-      defs.push_back(d);
+      p.defs.push_back(d);
     }
-
-  RandomResponse res;
   // Static tyre loads from K x = F_g.
   const Eigen::VectorXd xs = v.stiffness.fullPivLu().solve(v.gravity_force);
-  std::vector<Metric> metrics;
-  auto add = [&](const std::string& key, const std::string& output, double scale = 1.0) {
-    const int i = index(output);
-    if (i >= 0) metrics.push_back({key, {i}, scale});
+  auto add = [&](const std::string& key, const std::string& output) {
+    const int i = p.index(output);
+    if (i >= 0) p.metrics.push_back({key, p.defs[i].unit, i, 1.0});
   };
   add("roll_angle", "roll_angle");
   add("suspension_roll_angle", "suspension_roll_angle");
   add("pitch_angle", "pitch_angle");
   add("heave_acceleration", "heave_acceleration");
+  p.heave = p.index("heave_acceleration");
+  p.pitch = p.index("pitch_acceleration");
+  p.roll = p.index("roll_acceleration");
+  if (p.has_aw()) p.metrics.push_back({"a_w", "m s^-2", -1, 1.0});
   for (const auto& s : v.struts) add("sws." + s.name, "sws." + s.name);
   // Per road input: the sum of the forces and static loads of its tyres
   // (several tyres may share one road input).
@@ -60,14 +69,14 @@ RandomResponse random_response(const SystemModel& sys, const RoadInputs& road, c
   std::vector<int> road_force(n_road, -1);
   std::vector<double> road_load(n_road, 0.0);
   for (const auto& t : v.tyres) {
-    const OutputDef d = defs[index("tyre_force." + t.name)];
+    const OutputDef d = p.defs[p.index("tyre_force." + t.name)];
     road_load[t.road] += -t.stiffness * t.g.dot(xs);
     if (road_force[t.road] < 0) {
-      defs.push_back(d);
-      defs.back().name = "road_force." + v.road_inputs[t.road].name;
-      road_force[t.road] = static_cast<int>(defs.size()) - 1;
+      p.defs.push_back(d);
+      p.defs.back().name = "road_force." + v.road_inputs[t.road].name;
+      road_force[t.road] = static_cast<int>(p.defs.size()) - 1;
     } else {
-      OutputDef& sum = defs[road_force[t.road]];
+      OutputDef& sum = p.defs[road_force[t.road]];
       sum.c0 += d.c0;
       sum.c1 += d.c1;
       sum.c2 += d.c2;
@@ -75,84 +84,168 @@ RandomResponse random_response(const SystemModel& sys, const RoadInputs& road, c
       sum.w1 += d.w1;
     }
   }
+  std::vector<Metric> tyre;
   for (int r = 0; r < n_road; ++r) {
     if (road_force[r] < 0) continue;
     const std::string corner = v.road_inputs[r].name;
-    res.static_load[corner] = road_load[r];
-    if (road_load[r] > 0) metrics.push_back({"dlc." + corner, {road_force[r]}, road_load[r]});
-    metrics.push_back({"tyre_force." + corner, {road_force[r]}, 1.0});
+    p.static_load[corner] = road_load[r];
+    if (road_load[r] > 0) p.metrics.push_back({"dlc." + corner, "1", road_force[r], road_load[r]});
+    tyre.push_back({"tyre_force." + corner, "N", road_force[r], 1.0});
   }
-  for (const auto& m : WheelStations::mode_names()) {
+  p.metrics.insert(p.metrics.end(), tyre.begin(), tyre.end());
+  for (const auto& m : WheelStations::mode_names())
     add("wheel_station_mode_displacement." + m, "wheel_station_displacement." + m);
-    add("wheel_station_mode_force." + m, "wheel_station_force." + m);
+  for (const auto& m : WheelStations::mode_names()) add("wheel_station_mode_force." + m, "wheel_station_force." + m);
+  return p;
+}
+
+// Log-spaced grid aligned with the 1/3-octave band edges 10^((q + 1/2)/10):
+// from the edge at or below f_lo to the edge at or above f_hi, `per_band`
+// intervals per band. Doubling per_band keeps every point (bitwise: the
+// exponent (q0 + 1/2 + j/P)/10 is the same double for (2j, 2P)).
+std::vector<double> aligned_grid(double f_lo, double f_hi, int per_band) {
+  const int q0 = static_cast<int>(std::floor(10.0 * std::log10(f_lo) - 0.5 + 1e-9));
+  const int q1 = static_cast<int>(std::ceil(10.0 * std::log10(f_hi) - 0.5 - 1e-9));
+  const int n = (q1 - q0) * per_band + 1;
+  std::vector<double> g(n);
+  for (int j = 0; j < n; ++j)
+    g[j] = std::pow(10.0, (q0 + 0.5 + static_cast<double>(j) / per_band) / 10.0);
+  return g;
+}
+
+}  // namespace
+
+std::vector<MetricInfo> random_response_metrics(const VehicleModel& vehicle) {
+  std::vector<MetricInfo> out;
+  for (const Metric& m : make_plan(vehicle).metrics) out.push_back({m.key, m.unit});
+  return out;
+}
+
+RandomResponse random_response(const SystemModel& sys, const RoadInputs& road, const RandomResponseOptions& opt) {
+  const VehicleModel& v = sys.vehicle;
+  const Plan plan = make_plan(v);
+  RandomResponse res;
+  res.static_load = plan.static_load;
+
+  // The outputs actually needed, stacked as matrices: y = C(s) X + W(s) w,
+  // C = C0 + s C1 + s^2 C2 (n_used x n_dof), W = W0 + s W1 (n_used x n_road).
+  std::vector<int> used_of(plan.defs.size(), -1);
+  std::vector<int> used;
+  auto use = [&](int d) {
+    if (d >= 0 && used_of[d] < 0) {
+      used_of[d] = static_cast<int>(used.size());
+      used.push_back(d);
+    }
+  };
+  for (const Metric& m : plan.metrics) use(m.output);
+  if (plan.has_aw()) {
+    use(plan.heave);
+    use(plan.pitch);
+    use(plan.roll);
   }
-  const int i_heave = index("heave_acceleration"), i_pitch = index("pitch_acceleration"),
-            i_roll = index("roll_acceleration");
-  const bool has_aw = i_heave >= 0 && i_pitch >= 0 && i_roll >= 0;
+  for (const auto& name : opt.psd_outputs) use(plan.index(name));
+  const int nu = static_cast<int>(used.size()), nd = v.num_dofs(), nr = static_cast<int>(v.road_inputs.size());
+  const int nt = road.num_tracks();
+  Eigen::MatrixXd c0(nu, nd), c1(nu, nd), c2(nu, nd), w0(nu, nr), w1(nu, nr);
+  for (int u = 0; u < nu; ++u) {
+    const OutputDef& d = plan.defs[used[u]];
+    c0.row(u) = d.c0.transpose();
+    c1.row(u) = d.c1.transpose();
+    c2.row(u) = d.c2.transpose();
+    w0.row(u) = d.w0.transpose();
+    w1.row(u) = d.w1.transpose();
+  }
+
   // a_w is defined over the ISO 2631-1 bands 0.5-80 Hz, whatever the RMS band.
   const std::vector<ThirdOctaveBand> bands = third_octave_bands(0.5, 80.0);
+  std::vector<double> wk2, we2;
+  for (const auto& b : bands) {
+    wk2.push_back(std::norm(iso2631_weighting(Weighting::Wk, b.centre_hz)));
+    we2.push_back(std::norm(iso2631_weighting(Weighting::We, b.centre_hz)));
+  }
   const double aw_lo = bands.empty() ? opt.f_min_hz : bands.front().lower_hz;
   const double aw_hi = bands.empty() ? opt.f_max_hz : bands.back().upper_hz;
   const double f_lo = std::min(opt.f_min_hz, aw_lo), f_hi = std::max(opt.f_max_hz, aw_hi);
 
+  // Workspace (allocated once; the frequency loop allocates nothing).
   CoupledResponse solver(sys);
-  Eigen::MatrixXcd x, sw;
-  const int no = static_cast<int>(defs.size());
-  // psd_all[k][o] on the current grid.
-  std::vector<double> grid;
-  std::vector<std::vector<double>> psd_all;
-  auto eval = [&](double f) {
-    const cplx s(0.0, 2.0 * M_PI * f);
-    solver.compute(s, x);
-    road.spectral_matrix(f, sw);
-    std::vector<double> out(no);
-    for (int o = 0; o < no; ++o) {
-      const Eigen::RowVectorXcd h = evaluate_output(defs[o], s, x);
-      out[o] = std::max(0.0, (h * sw * h.adjoint())(0, 0).real());
+  Eigen::MatrixXcd e = Eigen::MatrixXcd::Zero(nr, nt), xe(nd, nt), cs(nu, nd), ws(nu, nr), he(nu, nt);
+  std::vector<double> grid, psd;  // psd[k * nu + u]
+  auto eval = [&](double f, double* out) {
+    const double g = road.spectrum().temporal_psd(f, road.speed());
+    if (g == 0.0) {
+      std::fill(out, out + nu, 0.0);
+      return;
     }
-    return out;
+    const double w = 2.0 * M_PI * f;
+    const cplx s(0.0, w);
+    for (int i = 0; i < nr; ++i) e(i, road.track(i)) = std::polar(1.0, -w * road.delays()[i]);
+    solver.compute(s, e, xe);
+    cs = c0.cast<cplx>() + s * c1.cast<cplx>() + (s * s) * c2.cast<cplx>();
+    ws = w0.cast<cplx>() + s * w1.cast<cplx>();
+    he.noalias() = cs.lazyProduct(xe);
+    he.noalias() += ws.lazyProduct(e);
+    // PSD = G h Gamma h^H, Gamma = [1 gamma; gamma 1] = L L^T with
+    // L = [1 0; gamma sqrt(1 - gamma^2)]: a sum of squares |h L|^2, so an output
+    // that cancels between the tracks (roll on a fully coherent road) cancels
+    // in h_0 + gamma h_1 to rounding of h, not of |h|^2.
+    const double gamma = road.track_coherence(f);
+    for (int u = 0; u < nu; ++u) {
+      const double acc = nt == 1 ? std::norm(he(u, 0))
+                                 : std::norm(he(u, 0) + gamma * he(u, 1)) + (1.0 - gamma * gamma) * std::norm(he(u, 1));
+      out[u] = g * acc;
+    }
   };
-  auto integrate = [&](int o, double a, double b, const std::vector<double>* weight) {
-    // Trapezoid in ln f of S(f) f; the a_w weight is constant within each band.
+  // Trapezoid in ln f of S(f) f over [a, b]; partial end intervals by linear
+  // interpolation in ln f (band edges are grid points, so a_w has none).
+  auto integrate = [&](int u, double a, double b) {
     double acc = 0;
-    for (std::size_t k = 0; k + 1 < grid.size(); ++k) {
+    const std::size_t k0 = static_cast<std::size_t>(
+        std::max<std::ptrdiff_t>(0, std::upper_bound(grid.begin(), grid.end(), a) - grid.begin() - 1));
+    for (std::size_t k = k0; k + 1 < grid.size(); ++k) {
       const double f0 = grid[k], f1 = grid[k + 1];
-      if (f1 <= a || f0 >= b) continue;
-      const double w0 = weight ? (*weight)[k] : 1.0, w1 = weight ? (*weight)[k + 1] : 1.0;
-      const double g0 = psd_all[k][o] * f0 * w0, g1 = psd_all[k + 1][o] * f1 * w1;
-      // Clip the interval to [a, b] with linear interpolation in ln f.
+      if (f0 >= b) break;
+      if (f1 <= a) continue;
+      const double g0 = psd[k * nu + u] * f0, g1 = psd[(k + 1) * nu + u] * f1;
       const double l0 = std::log(f0), l1 = std::log(f1);
-      const double la = std::log(std::max(f0, a)), lb = std::log(std::min(f1, b));
+      const double la = a > f0 ? std::log(a) : l0, lb = b < f1 ? std::log(b) : l1;
       const double ga = g0 + (g1 - g0) * (la - l0) / (l1 - l0), gb = g0 + (g1 - g0) * (lb - l0) / (l1 - l0);
       acc += 0.5 * (ga + gb) * (lb - la);
     }
     return acc;
   };
+  // Band edges computed as the grid computes them, so the clipping is exact.
+  auto edge = [](const ThirdOctaveBand& b, bool upper) {
+    const double q = std::round(10.0 * std::log10(b.centre_hz));
+    return std::pow(10.0, (q + (upper ? 0.5 : -0.5)) / 10.0);
+  };
+
   std::map<std::string, double> previous;
-  int n = opt.initial_points;
+  int per_band = std::max(1, opt.points_per_band);
   while (true) {
-    // Log grid of n points; a refined grid contains the previous one.
-    std::vector<double> next(n);
-    for (int k = 0; k < n; ++k) next[k] = f_lo * std::pow(f_hi / f_lo, k / (n - 1.0));
-    std::vector<std::vector<double>> next_psd(n);
+    std::vector<double> next = aligned_grid(f_lo, f_hi, per_band);
+    const int n = static_cast<int>(next.size());
+    std::vector<double> next_psd(static_cast<std::size_t>(n) * nu);
     for (int k = 0; k < n; ++k) {
-      if (!grid.empty() && k % 2 == 0) next_psd[k] = psd_all[k / 2];
-      else next_psd[k] = eval(next[k]);
+      double* out = next_psd.data() + static_cast<std::size_t>(k) * nu;
+      if (!grid.empty() && k % 2 == 0) std::copy_n(psd.data() + static_cast<std::size_t>(k / 2) * nu, nu, out);
+      else eval(next[k], out);
     }
     grid = std::move(next);
-    psd_all = std::move(next_psd);
+    psd = std::move(next_psd);
     std::map<std::string, double> now;
-    for (const Metric& m : metrics) now[m.key] = std::sqrt(integrate(m.outputs[0], opt.f_min_hz, opt.f_max_hz, nullptr)) / m.scale;
-    if (has_aw) {
-      std::vector<double> wk(grid.size(), 0.0), we(grid.size(), 0.0);
-      for (std::size_t k = 0; k < grid.size(); ++k)
-        for (const auto& b : bands)
-          if (grid[k] >= b.lower_hz && grid[k] < b.upper_hz) {
-            wk[k] = std::norm(iso2631_weighting(Weighting::Wk, b.centre_hz));
-            we[k] = std::norm(iso2631_weighting(Weighting::We, b.centre_hz));
-          }
-      const double aw2 = integrate(i_heave, aw_lo, aw_hi, &wk) + 0.4 * 0.4 * integrate(i_pitch, aw_lo, aw_hi, &we) +
-                         0.63 * 0.63 * integrate(i_roll, aw_lo, aw_hi, &we);
+    for (const Metric& m : plan.metrics) {
+      if (m.output < 0) continue;
+      now[m.key] = std::sqrt(integrate(used_of[m.output], opt.f_min_hz, opt.f_max_hz)) / m.scale;
+    }
+    if (plan.has_aw()) {
+      double aw2 = 0;
+      for (std::size_t b = 0; b < bands.size(); ++b) {
+        const double lo = edge(bands[b], false), hi = edge(bands[b], true);
+        aw2 += wk2[b] * integrate(used_of[plan.heave], lo, hi) +
+               0.4 * 0.4 * we2[b] * integrate(used_of[plan.pitch], lo, hi) +
+               0.63 * 0.63 * we2[b] * integrate(used_of[plan.roll], lo, hi);
+      }
       now["a_w"] = std::sqrt(aw2);
     }
     double change = 0, scale = 0;
@@ -160,7 +253,7 @@ RandomResponse random_response(const SystemModel& sys, const RoadInputs& road, c
     if (!previous.empty())
       for (const auto& kv : now) {
         const double prev = previous[kv.first];
-        // Values that vanish by symmetry are compared against 1e-9 of their own size class.
+        // Values that vanish by symmetry (relative to the largest) are not compared.
         const double denom = std::max(std::abs(kv.second), 1e-300);
         if (std::abs(kv.second) < 1e-12 * scale && std::abs(prev) < 1e-12 * scale) continue;
         change = std::max(change, std::abs(kv.second - prev) / denom);
@@ -174,17 +267,18 @@ RandomResponse random_response(const SystemModel& sys, const RoadInputs& road, c
     }
     if (2 * n - 1 > opt.max_points) break;
     previous = now;
-    n = 2 * n - 1;
+    per_band *= 2;
   }
+  auto in_band = [&](double f) { return f >= opt.f_min_hz * (1 - 1e-12) && f <= opt.f_max_hz * (1 + 1e-12); };
   res.psd_freqs_hz.clear();
-  for (std::size_t k = 0; k < grid.size(); ++k)
-    if (grid[k] >= opt.f_min_hz * (1 - 1e-12) && grid[k] <= opt.f_max_hz * (1 + 1e-12)) res.psd_freqs_hz.push_back(grid[k]);
+  for (double f : grid)
+    if (in_band(f)) res.psd_freqs_hz.push_back(f);
   for (const auto& name : opt.psd_outputs) {
-    const int o = index(name);
-    if (o < 0) continue;
+    const int d = plan.index(name);
+    if (d < 0) continue;
     std::vector<double> col;
     for (std::size_t k = 0; k < grid.size(); ++k)
-      if (grid[k] >= opt.f_min_hz * (1 - 1e-12) && grid[k] <= opt.f_max_hz * (1 + 1e-12)) col.push_back(psd_all[k][o]);
+      if (in_band(grid[k])) col.push_back(psd[k * nu + used_of[d]]);
     res.psd[name] = col;
   }
   return res;

@@ -1,6 +1,11 @@
 // Random-road response: output PSDs S_y = H S_w H^H and RMS values by
-// integration over a band, on a log-spaced frequency grid refined (points
+// integration over a band, on a log-spaced frequency grid refined (intervals
 // doubled) until every reported RMS value changes by less than the tolerance.
+// The grid is aligned with the one-third-octave bands (band edges
+// 10^((k +- 1/2)/10) Hz are grid points, `points_per_band` intervals in each),
+// so the band-weighted a_w integrals have no partial intervals. With the road's
+// track factor S_w = G_z E Gamma E^H (road.hpp) each frequency costs one
+// network factorisation and an n_tracks-wide vehicle solve.
 //
 // Reported (keys as in the JSON of `hydronet response`):
 //   roll_angle, suspension_roll_angle, pitch_angle [rad], heave_acceleration [m s^-2],
@@ -27,8 +32,8 @@ namespace hydronet {
 struct RandomResponseOptions {
   double f_min_hz = 0.5, f_max_hz = 80.0;  // RMS band
   double tolerance = 1e-3;                  // relative change between refinements
-  int initial_points = 257;
-  int max_points = 65537;
+  int points_per_band = 8;                  // intervals per 1/3-octave band, first grid
+  int max_points = 65537;                   // largest grid
   // PSDs to keep on the final grid (output names of outputs.hpp).
   std::vector<std::string> psd_outputs{"roll_angle", "suspension_roll_angle", "pitch_angle", "heave_acceleration",
                                        "wheel_station_displacement.roll", "wheel_station_displacement.warp"};
@@ -46,5 +51,12 @@ struct RandomResponse {
 
 RandomResponse random_response(const SystemModel& system, const RoadInputs& road,
                                const RandomResponseOptions& options = {});
+
+// The keys random_response() reports for this vehicle, in a stable order
+// (body indexes, a_w, sws.*, dlc.*, tyre_force.*, wheel-station modes), with units.
+struct MetricInfo {
+  std::string key, unit;
+};
+std::vector<MetricInfo> random_response_metrics(const VehicleModel& vehicle);
 
 }  // namespace hydronet

@@ -33,6 +33,9 @@ struct BuildOptions {
   // become ideal connections (no friction, inertia or compliance), volumes and
   // cylinder dead volumes lose their compliance; valves and accumulators stay.
   bool incompressible_limit = false;
+  // System::build only: skip the lumped realisation for modes (random-road
+  // responses and sweeps use the frequency-domain network alone).
+  bool skip_lumped_network = false;
 };
 
 // What a factory gets: the resolved parameters, the fluid, and a way to report

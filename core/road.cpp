@@ -118,23 +118,29 @@ RoadInputs::RoadInputs(const VehicleModel& v, RoadSpectrum spectrum, double spee
     }
   }
   if (nl > 0 && nr > 0) track_ = yl / nl - yr / nr;
+  num_tracks_ = (nl > 0 && nr > 0) ? 2 : 1;
+  for (double y : y_) track_of_.push_back(num_tracks_ == 2 && y < 0 ? 1 : 0);
+}
+
+double RoadInputs::track_coherence(double f_hz) const {
+  if (num_tracks_ == 1) return 1.0;
+  switch (coherence_) {
+    case Coherence::Full: return 1.0;
+    case Coherence::None: return 0.0;
+    case Coherence::Isotropic: break;
+  }
+  return isotropic_coherence(f_hz / speed_, track_, spectrum_.waviness());
 }
 
 void RoadInputs::spectral_matrix(double f_hz, Eigen::MatrixXcd& s) const {
   const int n = static_cast<int>(delay_.size());
   if (s.rows() != n || s.cols() != n) s.resize(n, n);
   const double g = spectrum_.temporal_psd(f_hz, speed_);
-  const double nu = f_hz / speed_;
+  const double gamma01 = track_coherence(f_hz);
   const double w = 2.0 * M_PI * f_hz;
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < n; ++k) {
-      const bool same_track = (y_[i] >= 0) == (y_[k] >= 0);
-      double gamma = 1.0;
-      if (!same_track) {
-        if (coherence_ == Coherence::Full) gamma = 1.0;
-        else if (coherence_ == Coherence::None) gamma = 0.0;
-        else gamma = isotropic_coherence(nu, track_, spectrum_.waviness());
-      }
+      const double gamma = track_of_[i] == track_of_[k] ? 1.0 : gamma01;
       s(i, k) = g * gamma * std::polar(1.0, -w * (delay_[i] - delay_[k]));
     }
 }

@@ -62,6 +62,13 @@ class RoadInputs {
  public:
   RoadInputs(const VehicleModel& vehicle, RoadSpectrum spectrum, double speed_m_s, Coherence coherence);
   void spectral_matrix(double f_hz, Eigen::MatrixXcd& s) const;  // s resized once
+  // The same matrix in factored form S = G_z(f) E Gamma E^H: E (n_road x
+  // n_tracks) has E(i, track(i)) = exp(-j w tau_i), Gamma (n_tracks x n_tracks)
+  // the track coherences (1 on the diagonal). Output PSDs then need one
+  // n_tracks-wide solve instead of n_road columns. Track 0 is the left (y >= 0).
+  int num_tracks() const { return num_tracks_; }
+  int track(int input) const { return track_of_[input]; }
+  double track_coherence(double f_hz) const;  // Gamma_01 (1 with a single track)
   double speed() const { return speed_; }
   const RoadSpectrum& spectrum() const { return spectrum_; }
   Coherence coherence() const { return coherence_; }
@@ -73,6 +80,8 @@ class RoadInputs {
   Coherence coherence_;
   std::vector<double> delay_, y_;
   double track_ = 0;  // left/right track separation B [m]
+  std::vector<int> track_of_;  // road input -> track (0 .. num_tracks_-1)
+  int num_tracks_ = 1;
 };
 
 }  // namespace hydronet

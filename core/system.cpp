@@ -154,9 +154,11 @@ SystemModel System::build(const Registry& registry, const BuildOptions& options)
   BuildOptions freq_opts = options;
   freq_opts.distributed_as_lumped_segments = 0;
   m.network = std::make_shared<const Network>(netlist_->build(registry, freq_opts));
-  BuildOptions lumped_opts = freq_opts;
-  lumped_opts.distributed_as_lumped_segments = lumped_segments_;
-  m.lumped_network = std::make_shared<const Network>(netlist_->build(registry, lumped_opts));
+  if (!options.skip_lumped_network) {
+    BuildOptions lumped_opts = freq_opts;
+    lumped_opts.distributed_as_lumped_segments = lumped_segments_;
+    m.lumped_network = std::make_shared<const Network>(netlist_->build(registry, lumped_opts));
+  }
   Diagnostics d;
   const std::vector<std::string> mech = mechanical_nodes(*m.network);
   std::set<std::string> attached;

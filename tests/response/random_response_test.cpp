@@ -227,11 +227,15 @@ TEST_F(RandomResponseTruck, GridRefinementConvergesToFineFixedGrid) {
   const RandomResponse& r = *res_;
   const RandomResponseOptions defaults;
   EXPECT_TRUE(r.converged);
-  EXPECT_GT(r.grid_points, defaults.initial_points);
   EXPECT_LT(r.last_change, 1e-3);
   EXPECT_GT(r.last_change, 0.0);
-  // Refinement doubles the intervals: 257, 513, 1025, ...
-  EXPECT_EQ((r.grid_points - 1) % (defaults.initial_points - 1), 0);
+  // The grid spans the 23 ISO bands 0.5-80 Hz; refinement doubles the
+  // intervals per band from points_per_band: 23 * 8 + 1, 23 * 16 + 1, ...
+  const int intervals = r.grid_points - 1;
+  EXPECT_EQ(intervals % (23 * defaults.points_per_band), 0) << r.grid_points;
+  const int ratio = intervals / (23 * defaults.points_per_band);
+  EXPECT_GE(ratio, 2);
+  EXPECT_EQ(ratio & (ratio - 1), 0) << "a power of two";
   const VehicleModel& v = sys_->vehicle;
   const int roll = v.dof_index("roll"), heave = v.dof_index("heave");
   ASSERT_GE(roll, 0);
