@@ -36,7 +36,7 @@ file(GLOB HYDRONET_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 add_library(hydronet_core STATIC ${HYDRONET_CORE_SOURCES})
 target_include_directories(hydronet_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(hydronet_core PUBLIC JSON_DIAGNOSTICS=1)
-target_link_libraries(hydronet_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json KLU::KLU
+target_link_libraries(hydronet_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json KLU::KLU Threads::Threads
   PRIVATE hydronet_warnings)
 set_target_properties(hydronet_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -50,11 +50,28 @@ set_target_properties(hydronet_components PROPERTIES POSITION_INDEPENDENT_CODE O
 add_library(hydronet::hydronet INTERFACE IMPORTED GLOBAL)
 target_link_libraries(hydronet::hydronet INTERFACE hydronet_components)
 
-# The command-line tool.
+# The command-line tool: the commands in a library shared with the MPI driver.
 file(GLOB HYDRONET_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
-add_executable(hydronet ${HYDRONET_CLI_SOURCES})
-target_link_libraries(hydronet PRIVATE hydronet_components CLI11::CLI11 hydronet_warnings)
-target_compile_definitions(hydronet PRIVATE HYDRONET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+list(REMOVE_ITEM HYDRONET_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+add_library(hydronet_cli STATIC ${HYDRONET_CLI_SOURCES})
+target_link_libraries(hydronet_cli PUBLIC hydronet_components CLI11::CLI11 PRIVATE hydronet_warnings)
+target_compile_definitions(hydronet_cli PRIVATE HYDRONET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_executable(hydronet cli/main.cpp)
+target_link_libraries(hydronet PRIVATE hydronet_cli hydronet_warnings)
+
+# hydronet_mpi: `sweep` split over MPI ranks, one result file on rank 0.
+# Optional: built when an MPI implementation is found (OpenMPI from Debian).
+option(HYDRONET_MPI "Build the MPI sweep driver hydronet_mpi when MPI is found" ON)
+if(HYDRONET_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    add_executable(hydronet_mpi cli/mpi/hydronet_mpi.cpp)
+    target_link_libraries(hydronet_mpi PRIVATE hydronet_cli MPI::MPI_CXX hydronet_warnings)
+    message(STATUS "hydronet: MPI ${MPI_CXX_VERSION} found; building hydronet_mpi")
+  else()
+    message(STATUS "hydronet: no MPI found; hydronet_mpi is not built (apt install libopenmpi-dev openmpi-bin)")
+  endif()
+endif()
 
 include(HydronetRegression)
 
@@ -64,7 +81,10 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS hydronet EXPORT hydronetTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY netlists/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hydronet/netlists)
-install(FILES tools/plot_response.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hydronet/tools)
+install(FILES tools/plot_response.py tools/plot_sweep.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hydronet/tools)
+if(TARGET hydronet_mpi)
+  install(TARGETS hydronet_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(EXPORT hydronetTargets NAMESPACE hydronet:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hydronet)
 set_target_properties(hydronet PROPERTIES EXPORT_NAME cli)
 configure_package_config_file(cmake/hydronetConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/hydronetConfig.cmake

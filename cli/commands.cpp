@@ -54,6 +54,7 @@ Commands::Commands(CLI::App& app) {
   add_design_commands(app);
   add_response_command(app);
   add_regress_command(app);
+  add_sweep_commands(app);
 }
 
 int Commands::run() {
@@ -67,6 +68,9 @@ int Commands::run() {
   if (*design_) return run_design();
   if (*response_) return run_response();
   if (*regress_) return run_regress();
+  if (*sweep_) return run_sweep();
+  if (*merge_) return run_merge();
+  if (*select_) return run_select();
   return 2;
 }
 

@@ -4,10 +4,35 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "core/sweep.hpp"
+
 namespace hydronet::cli {
+
+// How `sweep` is split over processes: the default is one process; the MPI
+// driver (cli/mpi/hydronet_mpi.cpp) sets rank, size and a gather.
+struct Distribution {
+  int rank = 0, size = 1;
+  // Collective: every rank's points, on rank 0 (sorted by index); empty elsewhere.
+  std::function<std::vector<SweepPoint>(const std::vector<SweepPoint>&, std::size_t num_metrics)> gather;
+  // Collective: true on every rank when any rank passes true.
+  std::function<bool(bool)> any;
+};
+
+struct SweepOptions {
+  std::vector<std::string> vary, limits, inputs;
+  std::string metrics, select_metrics, group_by;
+  std::string road = "gravel", coherence = "isotropic";
+  double speed_kmh = 0, f_min_hz = 0.5, f_max_hz = 80.0, tolerance = 1e-3;
+  int jobs = 0;  // 0: every core
+  long budget = -1;
+  std::string shard, checkpoint, csv, plot_dir;
+  bool resume = false, quiet = false, progress = false, no_progress = false;
+};
 
 struct FrequencyOptions {
   std::string list;   // --freq-hz
@@ -24,10 +49,14 @@ struct ResponseOptions {
   double f_min_hz = 0.5, f_max_hz = 80.0;
 };
 
+// The whole command line; `distribution` splits `sweep` over MPI ranks.
+int main_entry(int argc, char** argv, Distribution distribution);
+
 class Commands {
  public:
   explicit Commands(CLI::App& app);
   int run();
+  void set_distribution(Distribution d) { distribution_ = std::move(d); }
 
  private:
   int run_impedance();
@@ -44,6 +73,11 @@ class Commands {
   int run_response();
   void add_regress_command(CLI::App& app);  // regress_command.cpp
   int run_regress();
+  void add_sweep_commands(CLI::App& app);  // sweep_command.cpp
+  int run_sweep();
+  int run_merge();
+  int run_select();
+  int finish_sweep(SweepResult& result, const std::string& label, const std::string& time_note);
 
   CLI::App* impedance_ = nullptr;
   CLI::App* transfer_ = nullptr;
@@ -55,6 +89,11 @@ class Commands {
   CLI::App* design_ = nullptr;
   CLI::App* response_ = nullptr;
   CLI::App* regress_ = nullptr;
+  CLI::App* sweep_ = nullptr;
+  CLI::App* merge_ = nullptr;
+  CLI::App* select_ = nullptr;
+  SweepOptions sweep_opts_;
+  Distribution distribution_;
   std::vector<std::string> golden_files_;
   bool update_ = false;
   ResponseOptions response_opts_;

@@ -1,47 +1,4 @@
-// hydronet command line. Exit codes: 0 success, 2 bad input or arguments
-// (message on stderr), 1 internal error. See docs/cli.md.
-#include <CLI/CLI.hpp>
-
-#include <cmath>
-#include <cstdio>
-#include <iostream>
-#include <string>
-#include <vector>
-
+// hydronet: the command-line tool (cli/entry.cpp has the commands).
 #include "cli/commands.hpp"
-#include "core/diagnostics.hpp"
 
-int main(int argc, char** argv) {
-  CLI::App app{"hydronet: lumped-parameter hydraulic networks in the frequency domain"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "hydronet 0.1.0");
-  hydronet::cli::Commands commands(app);
-  // CLI11 reports a misspelt subcommand as "A subcommand is required"; name it.
-  if (argc > 1 && argv[1][0] != '-') {
-    std::vector<std::string> names;
-    for (const auto* sub : app.get_subcommands({})) names.push_back(sub->get_name());
-    bool known = false;
-    for (const auto& n : names) known = known || n == argv[1];
-    if (!known) {
-      std::cerr << "hydronet: error: unknown subcommand '" << argv[1] << "'"
-                << hydronet::did_you_mean(argv[1], names)
-                << "; subcommands: " << hydronet::join(names) << "\n";
-      return 2;
-    }
-  }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
-  try {
-    return commands.run();
-  } catch (const hydronet::InputError& e) {
-    std::cerr << "hydronet: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "hydronet: internal error: " << e.what() << "\n";
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return hydronet::cli::main_entry(argc, argv, {}); }
