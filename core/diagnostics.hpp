@@ -62,4 +62,6 @@ namespace hydronet {
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
 // "a, b, c"
 std::string join(const std::vector<std::string>& items, const std::string& sep = ", ");
+// "a,b,,c" -> {"a", "b", "", "c"} (empty fields kept).
+std::vector<std::string> split(const std::string& text, char sep);
 }  // namespace hydronet

@@ -8,21 +8,6 @@
 namespace hydronet {
 
 namespace {
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == sep) {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-
 bool to_number(const std::string& s, double& v) {
   if (s.empty()) return false;
   char* end = nullptr;

@@ -36,21 +36,6 @@ std::optional<double> to_number(const std::string& t) {
   return v;
 }
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == sep) {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-
 std::vector<std::string> keys_of(const std::vector<MetricInfo>& m) {
   std::vector<std::string> out;
   for (const auto& x : m) out.push_back(x.key);
