@@ -61,5 +61,3 @@ void BM_PortImpedance_Dense(benchmark::State& state) { run(state, hydronet::Solv
 
 BENCHMARK(BM_PortImpedance_Klu)->Arg(7)->Arg(28)->Arg(112)->Arg(448);
 BENCHMARK(BM_PortImpedance_Dense)->Arg(7)->Arg(28)->Arg(112);
-
-BENCHMARK_MAIN();

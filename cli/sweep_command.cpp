@@ -208,6 +208,8 @@ int Commands::finish_sweep(SweepResult& r, const std::string& label, const std::
       const std::string name = r.metrics[k].key + " [" + r.metrics[k].unit + "]";
       std::printf("%-36s %12.5e %12.5e  %s\n", name.c_str(), lo, hi, point_label(r, at).c_str());
     }
+  }
+  {
     if (r.selection) {
       const Selection& s = *r.selection;
       std::printf("\nBest compromise: the feasible point with the largest mean eta = (max - x)/(max - min) over %zu indexes\n",
@@ -268,6 +270,8 @@ int Commands::run_sweep() {
     if (!found) throw InputError("--group-by " + o.group_by + ": not one of the --vary variables");
   }
 
+  // The plot directory may hold the outputs and so the checkpoint.
+  if (!o.plot_dir.empty()) std::filesystem::create_directories(o.plot_dir);
   // Checkpoint: explicit, or beside the first output; one per rank under MPI.
   std::string ck = o.checkpoint;
   if (ck.empty() && !json_out_.empty()) ck = json_out_ + ".checkpoint";

@@ -608,7 +608,7 @@ SweepCheckpoint::SweepCheckpoint(const std::string& path, const std::string& fin
     if (keep != text.size()) fs::resize_file(path, keep, ec);
   }
   file_ = std::fopen(path.c_str(), "ab");
-  if (!file_) throw InputError(path + ": cannot open the checkpoint for writing");
+  if (!file_) throw InputError(path + ": cannot open the checkpoint for writing (does its directory exist?)");
   if (fresh || std::filesystem::file_size(path, ec) == 0) {
     const json h = {{"checkpoint", "hydronet-sweep/1"},
                     {"fingerprint", fingerprint},

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# The damper-valve design study of Ding et al. (2016) sec. 5.4 (Figs. 13-21) on
+# the shipped HIS truck. Each study is one `hydronet sweep` command (printed
+# before it runs; docs/design-study.md lists them); the figures go to
+# OUT/<study>/ as PNG and SVG with the sweep's JSON and CSV.
+#   tools/design_study.sh [--out DIR] [--jobs N] [STUDY ...]
+#   STUDY: rt-rb (Figs. 13-17) | ra (Figs. 18-19) | radar (Fig. 20)
+#          | feasible (feasible set, best compromise) | pw (Fig. 21) | all (default)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+out=out/design-study
+jobs=0
+studies=()
+while (($#)); do
+  case "$1" in
+    --out) out="$2"; shift 2 ;;
+    --jobs) jobs="$2"; shift 2 ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    *) studies+=("$1"); shift ;;
+  esac
+done
+((${#studies[@]})) || studies=(all)
+
+hydronet=${HYDRONET:-build/hydronet}
+system=netlists/systems/tri_axle_his.json
+# The indexes of the paper's radar chart (Fig. 20).
+radar=roll_angle,pitch_angle,a_w,sws.fl,sws.fr,sws.rl,sws.rr,dlc.fl,dlc.fr,dlc.rl,dlc.rr
+
+run() {
+  local name="$1"; shift
+  mkdir -p "$out/$name"
+  local cmd=("$hydronet" sweep "$system" "$@" --jobs "$jobs" --quiet
+             --json "$out/$name/sweep.json" --csv "$out/$name/sweep.csv" --plot "$out/$name")
+  echo "+ ${cmd[*]}" >&2
+  "${cmd[@]}"
+}
+
+study() {
+  case "$1" in
+    rt-rb)  # Figs. 13-17: top and bottom direction-damper loss coefficients, R_A = 0.
+      run rt_rb --vary R_T=0.1e9:10e9:21:log --vary R_B=0.5e9:50e9:21:log ;;
+    ra)     # Figs. 18-19: the roll damper valve from 0 to 10e9 at R_T = 1e9, R_B = 6e9.
+      run ra --set R_T=1e9 --set R_B=6e9 --vary R_A=0:10e9:21 ;;
+    radar)  # Fig. 20: normalised indexes eta for six roll-damper settings at P_W = 2.0 MPa.
+      run radar --set P_W=2.0e6 --set R_T=1e9 --set R_B=6e9 --vary R_A=0,0.2e9,1e9,1.6e9,5e9,10e9 \
+          --select-metrics "$radar" ;;
+    feasible)  # Feasible set under an upper limit on RAD, and its best compromise.
+      run feasible --vary R_T=0.25e9:4e9:5:log --vary R_B=1.5e9:24e9:5:log --vary R_A=0,0.4e9,1.6e9,6.4e9 \
+          --limit 'roll_angle<=4.5e-3' --select-metrics "$radar" ;;
+    pw)     # Fig. 21: the best compromise for P_W = 2.0, 1.5, 1.0, 0.5 MPa (P_P = 0.4 MPa, see docs).
+      run pw --set P_P=0.4e6 --vary P_W=2.0e6,1.5e6,1.0e6,0.5e6 --vary R_T=0.25e9:4e9:5:log \
+          --vary R_B=1.5e9:24e9:5:log --vary R_A=0,0.4e9,1.6e9,6.4e9 --group-by P_W --select-metrics "$radar" ;;
+    all) for s in rt-rb ra radar feasible pw; do study "$s"; done ;;
+    *) echo "design_study.sh: unknown study '$1' (rt-rb, ra, radar, feasible, pw, all)" >&2; exit 2 ;;
+  esac
+}
+
+for s in "${studies[@]}"; do study "$s"; done
