@@ -39,3 +39,22 @@ add_test(NAME examples.regression_project
           -P ${PROJECT_SOURCE_DIR}/examples/regression_project/run_example.cmake)
 add_test(NAME examples.truck_system
   COMMAND example_truck_system ${PROJECT_SOURCE_DIR}/netlists/systems/tri_axle_his.json R_A=1.6e9)
+
+# The MPI sweep driver on 2 ranks against the single-process run (when built).
+if(TARGET hydronet_mpi)
+  add_test(NAME mpi.sweep_two_ranks
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/sweep_two_ranks.sh $<TARGET_FILE:hydronet> $<TARGET_FILE:hydronet_mpi>
+            ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/mpi_sweep
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # OpenMPI refuses root without these (CI containers run as root).
+  set_tests_properties(mpi.sweep_two_ranks PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endif()
+
+# The design-study figures regenerate from one command each (tools/design_study.sh).
+foreach(study IN ITEMS rt-rb radar)
+  add_test(NAME study.${study}
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/study/check_study.sh ${study} ${CMAKE_CURRENT_BINARY_DIR}/design-study
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(study.${study} PROPERTIES ENVIRONMENT "HYDRONET=$<TARGET_FILE:hydronet>")
+endforeach()
