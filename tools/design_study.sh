@@ -3,20 +3,23 @@
 # the shipped HIS truck. Each study is one `hydronet sweep` command (printed
 # before it runs; docs/design-study.md lists them); the figures go to
 # OUT/<study>/ as PNG and SVG with the sweep's JSON and CSV.
-#   tools/design_study.sh [--out DIR] [--jobs N] [STUDY ...]
+#   tools/design_study.sh [--out DIR] [--jobs N] [--docs] [STUDY ...]
 #   STUDY: rt-rb (Figs. 13-17) | ra (Figs. 18-19) | radar (Fig. 20)
 #          | feasible (feasible set, best compromise) | pw (Fig. 21) | all (default)
+#   --docs: also copy the PNGs shown in docs/design-study.md to docs/figures/design-study/
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 out=out/design-study
 jobs=0
+docs=0
 studies=()
 while (($#)); do
   case "$1" in
     --out) out="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    --docs) docs=1; shift ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
     *) studies+=("$1"); shift ;;
   esac
 done
@@ -57,3 +60,14 @@ study() {
 }
 
 for s in "${studies[@]}"; do study "$s"; done
+
+# The figures docs/design-study.md shows, as docs/figures/design-study/<study>_<figure>.png.
+if ((docs)); then
+  shown=(rt_rb/contour_roll_angle rt_rb/contour_a_w rt_rb/contour_pitch_angle rt_rb/contour_roll_angle_vs_pad_aw
+         rt_rb/dlc_sws_vs_rad ra/lines_body ra/lines_dlc radar/radar feasible/feasible feasible/radar
+         pw/optimum_by_group pw/radar_optimum)
+  mkdir -p docs/figures/design-study
+  for f in "${shown[@]}"; do
+    if [ -f "$out/$f.png" ]; then cp "$out/$f.png" "docs/figures/design-study/${f//\//_}.png"; fi
+  done
+fi
