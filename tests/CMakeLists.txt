@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB_RECURSE HYDRONET_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(FILTER HYDRONET_TEST_SOURCES EXCLUDE REGEX "/alloc/")  # its own executable, below
 add_executable(hydronet_tests ${HYDRONET_TEST_SOURCES} support/test_support.cpp)
 target_link_libraries(hydronet_tests PRIVATE hydronet_components GTest::gtest GTest::gtest_main
   hydronet_warnings)
@@ -58,3 +59,10 @@ foreach(study IN ITEMS rt-rb radar)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(study.${study} PROPERTIES ENVIRONMENT "HYDRONET=$<TARGET_FILE:hydronet>")
 endforeach()
+
+# "No allocation per frequency", counted: malloc is interposed for this whole
+# process, so it is its own executable.
+add_executable(hydronet_alloc_tests alloc/no_allocation_test.cpp)
+target_link_libraries(hydronet_alloc_tests PRIVATE hydronet_components GTest::gtest GTest::gtest_main hydronet_warnings)
+target_compile_definitions(hydronet_alloc_tests PRIVATE HYDRONET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(hydronet_alloc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
