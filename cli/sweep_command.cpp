@@ -343,6 +343,9 @@ int Commands::run_sweep() {
     }
     points = std::move(all);
     shard = {0, 1};
+    const double t = progress.seconds();  // until every rank is done
+    std::snprintf(note, sizeof note, "%zu points on %d ranks x %d thread%s in %.2f s (%.1f points/s)", points.size(),
+                  dist.size, jobs, jobs == 1 ? "" : "s", t, t > 0 ? static_cast<double>(points.size()) / t : 0.0);
   }
   SweepResult result = SweepResult::from(ev, shard, std::move(points));
   const int code = finish_sweep(result, "sweep", note);
