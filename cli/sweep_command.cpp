@@ -5,6 +5,7 @@
 // Exit codes: 0 done; 2 bad input; 3 results written but some points failed;
 // 4 unfinished on purpose (--budget), checkpoint kept; 130 interrupted
 // (SIGINT/SIGTERM), checkpoint kept. Continue both with --resume.
+#include <time.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -30,11 +31,24 @@ using nlohmann::json;
 namespace {
 
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_signal(int) {
-  g_interrupted = true;
-  // A second Ctrl-C ends the process at once.
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+std::atomic<long long> g_first_signal_ns{0};
+long long monotonic_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_MONOTONIC, &t);  // async-signal-safe
+  return static_cast<long long>(t.tv_sec) * 1000000000LL + t.tv_nsec;
+}
+extern "C" void on_signal(int sig) {
+  const long long now = monotonic_ns();
+  if (!g_interrupted.exchange(true)) {
+    g_first_signal_ns = now;
+    return;
+  }
+  // A second Ctrl-C ends the process at once; one that follows the first within
+  // 0.5 s is the same interrupt (`timeout` signals the process and its group).
+  if (now - g_first_signal_ns > 500000000LL) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
 }
 
 struct SignalGuard {
@@ -264,11 +278,8 @@ int Commands::run_sweep() {
     shard = {dist.rank, dist.size};
   }
   const SweepEvaluator ev(spec, default_registry());
-  if (!o.group_by.empty()) {
-    bool found = false;
-    for (const auto& v : spec.variables) found = found || v.name == o.group_by;
-    if (!found) throw InputError("--group-by " + o.group_by + ": not one of the --vary variables");
-  }
+  // Selection names (--limit, --group-by, --select-metrics) are checked before any work.
+  check_selection(ev, selection_spec(o));
 
   // The plot directory may hold the outputs and so the checkpoint.
   if (!o.plot_dir.empty()) std::filesystem::create_directories(o.plot_dir);

@@ -115,7 +115,7 @@ json SweepSpec::to_json() const {
 }
 
 std::vector<MetricInfo> resolve_metrics(const std::vector<MetricInfo>& available,
-                                        const std::vector<std::string>& requested) {
+                                        const std::vector<std::string>& requested, const std::string& option) {
   std::vector<std::string> req = requested;
   if (req.empty())
     req = {"roll_angle", "suspension_roll_angle", "pitch_angle", "heave_acceleration", "a_w", "sws.*", "dlc.*"};
@@ -137,10 +137,10 @@ std::vector<MetricInfo> resolve_metrics(const std::vector<MetricInfo>& available
     }
     // The default list names what a vehicle may lack (no roll DOF, no struts).
     if (!found && !defaults)
-      throw InputError("--metrics " + r + ": not a metric of this system" + did_you_mean(r, keys_of(available)) +
+      throw InputError(option + " " + r + ": not a metric of this system" + did_you_mean(r, keys_of(available)) +
                        "; metrics: " + join(keys_of(available)) + " (or 'all', or a prefix such as 'dlc.*')");
   }
-  if (out.empty()) throw InputError("--metrics: the system has none of the requested metrics");
+  if (out.empty()) throw InputError(option + ": the system has none of the requested metrics");
   return out;
 }
 
@@ -177,12 +177,13 @@ SweepEvaluator::SweepEvaluator(SweepSpec spec, const Registry& registry)
         if (!(x > 0)) throw InputError("--vary " + v.spec + ": speed " + format_number(x) + " km/h must be > 0");
       continue;
     }
-    System probe = base_;
-    try {
-      probe.set(v.name, v.values.front());
-    } catch (const InputError& e) {
-      throw InputError("--vary " + v.spec + ": " + e.what());
-    }
+    std::vector<std::string> defined;
+    if (const Netlist* nl = base_.netlist())
+      for (const auto& kv : nl->parameters()) defined.push_back(kv.first);
+    for (const auto& kv : base_.vehicle().parameters()) defined.push_back(kv.first);
+    if (std::find(defined.begin(), defined.end(), v.name) == defined.end())
+      throw InputError("--vary " + v.spec + ": " + spec_.system + " (its netlist and vehicle) defines no parameter '" +
+                       v.name + "'" + did_you_mean(v.name, defined) + "; parameters: " + join(defined) + ", or speed_kmh");
   }
   if (points > 1e8) throw InputError("--vary: " + format_number(points) + " points is more than 1e8");
   // The metrics from the system as given (built once: a broken system fails here, not per point).
@@ -191,7 +192,9 @@ SweepEvaluator::SweepEvaluator(SweepSpec spec, const Registry& registry)
   const SystemModel m = base_.build(registry_, bo);
   metrics_ = resolve_metrics(random_response_metrics(m.vehicle), spec_.metrics);
 
-  std::string bytes = spec_.to_json().dump() + "\n";
+  json canonical = spec_.to_json();
+  canonical.erase("system");
+  std::string bytes = canonical.dump() + "\n";
   for (const auto& k : metrics_) bytes += k.key + ",";
   for (const auto& f : base_.files()) bytes += "\n" + sha256_file(f);
   fingerprint_ = sha256_hex(bytes);
@@ -319,6 +322,7 @@ SweepResult SweepResult::from(const SweepEvaluator& ev, Shard shard, std::vector
   r.num_points = ev.num_points();
   r.shard = shard;
   r.points = std::move(points);
+  std::sort(r.points.begin(), r.points.end(), [](const SweepPoint& a, const SweepPoint& b) { return a.index < b.index; });
   return r;
 }
 
@@ -461,6 +465,10 @@ std::string SweepResult::to_csv() const {
 
 SweepLimit SweepLimit::parse(const std::string& text) {
   SweepLimit l;
+  for (const char* op : {">=", ">", "<"})
+    if (text.find(op) != std::string::npos && !(std::string(op) == "<" && text.find("<=") != std::string::npos))
+      throw InputError("--limit " + text + ": only upper limits METRIC<=VALUE are supported (every index is "
+                       "smaller-is-better), not '" + op + "'");
   auto pos = text.find("<=");
   std::size_t skip = 2;
   if (pos == std::string::npos) {
@@ -479,8 +487,8 @@ SweepLimit SweepLimit::parse(const std::string& text) {
 Selection select_points(const SweepResult& r, const SelectionSpec& spec) {
   Selection sel;
   sel.spec = spec;
-  const std::vector<MetricInfo> chosen = resolve_metrics(r.metrics, spec.metrics.empty() ? std::vector<std::string>{"all"}
-                                                                                        : spec.metrics);
+  const std::vector<MetricInfo> chosen = resolve_metrics(
+      r.metrics, spec.metrics.empty() ? std::vector<std::string>{"all"} : spec.metrics, "--select-metrics");
   std::vector<int> cols;
   for (const auto& m : chosen) {
     sel.metrics.push_back(m.key);
@@ -557,6 +565,14 @@ Selection select_points(const SweepResult& r, const SelectionSpec& spec) {
     }
   }
   return sel;
+}
+
+void check_selection(const SweepEvaluator& ev, const SelectionSpec& spec) {
+  if (spec.empty()) return;
+  SweepResult probe;  // no points: only the names are checked
+  probe.variables = ev.spec().variables;
+  probe.metrics = ev.metrics();
+  (void)select_points(probe, spec);
 }
 
 // ---------------------------------------------------------------- merging shards

@@ -55,8 +55,10 @@ struct SweepSpec {
 // Metric keys: "all", a key of random_response(), or a prefix pattern
 // ("dlc.*"). The default (empty request) is the paper's Table 1: roll_angle,
 // suspension_roll_angle, pitch_angle, heave_acceleration, a_w, sws.*, dlc.*.
+// `option` names the option in messages.
 std::vector<MetricInfo> resolve_metrics(const std::vector<MetricInfo>& available,
-                                        const std::vector<std::string>& requested);
+                                        const std::vector<std::string>& requested,
+                                        const std::string& option = "--metrics");
 
 struct SweepPoint {
   long index = -1;
@@ -82,7 +84,8 @@ class SweepEvaluator {
   const SweepSpec& spec() const { return spec_; }
   const std::vector<MetricInfo>& metrics() const { return metrics_; }
   long num_points() const { return spec_.num_points(); }
-  // sha256 over the canonical spec, the metric list and every input file's
+  // sha256 over the canonical spec (without the system's path, so that shards
+  // run from other checkouts merge), the metric list and every input file's
   // bytes: checkpoints and shards of different sweeps are never mixed.
   const std::string& fingerprint() const { return fingerprint_; }
   SweepPoint evaluate(long index) const;
@@ -159,6 +162,9 @@ struct SweepResult {
 
 // eta_k(x) = (max_k - x_k)/(max_k - min_k) over the feasible set (1 when max = min).
 Selection select_points(const SweepResult& result, const SelectionSpec& spec);
+// Checks the names in `spec` against the sweep's metrics and variables before
+// anything is evaluated (InputError as select_points would throw).
+void check_selection(const SweepEvaluator& evaluator, const SelectionSpec& spec);
 
 // One result from the shards of one sweep: same fingerprint, every point once.
 SweepResult merge_sweep_results(const std::vector<SweepResult>& shards, const std::vector<std::string>& files);
