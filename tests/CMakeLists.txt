@@ -66,3 +66,6 @@ add_executable(hydronet_alloc_tests alloc/no_allocation_test.cpp)
 target_link_libraries(hydronet_alloc_tests PRIVATE hydronet_components GTest::gtest GTest::gtest_main hydronet_warnings)
 target_compile_definitions(hydronet_alloc_tests PRIVATE HYDRONET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hydronet_alloc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+add_test(NAME examples.design_sweep
+  COMMAND example_design_sweep ${PROJECT_SOURCE_DIR}/netlists/systems/tri_axle_his.json)
+set_tests_properties(examples.design_sweep PROPERTIES PASS_REGULAR_EXPRESSION "best compromise R_A = ")
