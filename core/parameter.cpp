@@ -1,9 +1,10 @@
 #include "core/parameter.hpp"
 
-#include "core/json_io.hpp"
-
 #include <cmath>
 #include <stdexcept>
+
+#include "core/expression.hpp"
+#include "core/json_io.hpp"
 
 namespace hydronet {
 
@@ -194,25 +195,30 @@ ParamValues read_params(const std::vector<ParamSpec>& specs, const nlohmann::jso
       out.set(spec.name, v);
       continue;
     }
-    // Real / Integer: a JSON number, or "$NAME" of a named parameter.
+    // Real / Integer: a JSON number, "$NAME" of a named parameter, or an
+    // expression of named parameters ("-$l_tf", "$x_pivot + $b_wm"; expression.hpp).
     bool have = false;
+    const bool is_expression = j.is_string() && j.get<std::string>().find('$') != std::string::npos;
     if (j.is_number()) {
       v.real = j.get<double>();
       have = true;
-    } else if (j.is_string() && !j.get<std::string>().empty() && j.get<std::string>()[0] == '$') {
-      const std::string ref = j.get<std::string>().substr(1);
-      v.reference = "$" + ref;
-      auto p = table.find(ref);
-      if (p == table.end()) {
-        std::vector<std::string> defined;
-        for (const auto& kv : table) defined.push_back(kv.first);
+    } else if (is_expression) {
+      const std::string text = j.get<std::string>();
+      v.reference = text;
+      const ExpressionValue e = evaluate_expression(text, table);
+      std::vector<std::string> defined;
+      for (const auto& kv : table) defined.push_back(kv.first);
+      for (const auto& ref : e.undefined)
         diags.error(where.file, v.pointer, where.component,
-                    spec.name + " = \"$" + ref + "\" refers to undefined parameter '" + ref + "'" +
+                    spec.name + " = \"" + text + "\" refers to undefined parameter '" + ref + "'" +
                         did_you_mean(ref, defined) +
-                        (defined.empty() ? "; the netlist defines no parameters"
-                                         : "; defined: " + join(defined)));
-      } else {
-        v.real = p->second.value;
+                        (defined.empty() ? "; the netlist defines no parameters" : "; defined: " + join(defined)));
+      if (!e.error.empty())
+        diags.error(where.file, v.pointer, where.component,
+                    spec.name + " = \"" + text + "\" is not a valid expression: " + e.error +
+                        " (numbers, $NAME, + - * / and parentheses)");
+      if (e.ok) {
+        v.real = e.value;
         have = true;
       }
     } else {

@@ -93,9 +93,12 @@ std::string components_markdown(const Registry& registry) {
 
 json netlist_schema(const Registry& registry) {
   json defs;
-  defs["parameter_reference"] = {{"type", "string"},
-                                 {"pattern", "^\\$[A-Za-z_][A-Za-z0-9_]*$"},
-                                 {"description", "\"$NAME\": the value of the named parameter"}};
+  defs["parameter_reference"] = {
+      {"type", "string"},
+      {"pattern", "^[-+*/(). 0-9eE]*\\$[A-Za-z_][A-Za-z0-9_]*[-+*/(). 0-9eE$A-Za-z_]*$"},
+      {"description",
+       "\"$NAME\": the value of the named parameter, or an expression of named parameters with "
+       "numbers, + - * / and parentheses, e.g. \"-$l_tf\" or \"$x_pivot + $b_wm\""}};
   defs["name"] = {{"type", "string"}, {"pattern", "^[^\\s$/]+$"}};
   defs["fluid"] = params_object_schema(Fluid::specs());
   json type_names = json::array();

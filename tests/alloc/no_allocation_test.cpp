@@ -1,7 +1,9 @@
-// "No allocation in the per-frequency loop", measured: this program (its own
-// executable, tests/CMakeLists.txt) interposes malloc and friends for the whole
-// process, so every heap allocation counts, whether from operator new, Eigen's
-// aligned_malloc or KLU, and counts those made while `t_counting` is set.
+// "No allocation in the per-frequency loop", measured for the coupled vehicle
+// and the random response: this program (its own executable, tests/CMakeLists.txt)
+// interposes malloc and friends for the whole process, so every heap allocation
+// counts, whether from operator new, Eigen's aligned_malloc (which bypasses
+// operator new) or KLU. tests/core/no_allocation_test.cpp covers the network
+// solve alone with operator new and KLU's hooks.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <cstdlib>
 
 #include "components/register.hpp"
-#include "core/ac_solver.hpp"
 #include "core/coupled_response.hpp"
 #include "core/random_response.hpp"
 #include "core/road.hpp"
@@ -114,17 +115,6 @@ TEST(NoAllocation, CoupledResponsePerFrequency) {
     }
   });
   EXPECT_EQ(n, 0) << "allocations in 200 frequencies";
-}
-
-TEST(NoAllocation, PortImpedancePerFrequency) {
-  const SystemModel m = his();
-  PortImpedance z(*m.network, {"I/st7", "II/st7"});
-  Eigen::MatrixXcd zm;
-  z.compute(s_at(1.0), zm);
-  const long n = allocations([&] {
-    for (int k = 0; k < 200; ++k) z.compute(s_at(0.5 + 0.4 * k), zm);
-  });
-  EXPECT_EQ(n, 0);
 }
 
 TEST(NoAllocation, RandomResponseAllocatesPerRefinementNotPerFrequency) {

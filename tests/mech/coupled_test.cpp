@@ -79,8 +79,8 @@ json truck_json(bool struts_on_beams) {
       EXPECT_EQ(s["name"], kCorners[c]);
       const bool left = c % 2 == 0, middle = c < 4;
       s["axle_point"] = {{"body", left ? "beam_left" : "beam_right"},
-                         {"x", middle ? "$x_m" : "$x_r"},
-                         {"y", left ? json("$l_sr") : json(-0.85)}};
+                         {"x", middle ? "$x_pivot + $b_wm" : "$x_pivot - $b_wr"},
+                         {"y", left ? "$l_sr" : "-$l_sr"}};
     }
   return v;
 }

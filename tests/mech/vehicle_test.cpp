@@ -99,8 +99,8 @@ Truck hand_truck(const Vehicle& veh) {
   for (int side = 0; side < 2; ++side) {
     const double y = side == 0 ? ltr : -ltr;
     const int dof = side == 0 ? 9 : 10;
-    const VectorXd gm = beam(dof, y, p("x_m")) - axle(5, 6, ltr, y);
-    const VectorXd gr = beam(dof, y, p("x_r")) - axle(7, 8, ltr, y);
+    const VectorXd gm = beam(dof, y, p("x_pivot") + p("b_wm")) - axle(5, 6, ltr, y);
+    const VectorXd gr = beam(dof, y, p("x_pivot") - p("b_wr")) - axle(7, 8, ltr, y);
     for (const VectorXd* g : {&gm, &gr}) {
       add(t.k, p("k_sb"), *g);
       add(t.c, p("c_sb"), *g);
@@ -117,7 +117,7 @@ Truck hand_truck(const Vehicle& veh) {
     t.cw(3 + i, i) = ct[i];
   }
   // Struts: axle point minus body point.
-  const double xs[3] = {p("x_f"), p("x_m"), p("x_r")};
+  const double xs[3] = {p("x_f"), p("x_pivot") + p("b_wm"), p("x_pivot") - p("b_wr")};
   const double ls[3] = {p("l_sf"), p("l_sr"), p("l_sr")};
   for (int a = 0; a < 3; ++a)
     for (int side = 0; side < 2; ++side) {
