@@ -83,8 +83,12 @@ class Progress {
     const int fill = total_ > 0 ? static_cast<int>(width * static_cast<double>(done_) / static_cast<double>(total_)) : width;
     std::string bar(static_cast<std::size_t>(fill), '#');
     bar.resize(width, '.');
-    std::fprintf(stderr, "\r  %ld/%ld [%s] %3.0f%%  %.1f points/s  ETA %.0f s   ", done_, total_, bar.c_str(),
-                 total_ > 0 ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0, rate, eta);
+    char eta_text[32];
+    if (eta < 60) std::snprintf(eta_text, sizeof eta_text, "%.0f s", eta);
+    else if (eta < 3600) std::snprintf(eta_text, sizeof eta_text, "%d min %02d s", static_cast<int>(eta) / 60, static_cast<int>(eta) % 60);
+    else std::snprintf(eta_text, sizeof eta_text, "%d h %02d min", static_cast<int>(eta) / 3600, static_cast<int>(eta) % 3600 / 60);
+    std::fprintf(stderr, "\r  %ld/%ld [%s] %3.0f%%  %.1f points/s  ETA %s   ", done_, total_, bar.c_str(),
+                 total_ > 0 ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0, rate, eta_text);
     std::fflush(stderr);
     drawn_ = true;
   }

@@ -191,6 +191,8 @@ SweepEvaluator::SweepEvaluator(SweepSpec spec, const Registry& registry)
   bo.skip_lumped_network = true;
   const SystemModel m = base_.build(registry_, bo);
   metrics_ = resolve_metrics(random_response_metrics(m.vehicle), spec_.metrics);
+  // Record the speed actually used (the system's operating point when not given).
+  if (spec_.speed_kmh == 0) spec_.speed_kmh = m.operating_point.speed_kmh;
 
   json canonical = spec_.to_json();
   canonical.erase("system");

@@ -45,7 +45,7 @@ struct SweepSpec {
   std::vector<std::string> metrics;         // requested; empty: Table 1 (see resolve_metrics)
   std::string road = "gravel";
   std::string coherence = "isotropic";
-  double speed_kmh = 0;                     // 0: the system's operating point
+  double speed_kmh = 0;                     // 0: the system's operating point (resolved by SweepEvaluator)
   double f_min_hz = 0.5, f_max_hz = 80.0, tolerance = 1e-3;
   long num_points() const;
   std::vector<double> point_values(long index) const;  // one per variable
