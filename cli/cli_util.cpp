@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
 
 #include "core/frequency_grid.hpp"
 #include "core/json_io.hpp"
@@ -69,5 +71,16 @@ json cplx_json(cplx z) { return json::array({z.real(), z.imag()}); }
 
 double phase_deg(cplx z) { return std::arg(z) * 180.0 / M_PI; }
 
+
+std::string tool_path(const std::string& name) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "hydronet" / "tools" / name;
+    if (fs::exists(installed, ec)) return installed.string();
+  }
+  return std::string(HYDRONET_SOURCE_DIR) + "/tools/" + name;
+}
 
 }  // namespace hydronet::cli

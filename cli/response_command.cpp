@@ -220,7 +220,7 @@ int Commands::run_response() {
   if (!o.plot_dir.empty()) std::filesystem::create_directories(o.plot_dir);
   write_outputs({{json_out_, json_text}, {csv_path, csv_text}});
   if (!o.plot_dir.empty()) {
-    const std::string script = std::string(HYDRONET_SOURCE_DIR) + "/tools/plot_response.py";
+    const std::string script = tool_path("plot_response.py");
     const std::string cmd = "/usr/bin/python3 '" + script + "' '" + csv_path + "' '" + o.plot_dir + "'";
     if (std::system(cmd.c_str()) != 0)
       throw InputError("--plot: the plotting script failed (" + cmd + "); is python3-matplotlib installed? (tools/setup.sh)");

@@ -122,7 +122,7 @@ std::string point_label(const SweepResult& r, long index) {
 
 void run_plot(const std::string& json_path, const std::string& dir) {
   std::filesystem::create_directories(dir);
-  const std::string script = std::string(HYDRONET_SOURCE_DIR) + "/tools/plot_sweep.py";
+  const std::string script = tool_path("plot_sweep.py");
   const std::string cmd = "/usr/bin/python3 '" + script + "' '" + json_path + "' '" + dir + "' > /dev/null";
   if (std::system(cmd.c_str()) != 0)
     throw InputError("--plot: the plotting script failed (" + cmd + "); is python3-matplotlib installed? (tools/setup.sh)");
