@@ -27,6 +27,9 @@ nlohmann::json cplx_json(cplx z);
 // A support script (tools/NAME): beside an installed hydronet
 // (<prefix>/share/hydronet/tools/NAME), else in the source tree it was built from.
 std::string tool_path(const std::string& name);
+// Runs args[0] with args (no shell); quiet sends its stdout to /dev/null.
+// Returns its exit status (-1 when it could not be started or was killed).
+int run_program(const std::vector<std::string>& args, bool quiet);
 double phase_deg(cplx z);
 
 // Runs the per-frequency solves; a singular network is reported against the netlist file.

@@ -82,8 +82,8 @@ std::string sys_label(const std::string& path) { return std::filesystem::path(pa
 
 int Commands::run_response() {
   ResponseOptions& o = response_opts_;
-  if (!(o.f_min_hz > 0) || !(o.f_max_hz > o.f_min_hz))
-    throw InputError("--band-hz / --band-max-hz: need 0 < LOW < HIGH");
+  if (!(o.f_min_hz > 0) || !(o.f_max_hz > o.f_min_hz) || !std::isfinite(o.f_max_hz))
+    throw InputError("--band-hz / --band-max-hz: need 0 < LOW < HIGH, both finite");
   // speed_kmh = 0 means "the system's operating point" only when the option is absent.
   if (response_->get_option("--speed-kmh")->count() > 0 && !(o.speed_kmh > 0 && std::isfinite(o.speed_kmh)))
     throw InputError("--speed-kmh " + format_number(o.speed_kmh) + ": the speed must be > 0 km/h");
@@ -217,13 +217,18 @@ int Commands::run_response() {
       }
     csv_text = csv.str();
   }
-  if (!o.plot_dir.empty()) std::filesystem::create_directories(o.plot_dir);
+  if (!o.plot_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.plot_dir, ec);
+    if (ec || !std::filesystem::is_directory(o.plot_dir, ec))
+      throw InputError("--plot " + o.plot_dir + ": cannot create the directory (" + ec.message() + ")");
+  }
   write_outputs({{json_out_, json_text}, {csv_path, csv_text}});
   if (!o.plot_dir.empty()) {
-    const std::string script = tool_path("plot_response.py");
-    const std::string cmd = "/usr/bin/python3 '" + script + "' '" + csv_path + "' '" + o.plot_dir + "'";
-    if (std::system(cmd.c_str()) != 0)
-      throw InputError("--plot: the plotting script failed (" + cmd + "); is python3-matplotlib installed? (tools/setup.sh)");
+    const std::vector<std::string> args{"/usr/bin/python3", tool_path("plot_response.py"), csv_path, o.plot_dir};
+    if (run_program(args, /*quiet=*/false) != 0)
+      throw InputError("--plot: the plotting script failed (" + join(args, " ") +
+                       "); is python3-matplotlib installed? (tools/setup.sh)");
   }
   return 0;
 }

@@ -120,12 +120,20 @@ std::string point_label(const SweepResult& r, long index) {
   return s.empty() ? "the system as given" : s;
 }
 
+void make_plot_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir, ec))
+    throw InputError("--plot " + dir + ": cannot create the directory (" + ec.message() + ")");
+}
+
+// The plotting script with an argument vector (no shell: any file name is safe).
 void run_plot(const std::string& json_path, const std::string& dir) {
-  std::filesystem::create_directories(dir);
   const std::string script = tool_path("plot_sweep.py");
-  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + json_path + "' '" + dir + "' > /dev/null";
-  if (std::system(cmd.c_str()) != 0)
-    throw InputError("--plot: the plotting script failed (" + cmd + "); is python3-matplotlib installed? (tools/setup.sh)");
+  const std::vector<std::string> args{"/usr/bin/python3", script, json_path, dir};
+  if (run_program(args, /*quiet=*/true) != 0)
+    throw InputError("--plot: the plotting script failed (" + join(args, " ") +
+                     "); is python3-matplotlib installed? (tools/setup.sh)");
 }
 
 void add_selection_options(CLI::App* c, SweepOptions& o) {
@@ -139,7 +147,7 @@ void add_output_options(CLI::App* c, std::string& json_out, SweepOptions& o) {
   c->add_option("--json", json_out, "Write the result (format hydronet-sweep/1) to FILE");
   c->add_option("--csv", o.csv, "Write one CSV row per point to FILE");
   c->add_option("--plot", o.plot_dir, "Draw the design-study figures (PNG and SVG) into DIR (tools/plot_sweep.py)");
-  c->add_flag("--quiet", o.quiet, "Print only the summary line");
+  c->add_flag("--quiet", o.quiet, "Print the header, the summary and the best compromise, not the table of metrics");
 }
 
 SelectionSpec selection_spec(const SweepOptions& o) {
@@ -249,10 +257,20 @@ int Commands::finish_sweep(SweepResult& r, const std::string& label, const std::
   }
   std::string json_path = json_out_;
   if (json_path.empty() && !o.plot_dir.empty()) json_path = (std::filesystem::path(o.plot_dir) / "sweep.json").string();
-  if (!o.plot_dir.empty()) std::filesystem::create_directories(o.plot_dir);
-  write_outputs({{json_path, json_path.empty() ? "" : r.to_json().dump(1) + "\n"},
-                 {o.csv, o.csv.empty() ? "" : r.to_csv()}});
-  if (!o.plot_dir.empty()) run_plot(json_path, o.plot_dir);
+  if (!o.plot_dir.empty()) make_plot_dir(o.plot_dir);
+  const std::string text =
+      json_path.empty() ? "" : r.to_json().dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  write_outputs({{json_path, text}, {o.csv, o.csv.empty() ? "" : r.to_csv()}});
+  if (!o.plot_dir.empty()) {
+    try {
+      run_plot(json_path, o.plot_dir);
+    } catch (const InputError&) {
+      // All or nothing: a failed plot leaves no result behind (a sweep keeps its checkpoint).
+      for (const std::string& f : {json_path, o.csv})
+        if (!f.empty()) std::remove(f.c_str());
+      throw;
+    }
+  }
   return failed > 0 ? 3 : 0;
 }
 
@@ -272,7 +290,9 @@ int Commands::run_sweep() {
   spec.f_min_hz = o.f_min_hz;
   spec.f_max_hz = o.f_max_hz;
   spec.tolerance = o.tolerance;
-  if (o.jobs < 0) throw InputError("--jobs " + std::to_string(o.jobs) + ": need 1 or more (0: every core)");
+  if (o.jobs < 0 || o.jobs > kMaxSweepJobs)
+    throw InputError("--jobs " + std::to_string(o.jobs) + ": need 1 to " + std::to_string(kMaxSweepJobs) +
+                     " (0: every core)");
   if (o.budget < -1) throw InputError("--budget: need N >= 0");
   (void)selection_spec(o);  // parse --limit before the work
   Shard shard;
@@ -286,11 +306,13 @@ int Commands::run_sweep() {
   check_selection(ev, selection_spec(o));
 
   // The plot directory may hold the outputs and so the checkpoint.
-  if (!o.plot_dir.empty()) std::filesystem::create_directories(o.plot_dir);
-  // Checkpoint: explicit, or beside the first output; one per rank under MPI.
+  if (!o.plot_dir.empty()) make_plot_dir(o.plot_dir);
+  // Checkpoint: explicit, or beside the first output (DIR/sweep.json with --plot
+  // alone); one per rank under MPI.
   std::string ck = o.checkpoint;
   if (ck.empty() && !json_out_.empty()) ck = json_out_ + ".checkpoint";
   if (ck.empty() && !o.csv.empty()) ck = o.csv + ".checkpoint";
+  if (ck.empty() && !o.plot_dir.empty()) ck = (std::filesystem::path(o.plot_dir) / "sweep.json.checkpoint").string();
   if (!ck.empty() && dist.size > 1) ck += ".rank" + std::to_string(dist.rank);
   if (o.resume && ck.empty()) throw InputError("--resume: give --json, --csv or --checkpoint so that the checkpoint has a name");
   std::vector<SweepPoint> points;
@@ -298,7 +320,7 @@ int Commands::run_sweep() {
   if (!ck.empty() && std::filesystem::exists(ck, ec)) {
     if (!o.resume)
       throw InputError(ck + ": a checkpoint of an unfinished run exists; continue it with --resume, or delete it");
-    points = SweepCheckpoint::read(ck, ev.fingerprint(), shard, ev.metrics().size());
+    points = SweepCheckpoint::read(ck, ev.fingerprint(), shard, ev.metrics().size(), ev.num_points());
   } else if (o.resume && dist.rank == 0) {
     std::fprintf(stderr, "hydronet: note: no checkpoint %s; starting from the beginning\n", ck.c_str());
   }
@@ -311,6 +333,9 @@ int Commands::run_sweep() {
     ++in_shard;
     if (!have.count(i)) todo.push_back(i);
   }
+  if (in_shard == 0)
+    std::fprintf(stderr, "hydronet: note: shard %d/%d holds none of the %ld points\n", shard.index, shard.count,
+                 ev.num_points());
 
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const bool bar = !o.no_progress && (o.progress || isatty(fileno(stderr))) && dist.rank == 0;
@@ -342,7 +367,8 @@ int Commands::run_sweep() {
                 dist.size > 1 ? (", rank " + std::to_string(dist.rank) + " of " + std::to_string(dist.size)).c_str() : "");
   std::fprintf(stderr, "hydronet: sweep: %s\n", note);
 
-  const bool unfinished = static_cast<long>(points.size()) < in_shard;
+  // Finished when every point still to do was done (the checkpoint's points are in the shard, in range).
+  const bool unfinished = fresh.size() < todo.size();
   const bool any_unfinished = dist.any ? dist.any(unfinished) : unfinished;
   if (any_unfinished) {
     if (unfinished)
@@ -353,7 +379,9 @@ int Commands::run_sweep() {
   if (dist.size > 1) {
     std::vector<SweepPoint> all = dist.gather(points, ev.metrics().size());
     if (dist.rank != 0) {
-      if (!ck.empty()) std::filesystem::remove(ck, ec);
+      // Keep the checkpoint until rank 0 has written the result.
+      const bool written = dist.any(false);
+      if (written && !ck.empty()) std::filesystem::remove(ck, ec);
       return 0;
     }
     points = std::move(all);
@@ -363,7 +391,8 @@ int Commands::run_sweep() {
                   dist.size, jobs, jobs == 1 ? "" : "s", t, t > 0 ? static_cast<double>(points.size()) / t : 0.0);
   }
   SweepResult result = SweepResult::from(ev, shard, std::move(points));
-  const int code = finish_sweep(result, "sweep", note);
+  const int code = finish_sweep(result, "sweep", note);  // throws: the checkpoints stay
+  if (dist.size > 1) (void)dist.any(true);               // the other ranks may drop theirs
   if (!ck.empty()) std::filesystem::remove(ck, ec);
   return code;
 }

@@ -1,5 +1,6 @@
 #include "core/expression.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -54,9 +55,14 @@ class Parser {
     return v;
   }
   double unary() {
-    if (eat('-')) return -unary();
-    if (eat('+')) return unary();
-    return primary();
+    // Signs nest too ("- - - $a"): iterate, keeping the parity.
+    bool negative = false;
+    while (true) {
+      if (eat('-')) negative = !negative;
+      else if (!eat('+')) break;
+    }
+    const double v = primary();
+    return negative ? -v : v;
   }
   double primary() {
     skip();
@@ -65,7 +71,12 @@ class Parser {
       return 0;
     }
     if (eat('(')) {
+      if (++depth_ > kMaxDepth) {
+        fail("parentheses nested more than " + std::to_string(kMaxDepth) + " deep");
+        return 0;
+      }
       const double v = expr();
+      --depth_;
       if (!eat(')')) fail("')' expected");
       return v;
     }
@@ -81,7 +92,8 @@ class Parser {
       }
       const auto p = table_.find(name);
       if (p == table_.end()) {
-        out_.undefined.push_back(name);
+        if (std::find(out_.undefined.begin(), out_.undefined.end(), name) == out_.undefined.end())
+          out_.undefined.push_back(name);
         return 0;
       }
       return p->second.value;
@@ -101,6 +113,8 @@ class Parser {
   const ParameterTable& table_;
   ExpressionValue& out_;
   std::size_t i_ = 0;
+  int depth_ = 0;
+  static constexpr int kMaxDepth = 64;
 };
 
 }  // namespace

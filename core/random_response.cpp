@@ -122,6 +122,9 @@ std::vector<MetricInfo> random_response_metrics(const VehicleModel& vehicle) {
 }
 
 RandomResponse random_response(const SystemModel& sys, const RoadInputs& road, const RandomResponseOptions& opt) {
+  if (!(opt.f_min_hz > 0) || !(opt.f_max_hz > opt.f_min_hz) || !std::isfinite(opt.f_max_hz))
+    throw InputError("random response band " + format_number(opt.f_min_hz) + " .. " + format_number(opt.f_max_hz) +
+                     " Hz: need 0 < LOW < HIGH, both finite");
   const VehicleModel& v = sys.vehicle;
   const Plan plan = make_plan(v);
   RandomResponse res;

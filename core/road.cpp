@@ -93,6 +93,7 @@ const char* coherence_name(Coherence c) {
 double isotropic_coherence(double n, double b, double w) {
   const double z = 2.0 * M_PI * n * b;
   if (z < 1e-12) return 1.0;
+  if (z > 700.0) return 0.0;  // z^nu K_nu(z) ~ e^-z: below 1e-300 (and cyl_bessel_k would throw)
   const double nu = 0.5 * w;
   // [2/Gamma(nu)] (z/2)^nu K_nu(z)
   return 2.0 / std::tgamma(nu) * std::pow(0.5 * z, nu) * std::cyl_bessel_k(nu, z);

@@ -1,6 +1,7 @@
 #include "core/sweep.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -10,6 +11,7 @@
 #include <limits>
 #include <mutex>
 #include <set>
+#include <system_error>
 #include <sstream>
 #include <thread>
 
@@ -75,17 +77,25 @@ SweepVariable parse_sweep_variable(const std::string& text) {
         break;
       }
       const double t = static_cast<double>(i) / (count - 1);
-      double x = log ? std::exp(std::log(*a) + (std::log(*b) - std::log(*a)) * t) : *a + (*b - *a) * t;
+      // a (1 - t) + b t cannot overflow where a + (b - a) t can.
+      double x = log ? std::exp(std::log(*a) + (std::log(*b) - std::log(*a)) * t) : *a * (1.0 - t) + *b * t;
       if (i == 0) x = *a;
       if (i == count - 1) x = *b;  // exact end points
       v.values.push_back(x);
     }
   } else {
-    for (const std::string& item : split(rhs, ',')) {
+    for (std::string item : split(rhs, ',')) {
+      while (!item.empty() && std::isspace(static_cast<unsigned char>(item.back()))) item.pop_back();
       const auto x = to_number(item);
       if (!x) throw InputError(where + "'" + item + "' is not a number");
       v.values.push_back(*x);
     }
+  }
+  for (std::size_t i = 0; i < v.values.size(); ++i) {
+    if (!std::isfinite(v.values[i])) throw InputError(where + "value " + std::to_string(i + 1) + " is not finite");
+    for (std::size_t k = 0; k < i; ++k)
+      if (v.values[k] == v.values[i])
+        throw InputError(where + "the value " + format_number(v.values[i]) + " occurs twice (its points would be computed twice)");
   }
   return v;
 }
@@ -157,13 +167,13 @@ Shard Shard::parse(const std::string& text) {
 // ---------------------------------------------------------------- evaluator
 
 SweepEvaluator::SweepEvaluator(SweepSpec spec, const Registry& registry)
-    : spec_(std::move(spec)), registry_(registry), base_(System::load(spec_.system)) {
-  (void)RoadSpectrum::parse(spec_.road);
+    : spec_(std::move(spec)), registry_(registry), base_(System::load(spec_.system)),
+      road_(RoadSpectrum::parse(spec_.road)) {
   (void)parse_coherence(spec_.coherence);
   if (spec_.speed_kmh != 0 && !(spec_.speed_kmh > 0 && std::isfinite(spec_.speed_kmh)))
     throw InputError("--speed-kmh " + format_number(spec_.speed_kmh) + ": the speed must be > 0 km/h");
-  if (!(spec_.f_min_hz > 0) || !(spec_.f_max_hz > spec_.f_min_hz))
-    throw InputError("--band-hz / --band-max-hz: need 0 < LOW < HIGH");
+  if (!(spec_.f_min_hz > 0) || !(spec_.f_max_hz > spec_.f_min_hz) || !std::isfinite(spec_.f_max_hz))
+    throw InputError("--band-hz / --band-max-hz: need 0 < LOW < HIGH, both finite");
   if (!(spec_.tolerance > 0 && spec_.tolerance < 1)) throw InputError("--tolerance: need 0 < TOL < 1");
   for (const auto& a : spec_.sets) base_.set_from_string(a);
   std::set<std::string> names;
@@ -196,9 +206,10 @@ SweepEvaluator::SweepEvaluator(SweepSpec spec, const Registry& registry)
 
   json canonical = spec_.to_json();
   canonical.erase("system");
-  std::string bytes = canonical.dump() + "\n";
+  std::string bytes = canonical.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
   for (const auto& k : metrics_) bytes += k.key + ",";
   for (const auto& f : base_.files()) bytes += "\n" + sha256_file(f);
+  if (spec_.road.rfind("table:", 0) == 0) bytes += "\n" + sha256_file(spec_.road.substr(6));
   fingerprint_ = sha256_hex(bytes);
 }
 
@@ -218,7 +229,7 @@ SweepPoint SweepEvaluator::evaluate(long index) const {
     bo.skip_lumped_network = true;
     const SystemModel m = sys.build(registry_, bo);
     if (!(speed > 0)) speed = m.operating_point.speed_kmh;
-    const RoadInputs road(m.vehicle, RoadSpectrum::parse(spec_.road), speed / 3.6, parse_coherence(spec_.coherence));
+    const RoadInputs road(m.vehicle, road_, speed / 3.6, parse_coherence(spec_.coherence));
     RandomResponseOptions ro;
     ro.f_min_hz = spec_.f_min_hz;
     ro.f_max_hz = spec_.f_max_hz;
@@ -245,13 +256,15 @@ SweepPoint SweepEvaluator::evaluate(long index) const {
 std::vector<SweepPoint> run_sweep_points(const SweepEvaluator& ev, const std::vector<long>& indices,
                                          const SweepRunOptions& opt) {
   std::vector<SweepPoint> done;
-  done.reserve(indices.size());
   std::mutex mutex;
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;
   const std::size_t limit =
       opt.budget >= 0 ? std::min(indices.size(), static_cast<std::size_t>(opt.budget)) : indices.size();
+  done.reserve(limit);
+  if (opt.jobs < 1 || opt.jobs > kMaxSweepJobs)
+    throw InputError("--jobs " + std::to_string(opt.jobs) + ": need 1 to " + std::to_string(kMaxSweepJobs));
   auto worker = [&] {
     while (!failed && !(opt.cancel && opt.cancel->load())) {
       const std::size_t i = next++;
@@ -272,7 +285,12 @@ std::vector<SweepPoint> run_sweep_points(const SweepEvaluator& ev, const std::ve
     worker();
   } else {
     std::vector<std::thread> pool;
-    for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
+    try {
+      for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      // The system refuses more threads: go on with those that started.
+      if (pool.empty()) worker();
+    }
     for (auto& t : pool) t.join();
   }
   if (error) std::rethrow_exception(error);
@@ -391,6 +409,7 @@ SweepResult SweepResult::from_json(const json& doc, const std::string& file) {
   SweepResult r;
   r.system = doc["system"].get<std::string>();
   r.fingerprint = doc["fingerprint"].get<std::string>();
+  if (doc.contains("inputs") && !doc["inputs"].is_object()) throw bad("/inputs", "must be an object");
   r.spec_json = doc.value("inputs", json::object());
   for (std::size_t k = 0; k < doc["variables"].size(); ++k) {
     const json& v = doc["variables"][k];
@@ -631,7 +650,7 @@ SweepCheckpoint::SweepCheckpoint(const std::string& path, const std::string& fin
     const json h = {{"checkpoint", "hydronet-sweep/1"},
                     {"fingerprint", fingerprint},
                     {"shard", {{"index", shard.index}, {"count", shard.count}}}};
-    const std::string line = h.dump() + "\n";
+    const std::string line = h.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
     if (std::fputs(line.c_str(), file_) < 0 || std::fflush(file_) != 0)
       throw InputError(path + ": cannot write the checkpoint");
   }
@@ -642,13 +661,15 @@ SweepCheckpoint::~SweepCheckpoint() {
 }
 
 void SweepCheckpoint::append(const SweepPoint& p) {
-  const std::string line = sweep_point_json(p).dump() + "\n";
+  const std::string line = sweep_point_json(p).dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
   if (std::fputs(line.c_str(), file_) < 0 || std::fflush(file_) != 0)
     throw InputError(path_ + ": cannot write the checkpoint (disk full?)");
 }
 
 std::vector<SweepPoint> SweepCheckpoint::read(const std::string& path, const std::string& fingerprint, Shard shard,
-                                              std::size_t num_metrics) {
+                                              std::size_t num_metrics, long num_points) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": the checkpoint is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read the checkpoint");
   std::vector<std::string> lines;
@@ -666,15 +687,20 @@ std::vector<SweepPoint> SweepCheckpoint::read(const std::string& path, const std
   } catch (const json::exception&) {
     throw InputError(path + ":1: not a hydronet sweep checkpoint");
   }
-  if (!head.is_object() || head.value("checkpoint", "") != "hydronet-sweep/1")
-    throw InputError(path + ":1: not a hydronet sweep checkpoint");
-  if (head.value("fingerprint", "") != fingerprint)
+  const auto string_at = [&](const char* key) {
+    return head.is_object() && head.contains(key) && head[key].is_string() ? head[key].get<std::string>() : "";
+  };
+  const auto int_at = [](const json& o, const char* key) {
+    return o.is_object() && o.contains(key) && o[key].is_number_integer() ? o[key].get<long>() : -1L;
+  };
+  if (string_at("checkpoint") != "hydronet-sweep/1") throw InputError(path + ":1: not a hydronet sweep checkpoint");
+  if (string_at("fingerprint") != fingerprint)
     throw InputError(path + ": the checkpoint belongs to a different sweep (the inputs, options or input files "
                             "changed); delete it to start again");
-  const json sh = head.value("shard", json::object());
-  if (sh.value("index", -1) != shard.index || sh.value("count", -1) != shard.count)
-    throw InputError(path + ": the checkpoint is for shard " + std::to_string(sh.value("index", -1)) + "/" +
-                     std::to_string(sh.value("count", -1)) + ", not " + std::to_string(shard.index) + "/" +
+  const json sh = head.contains("shard") ? head["shard"] : json();
+  if (int_at(sh, "index") != shard.index || int_at(sh, "count") != shard.count)
+    throw InputError(path + ": the checkpoint is for shard " + std::to_string(int_at(sh, "index")) + "/" +
+                     std::to_string(int_at(sh, "count")) + ", not " + std::to_string(shard.index) + "/" +
                      std::to_string(shard.count));
   std::vector<SweepPoint> out;
   std::set<long> seen;
@@ -687,6 +713,9 @@ std::vector<SweepPoint> SweepCheckpoint::read(const std::string& path, const std
       throw InputError(where + ": not a JSON line (a damaged checkpoint; delete it to start again)");
     }
     SweepPoint p = sweep_point_from_json(j, num_metrics, where);
+    if (p.index < 0 || (num_points >= 0 && p.index >= num_points))
+      throw InputError(where + ": point " + std::to_string(p.index) + " is not a point of this sweep (0 .. " +
+                       std::to_string(num_points - 1) + "); a damaged checkpoint: delete it to start again");
     if (!shard.contains(p.index)) throw InputError(where + ": point " + std::to_string(p.index) + " is not in this shard");
     if (seen.insert(p.index).second) out.push_back(std::move(p));
   }

@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/random_response.hpp"
+#include "core/road.hpp"
 #include "core/registry.hpp"
 #include "core/system.hpp"
 
@@ -94,16 +95,19 @@ class SweepEvaluator {
   SweepSpec spec_;
   const Registry& registry_;
   System base_;
+  RoadSpectrum road_;  // parsed once: a table file is read (and fingerprinted) once
   std::vector<MetricInfo> metrics_;
   std::string fingerprint_;
 };
 
 struct SweepRunOptions {
-  int jobs = 1;
+  int jobs = 1;                                       // 1 .. kMaxSweepJobs
   long budget = -1;                                   // at most this many points (-1: all)
   const std::atomic<bool>* cancel = nullptr;          // stop taking new points when set
   std::function<void(const SweepPoint&)> on_point;    // after each point, serialised, completion order
 };
+
+constexpr int kMaxSweepJobs = 256;
 
 // Evaluates `indices` on `jobs` threads (dynamic scheduling); returns the
 // finished points sorted by index (fewer than asked when cancelled or over budget).
@@ -182,8 +186,9 @@ class SweepCheckpoint {
   SweepCheckpoint& operator=(const SweepCheckpoint&) = delete;
   void append(const SweepPoint& point);
   // The points of an existing checkpoint; InputError when it belongs to another sweep or shard.
+  // Indices outside 0 .. num_points-1 are refused (num_points < 0: not checked).
   static std::vector<SweepPoint> read(const std::string& path, const std::string& fingerprint, Shard shard,
-                                      std::size_t num_metrics);
+                                      std::size_t num_metrics, long num_points = -1);
 
  private:
   std::FILE* file_ = nullptr;

@@ -59,6 +59,11 @@ TEST(Expression, ErrorsNameTheCharacterAndTheUndefinedNames) {
   EXPECT_EQ(error("($a").error, "')' expected at character 4");
   EXPECT_EQ(error("2*$").error, "a parameter name expected after '$' at character 4");
   EXPECT_EQ(error("$a/0").error, "the value is not finite");
+  // Deep nesting is an error, not a stack overflow; long sign chains are fine.
+  EXPECT_EQ(error((std::string(100000, '(') + "$a").c_str()).error.rfind("parentheses nested more than 64 deep", 0), 0u);
+  EXPECT_DOUBLE_EQ(evaluate_expression(std::string(100001, '-') + "$a", t).value, -1.5);
+  // An undefined name is reported once however often it is used.
+  EXPECT_EQ(error("$zz * $zz").undefined, std::vector<std::string>{"zz"});
   const ExpressionValue u = error("$zz + $a + $yy");
   EXPECT_FALSE(u.ok);
   EXPECT_TRUE(u.error.empty());

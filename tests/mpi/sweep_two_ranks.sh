@@ -17,6 +17,16 @@ cmp "$work/single.csv" "$work/mpi.csv"
 cmp "$work/single.json" "$work/mpi2.json"
 # No per-rank checkpoint is left behind.
 if ls "$work"/*.checkpoint* > /dev/null 2>&1; then echo "checkpoint left behind" >&2; exit 1; fi
+# A failure on rank 0 after the work (an output into a missing directory) keeps
+# every rank's checkpoint; --resume then only writes the result.
+if "$mpiexec" -n 2 --oversubscribe "$hydronet_mpi" sweep "${args[@]}" --jobs 1 --json "$work/r.json" \
+     --csv "$work/missing/r.csv" > /dev/null 2>&1; then
+  echo "expected a failure for the missing output directory" >&2; exit 1
+fi
+test -s "$work/r.json.checkpoint.rank0" && test -s "$work/r.json.checkpoint.rank1"
+"$mpiexec" -n 2 --oversubscribe "$hydronet_mpi" sweep "${args[@]}" --jobs 1 --json "$work/r.json" --resume \
+  --budget 0 > /dev/null
+cmp "$work/single.json" "$work/r.json"
 "$hydronet" sweep "${args[@]}" --shard 0/2 --json "$work/s0.json" > /dev/null
 "$hydronet" sweep "${args[@]}" --shard 1/2 --json "$work/s1.json" > /dev/null
 "$hydronet" merge "$work/s1.json" "$work/s0.json" --json "$work/merged.json" --quiet > /dev/null

@@ -359,7 +359,7 @@ TEST(SweepCli, BadInputExitsTwoAndWritesNothing) {
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--select-metrics", "dlc.ww"}, {"--select-metrics dlc.ww", "did you mean 'dlc.w'"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9:2e9:2.5"}, {"COUNT '2.5'"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--metrics", "sws.ss"}, {"--metrics sws.ss", "did you mean 'sws.s'"});
-  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--jobs", "-1"}, {"--jobs -1", "need 1 or more"});
+  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--jobs", "-1"}, {"--jobs -1", "need 1 to 256"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--budget", "-2"}, {"--budget", "N >= 0"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--speed-kmh", "-5"}, {"--speed-kmh -5", "> 0"});
   // --resume needs a checkpoint name.
@@ -389,6 +389,83 @@ TEST(SweepCli, MergeRejectsForeignFiles) {
   EXPECT_EQ(d.exit_code, 2);
   EXPECT_TRUE(has(d.err, dir + "/b1.json: not a shard of the same sweep")) << d.err;
   EXPECT_FALSE(fs::exists(dir + "/m.json"));
+}
+
+}  // namespace
+}  // namespace hydronet::test
+
+namespace hydronet::test {
+namespace {
+
+// Second-review findings: damaged checkpoints, changed road tables, bad bands,
+// plot directories, thread counts, none of which may give a wrong result,
+// a crash or exit 1.
+TEST(SweepCliRobustness, DamagedCheckpointIsRefused) {
+  const std::string dir = fresh_dir("damaged");
+  const std::string out = dir + "/d.json";
+  const CliResult a = run_cli(cat(kQuarterGrid, {"--json", out, "--budget", "1"}));
+  ASSERT_EQ(a.exit_code, 4) << a.err;
+  // Append points that do not exist (index 6 of a 6-point sweep, and -1).
+  std::string text = slurp(out + ".checkpoint");
+  text += "{\"index\":6,\"metrics\":[1,1,1]}\n{\"index\":-1,\"metrics\":[1,1,1]}\n";
+  std::ofstream(out + ".checkpoint", std::ios::binary | std::ios::trunc) << text;
+  const CliResult b = run_cli(cat(kQuarterGrid, {"--json", out, "--resume"}));
+  EXPECT_EQ(b.exit_code, 2) << b.err;
+  EXPECT_TRUE(has(b.err, "point 6 is not a point of this sweep")) << b.err;
+  EXPECT_FALSE(fs::exists(out));
+  // A header whose fields have the wrong types is an input error, not a crash.
+  std::ofstream(out + ".checkpoint", std::ios::binary | std::ios::trunc)
+      << "{\"checkpoint\":\"hydronet-sweep/1\",\"fingerprint\":5,\"shard\":5}\n";
+  const CliResult c = run_cli(cat(kQuarterGrid, {"--json", out, "--resume"}));
+  EXPECT_EQ(c.exit_code, 2) << c.err;
+  EXPECT_TRUE(has(c.err, "different sweep")) << c.err;
+}
+
+TEST(SweepCliRobustness, ChangedRoadTableIsAnotherSweep) {
+  const std::string dir = fresh_dir("road_table");
+  const std::string table = dir + "/road.csv", out = dir + "/r.json";
+  std::ofstream(table) << "n_cycle_per_m,psd_m3\n0.01,1e-3\n10,1e-9\n";
+  const std::vector<std::string> args = cat(kQuarterGrid, {"--road", "table:" + table, "--json", out});
+  ASSERT_EQ(run_cli(cat(args, {"--budget", "2"})).exit_code, 4);
+  std::ofstream(table, std::ios::trunc) << "n_cycle_per_m,psd_m3\n0.01,2e-3\n10,1e-9\n";
+  const CliResult r = run_cli(cat(args, {"--resume"}));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(has(r.err, "different sweep")) << r.err;
+}
+
+TEST(SweepCliRobustness, BadBandsThreadsAndPlotDirectories) {
+  const std::string dir = fresh_dir("bands");
+  for (const char* cmd : {"sweep", "response"}) {
+    std::vector<std::string> args = {cmd, quarter(), "--band-max-hz", "inf"};
+    if (std::string(cmd) == "sweep") args = cat(args, {"--vary", "R_B=1e9,2e9", "--quiet"});
+    const CliResult r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.err;
+    EXPECT_TRUE(has(r.err, "both finite")) << r.err;
+  }
+  const CliResult j = run_cli(cat(kQuarterGrid, {"--jobs", "1000"}));
+  EXPECT_EQ(j.exit_code, 2) << j.err;
+  EXPECT_TRUE(has(j.err, "--jobs 1000: need 1 to 256")) << j.err;
+  // A plot directory that cannot be created: exit 2 with the option named, not exit 1.
+  const std::string file = dir + "/plain_file";
+  std::ofstream(file) << "x";
+  const CliResult p = run_cli(cat(kQuarterGrid, {"--plot", file + "/sub"}));
+  EXPECT_EQ(p.exit_code, 2) << p.err;
+  EXPECT_TRUE(has(p.err, "--plot " + file + "/sub: cannot create the directory")) << p.err;
+}
+
+TEST(SweepCliRobustness, PlotAloneKeepsACheckpointAndQuotesAreSafe) {
+  const std::string dir = fresh_dir("plot_quote");
+  const std::string plot = dir + "/it's here";  // a quote and a space in the name
+  const CliResult a = run_cli(cat(kQuarterGrid, {"--plot", plot, "--budget", "2"}));
+  EXPECT_EQ(a.exit_code, 4) << a.err;
+  EXPECT_TRUE(fs::exists(plot + "/sweep.json.checkpoint"));
+  const CliResult b = run_cli(cat(kQuarterGrid, {"--plot", plot, "--resume"}));
+  EXPECT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_TRUE(fs::exists(plot + "/sweep.json"));
+  EXPECT_FALSE(fs::exists(plot + "/sweep.json.checkpoint"));
+  bool png = false;
+  for (const auto& f : files_in(plot)) png = png || (f.size() > 4 && f.substr(f.size() - 4) == ".png");
+  EXPECT_TRUE(png) << "the plotting script ran on a directory name with a quote";
 }
 
 }  // namespace

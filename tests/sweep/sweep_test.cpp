@@ -139,7 +139,12 @@ TEST(SweepParse, RangesAndLists) {
 
   EXPECT_EQ(parse_sweep_variable("R_T=5:9:1").values, std::vector<double>{5.0});
   EXPECT_EQ(parse_sweep_variable("R_T=5:9:1:log").values, std::vector<double>{5.0});
-  EXPECT_EQ(parse_sweep_variable("R_T=2:2:3").values, (std::vector<double>{2.0, 2.0, 2.0}));
+  // Repeated values would compute a point twice (and duplicate --group-by groups).
+  EXPECT_THROW(parse_sweep_variable("R_T=2:2:3"), InputError);
+  EXPECT_THROW(parse_sweep_variable("R_T=1,2,1"), InputError);
+  // Spaces around list items are allowed; linear ranges cannot overflow.
+  EXPECT_EQ(parse_sweep_variable("R_T= 1e9 , 2e9").values, (std::vector<double>{1e9, 2e9}));
+  EXPECT_EQ(parse_sweep_variable("R_T=-1.7e308:1.7e308:3").values, (std::vector<double>{-1.7e308, 0.0, 1.7e308}));
 
   const SweepVariable list = parse_sweep_variable("P_W=3.5e6,2e6,-1,0.125");
   EXPECT_EQ(list.name, "P_W");
