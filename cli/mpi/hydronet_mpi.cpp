@@ -29,7 +29,8 @@ std::vector<SweepPoint> gather(const std::vector<SweepPoint>& local, std::size_t
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   std::string text;
-  for (const auto& p : local) text += hydronet::sweep_point_json(p).dump() + "\n";
+  for (const auto& p : local)
+    text += hydronet::sweep_point_json(p).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   int len = static_cast<int>(text.size());
   std::vector<int> lens(static_cast<std::size_t>(size)), offsets(static_cast<std::size_t>(size));
   MPI_Gather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
