@@ -5,7 +5,8 @@
 # OUT/<study>/ as PNG and SVG with the sweep's JSON and CSV.
 #   tools/design_study.sh [--out DIR] [--jobs N] [--docs] [STUDY ...]
 #   STUDY: rt-rb (Figs. 13-17) | ra (Figs. 18-19) | radar (Fig. 20)
-#          | feasible (feasible set, best compromise) | pw (Fig. 21) | all (default)
+#          | feasible (feasible set, best compromise) | pw (Fig. 21)
+#          | speed (the optimum against the forward speed, omitted in the paper) | all (default)
 #   --docs: also copy the PNGs shown in docs/design-study.md to docs/figures/design-study/
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,7 +20,7 @@ while (($#)); do
     --out) out="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
     --docs) docs=1; shift ;;
-    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) studies+=("$1"); shift ;;
   esac
 done
@@ -54,8 +55,11 @@ study() {
     pw)     # Fig. 21: the best compromise for P_W = 2.0, 1.5, 1.0, 0.5 MPa (P_P = 0.4 MPa, see docs).
       run pw --set P_P=0.4e6 --vary P_W=2.0e6,1.5e6,1.0e6,0.5e6 --vary R_T=0.25e9:4e9:5:log \
           --vary R_B=1.5e9:24e9:5:log --vary R_A=0,0.4e9,1.6e9,6.4e9 --group-by P_W --select-metrics "$radar" ;;
-    all) for s in rt-rb ra radar feasible pw; do study "$s"; done ;;
-    *) echo "design_study.sh: unknown study '$1' (rt-rb, ra, radar, feasible, pw, all)" >&2; exit 2 ;;
+    speed)  # The paper's "optimal damping when the forward speed changes" (omitted there).
+      run speed --vary speed_kmh=36,54,72,90 --vary R_T=0.25e9:4e9:5:log --vary R_B=1.5e9:24e9:5:log \
+          --vary R_A=0,0.4e9,1.6e9,6.4e9 --group-by speed_kmh --select-metrics "$radar" ;;
+    all) for s in rt-rb ra radar feasible pw speed; do study "$s"; done ;;
+    *) echo "design_study.sh: unknown study '$1' (rt-rb, ra, radar, feasible, pw, speed, all)" >&2; exit 2 ;;
   esac
 }
 
@@ -65,7 +69,7 @@ for s in "${studies[@]}"; do study "$s"; done
 if ((docs)); then
   shown=(rt_rb/contour_roll_angle rt_rb/contour_a_w rt_rb/contour_pitch_angle rt_rb/contour_roll_angle_vs_pad_aw
          rt_rb/dlc_sws_vs_rad ra/lines_body ra/lines_dlc radar/radar feasible/feasible feasible/radar
-         pw/optimum_by_group pw/radar_optimum)
+         pw/optimum_by_group pw/radar_optimum speed/optimum_by_group)
   mkdir -p docs/figures/design-study
   for f in "${shown[@]}"; do
     if [ -f "$out/$f.png" ]; then cp "$out/$f.png" "docs/figures/design-study/${f//\//_}.png"; fi
