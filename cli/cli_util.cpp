@@ -76,6 +76,13 @@ json cplx_json(cplx z) { return json::array({z.real(), z.imag()}); }
 double phase_deg(cplx z) { return std::arg(z) * 180.0 / M_PI; }
 
 
+void make_output_dir(const std::string& dir, const std::string& option) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir, ec))
+    throw InputError(option + " " + dir + ": cannot create the directory (" + ec.message() + ")");
+}
+
 std::string tool_path(const std::string& name) {
   namespace fs = std::filesystem;
   std::error_code ec;

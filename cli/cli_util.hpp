@@ -24,6 +24,8 @@ nlohmann::json parameters_json(const Netlist& nl);
 // earlier ones are removed again, so a failed run leaves no output behind.
 void write_outputs(const std::vector<std::pair<std::string, std::string>>& files);
 nlohmann::json cplx_json(cplx z);
+// Creates the directory of `option` (e.g. "--plot DIR"); InputError when it cannot.
+void make_output_dir(const std::string& dir, const std::string& option);
 // A support script (tools/NAME): beside an installed hydronet
 // (<prefix>/share/hydronet/tools/NAME), else in the source tree it was built from.
 std::string tool_path(const std::string& name);

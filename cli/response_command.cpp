@@ -217,12 +217,7 @@ int Commands::run_response() {
       }
     csv_text = csv.str();
   }
-  if (!o.plot_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(o.plot_dir, ec);
-    if (ec || !std::filesystem::is_directory(o.plot_dir, ec))
-      throw InputError("--plot " + o.plot_dir + ": cannot create the directory (" + ec.message() + ")");
-  }
+  if (!o.plot_dir.empty()) make_output_dir(o.plot_dir, "--plot");
   write_outputs({{json_out_, json_text}, {csv_path, csv_text}});
   if (!o.plot_dir.empty()) {
     const std::vector<std::string> args{"/usr/bin/python3", tool_path("plot_response.py"), csv_path, o.plot_dir};

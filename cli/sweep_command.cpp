@@ -120,13 +120,6 @@ std::string point_label(const SweepResult& r, long index) {
   return s.empty() ? "the system as given" : s;
 }
 
-void make_plot_dir(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir, ec))
-    throw InputError("--plot " + dir + ": cannot create the directory (" + ec.message() + ")");
-}
-
 // The plotting script with an argument vector (no shell: any file name is safe).
 void run_plot(const std::string& json_path, const std::string& dir) {
   const std::string script = tool_path("plot_sweep.py");
@@ -257,7 +250,7 @@ int Commands::finish_sweep(SweepResult& r, const std::string& label, const std::
   }
   std::string json_path = json_out_;
   if (json_path.empty() && !o.plot_dir.empty()) json_path = (std::filesystem::path(o.plot_dir) / "sweep.json").string();
-  if (!o.plot_dir.empty()) make_plot_dir(o.plot_dir);
+  if (!o.plot_dir.empty()) make_output_dir(o.plot_dir, "--plot");
   const std::string text =
       json_path.empty() ? "" : r.to_json().dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   write_outputs({{json_path, text}, {o.csv, o.csv.empty() ? "" : r.to_csv()}});
@@ -306,7 +299,7 @@ int Commands::run_sweep() {
   check_selection(ev, selection_spec(o));
 
   // The plot directory may hold the outputs and so the checkpoint.
-  if (!o.plot_dir.empty()) make_plot_dir(o.plot_dir);
+  if (!o.plot_dir.empty()) make_output_dir(o.plot_dir, "--plot");
   // Checkpoint: explicit, or beside the first output (DIR/sweep.json with --plot
   // alone); one per rank under MPI.
   std::string ck = o.checkpoint;
@@ -360,7 +353,7 @@ int Commands::run_sweep() {
   const double seconds = progress.seconds();
   const long n_new = static_cast<long>(fresh.size());
   points.insert(points.end(), fresh.begin(), fresh.end());
-  std::sort(points.begin(), points.end(), [](const SweepPoint& a, const SweepPoint& b) { return a.index < b.index; });
+  sort_by_index(points);
   char note[256];
   std::snprintf(note, sizeof note, "%ld new points in %.2f s on %d thread%s (%.1f points/s)%s", n_new, seconds, jobs,
                 jobs == 1 ? "" : "s", seconds > 0 ? static_cast<double>(n_new) / seconds : 0.0,

@@ -122,4 +122,12 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
+std::optional<double> parse_number(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
 }  // namespace hydronet

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <stdexcept>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,4 +65,6 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
 std::string join(const std::vector<std::string>& items, const std::string& sep = ", ");
 // "a,b,,c" -> {"a", "b", "", "c"} (empty fields kept).
 std::vector<std::string> split(const std::string& text, char sep);
+// The whole of `text` as a finite number ("1e9", " 2.5"), or nothing.
+std::optional<double> parse_number(const std::string& text);
 }  // namespace hydronet

@@ -9,10 +9,9 @@ namespace hydronet {
 
 namespace {
 bool to_number(const std::string& s, double& v) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return end != s.c_str() && *end == '\0' && std::isfinite(v);
+  const auto x = parse_number(s);
+  if (x) v = *x;
+  return x.has_value();
 }
 
 void check_positive(double f, const std::string& option, const std::string& item) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -27,16 +26,6 @@ using nlohmann::json;
 namespace {
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// A whole-string finite number, or nullopt.
-std::optional<double> to_number(const std::string& t) {
-  if (t.empty()) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
 
 std::vector<std::string> keys_of(const std::vector<MetricInfo>& m) {
   std::vector<std::string> out;
@@ -63,7 +52,7 @@ SweepVariable parse_sweep_variable(const std::string& text) {
     const std::vector<std::string> f = split(rhs, ':');
     if (f.size() != 3 && f.size() != 4)
       throw InputError(where + "a range is START:STOP:COUNT or START:STOP:COUNT:log");
-    const auto a = to_number(f[0]), b = to_number(f[1]), n = to_number(f[2]);
+    const auto a = parse_number(f[0]), b = parse_number(f[1]), n = parse_number(f[2]);
     if (!a || !b) throw InputError(where + "START and STOP must be numbers");
     if (!n || *n < 1 || *n != std::floor(*n) || *n > 1e6)
       throw InputError(where + "COUNT '" + f[2] + "' must be a whole number from 1 to 1000000");
@@ -86,7 +75,7 @@ SweepVariable parse_sweep_variable(const std::string& text) {
   } else {
     for (std::string item : split(rhs, ',')) {
       while (!item.empty() && std::isspace(static_cast<unsigned char>(item.back()))) item.pop_back();
-      const auto x = to_number(item);
+      const auto x = parse_number(item);
       if (!x) throw InputError(where + "'" + item + "' is not a number");
       v.values.push_back(*x);
     }
@@ -106,7 +95,7 @@ long SweepSpec::num_points() const {
   return n;
 }
 
-std::vector<double> SweepSpec::point_values(long index) const {
+std::vector<double> grid_point_values(const std::vector<SweepVariable>& variables, long index) {
   std::vector<double> out(variables.size());
   for (std::size_t k = variables.size(); k-- > 0;) {
     const long n = static_cast<long>(variables[k].values.size());
@@ -114,6 +103,12 @@ std::vector<double> SweepSpec::point_values(long index) const {
     index /= n;
   }
   return out;
+}
+
+std::vector<double> SweepSpec::point_values(long index) const { return grid_point_values(variables, index); }
+
+void sort_by_index(std::vector<SweepPoint>& points) {
+  std::sort(points.begin(), points.end(), [](const SweepPoint& a, const SweepPoint& b) { return a.index < b.index; });
 }
 
 json SweepSpec::to_json() const {
@@ -158,7 +153,7 @@ Shard Shard::parse(const std::string& text) {
   const auto slash = text.find('/');
   const std::string where = "--shard " + text + ": ";
   if (slash == std::string::npos) throw InputError(where + "expected I/N, e.g. 0/4");
-  const auto i = to_number(text.substr(0, slash)), n = to_number(text.substr(slash + 1));
+  const auto i = parse_number(text.substr(0, slash)), n = parse_number(text.substr(slash + 1));
   if (!i || !n || *i != std::floor(*i) || *n != std::floor(*n) || *n < 1 || *i < 0 || *i >= *n || *n > 1e6)
     throw InputError(where + "need whole numbers 0 <= I < N");
   return {static_cast<int>(*i), static_cast<int>(*n)};
@@ -168,8 +163,8 @@ Shard Shard::parse(const std::string& text) {
 
 SweepEvaluator::SweepEvaluator(SweepSpec spec, const Registry& registry)
     : spec_(std::move(spec)), registry_(registry), base_(System::load(spec_.system)),
-      road_(RoadSpectrum::parse(spec_.road)) {
-  (void)parse_coherence(spec_.coherence);
+      road_(RoadSpectrum::parse(spec_.road)),
+      coherence_(parse_coherence(spec_.coherence)) {
   if (spec_.speed_kmh != 0 && !(spec_.speed_kmh > 0 && std::isfinite(spec_.speed_kmh)))
     throw InputError("--speed-kmh " + format_number(spec_.speed_kmh) + ": the speed must be > 0 km/h");
   if (!(spec_.f_min_hz > 0) || !(spec_.f_max_hz > spec_.f_min_hz) || !std::isfinite(spec_.f_max_hz))
@@ -229,7 +224,7 @@ SweepPoint SweepEvaluator::evaluate(long index) const {
     bo.skip_lumped_network = true;
     const SystemModel m = sys.build(registry_, bo);
     if (!(speed > 0)) speed = m.operating_point.speed_kmh;
-    const RoadInputs road(m.vehicle, road_, speed / 3.6, parse_coherence(spec_.coherence));
+    const RoadInputs road(m.vehicle, road_, speed / 3.6, coherence_);
     RandomResponseOptions ro;
     ro.f_min_hz = spec_.f_min_hz;
     ro.f_max_hz = spec_.f_max_hz;
@@ -294,7 +289,7 @@ std::vector<SweepPoint> run_sweep_points(const SweepEvaluator& ev, const std::ve
     for (auto& t : pool) t.join();
   }
   if (error) std::rethrow_exception(error);
-  std::sort(done.begin(), done.end(), [](const SweepPoint& a, const SweepPoint& b) { return a.index < b.index; });
+  sort_by_index(done);
   return done;
 }
 
@@ -342,15 +337,11 @@ SweepResult SweepResult::from(const SweepEvaluator& ev, Shard shard, std::vector
   r.num_points = ev.num_points();
   r.shard = shard;
   r.points = std::move(points);
-  std::sort(r.points.begin(), r.points.end(), [](const SweepPoint& a, const SweepPoint& b) { return a.index < b.index; });
+  sort_by_index(r.points);
   return r;
 }
 
-std::vector<double> SweepResult::point_values(long index) const {
-  SweepSpec s;
-  s.variables = variables;
-  return s.point_values(index);
-}
+std::vector<double> SweepResult::point_values(long index) const { return grid_point_values(variables, index); }
 
 int SweepResult::metric_column(const std::string& key) const {
   for (std::size_t i = 0; i < metrics.size(); ++i)
@@ -432,9 +423,8 @@ SweepResult SweepResult::from_json(const json& doc, const std::string& file) {
     const std::string key = m.get<std::string>();
     r.metrics.push_back({key, units.contains(key) && units[key].is_string() ? units[key].get<std::string>() : ""});
   }
-  SweepSpec s;
-  s.variables = r.variables;
-  r.num_points = s.num_points();
+  r.num_points = 1;
+  for (const auto& v : r.variables) r.num_points *= static_cast<long>(v.values.size());
   if (doc.contains("num_points") && doc["num_points"] != r.num_points)
     throw bad("/num_points", "does not match the variables (" + std::to_string(r.num_points) + ")");
   if (doc.contains("shard")) {
@@ -452,7 +442,7 @@ SweepResult SweepResult::from_json(const json& doc, const std::string& file) {
     if (!seen.insert(p.index).second) throw bad("/points/" + std::to_string(k), "point listed twice");
     r.points.push_back(std::move(p));
   }
-  std::sort(r.points.begin(), r.points.end(), [](const SweepPoint& a, const SweepPoint& b) { return a.index < b.index; });
+  sort_by_index(r.points);
   return r;
 }
 
@@ -499,7 +489,7 @@ SweepLimit SweepLimit::parse(const std::string& text) {
   if (pos == std::string::npos || pos == 0)
     throw InputError("--limit " + text + ": expected METRIC<=VALUE (an upper limit; every index is smaller-is-better)");
   l.metric = text.substr(0, pos);
-  const auto v = to_number(text.substr(pos + skip));
+  const auto v = parse_number(text.substr(pos + skip));
   if (!v) throw InputError("--limit " + text + ": '" + text.substr(pos + skip) + "' is not a number");
   l.upper = *v;
   return l;
@@ -623,7 +613,7 @@ SweepResult merge_sweep_results(const std::vector<SweepResult>& shards, const st
   out.points.clear();
   out.selection.reset();
   for (const auto& s : shards) out.points.insert(out.points.end(), s.points.begin(), s.points.end());
-  std::sort(out.points.begin(), out.points.end(), [](const SweepPoint& x, const SweepPoint& y) { return x.index < y.index; });
+  sort_by_index(out.points);
   if (static_cast<long>(out.points.size()) != out.num_points)
     throw InputError("merge: the shards hold " + std::to_string(out.points.size()) + " of " +
                      std::to_string(out.num_points) + " points (an unfinished shard? finish it with --resume)");

@@ -39,6 +39,9 @@ struct SweepVariable {
 // "NAME=START:STOP:COUNT[:log]" or "NAME=V1,V2,...". Throws InputError.
 SweepVariable parse_sweep_variable(const std::string& text);
 
+// The variables' values at grid point `index` (last variable fastest).
+std::vector<double> grid_point_values(const std::vector<SweepVariable>& variables, long index);
+
 struct SweepSpec {
   std::string system;                       // system (or vehicle) file
   std::vector<std::string> sets;            // NAME=VALUE, applied before the variables
@@ -62,13 +65,15 @@ std::vector<MetricInfo> resolve_metrics(const std::vector<MetricInfo>& available
                                         const std::string& option = "--metrics");
 
 struct SweepPoint {
-  long index = -1;
+  long index = -1;  // grid point
   std::vector<double> metrics;  // NaN where failed
   std::string error;            // empty on success
   int grid_points = 0;
   bool converged = false;
   bool ok() const { return error.empty(); }
 };
+
+void sort_by_index(std::vector<SweepPoint>& points);
 
 // Points index % count == index of a sweep, for batch schedulers (--shard I/N).
 struct Shard {
@@ -96,6 +101,7 @@ class SweepEvaluator {
   const Registry& registry_;
   System base_;
   RoadSpectrum road_;  // parsed once: a table file is read (and fingerprinted) once
+  Coherence coherence_ = Coherence::Isotropic;
   std::vector<MetricInfo> metrics_;
   std::string fingerprint_;
 };

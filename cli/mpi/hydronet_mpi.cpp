@@ -51,7 +51,7 @@ std::vector<SweepPoint> gather(const std::vector<SweepPoint>& local, std::size_t
                                                   "MPI gather"));
     start = end + 1;
   }
-  std::sort(out.begin(), out.end(), [](const SweepPoint& a, const SweepPoint& b) { return a.index < b.index; });
+  hydronet::sort_by_index(out);
   return out;
 }
 

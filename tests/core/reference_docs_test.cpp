@@ -15,20 +15,13 @@
 namespace hydronet {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST(ReferenceDocs, ComponentsMarkdownIsUpToDate) {
-  EXPECT_EQ(slurp(test::source_path("docs/components.md")), components_markdown(default_registry()))
+  EXPECT_EQ(test::slurp(test::source_path("docs/components.md")), components_markdown(default_registry()))
       << "docs/components.md is stale: regenerate it with `hydronet components --markdown`";
 }
 
 TEST(ReferenceDocs, SchemaIsUpToDate) {
-  const auto committed = nlohmann::json::parse(slurp(test::source_path("docs/netlist.schema.json")));
+  const auto committed = nlohmann::json::parse(test::slurp(test::source_path("docs/netlist.schema.json")));
   EXPECT_EQ(committed, netlist_schema(default_registry()))
       << "docs/netlist.schema.json is stale: regenerate it with `hydronet components --schema`";
 }

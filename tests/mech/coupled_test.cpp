@@ -39,13 +39,6 @@ const char* kCorners[6] = {"fl", "fr", "ml", "mr", "rl", "rr"};
 
 cplx s_at(double f) { return {0.0, 2.0 * M_PI * f}; }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // Worst column-wise relative difference.
 double col_rel(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b) {
   double worst = 0.0;
@@ -72,7 +65,7 @@ CylinderData cylinder(int corner) {
 // The truck vehicle file as JSON; with struts_on_beams the four bogie struts
 // run from the body to the walking-beam ends (massless DOFs) instead of the axles.
 json truck_json(bool struts_on_beams) {
-  json v = json::parse(slurp(test::source_path("netlists/vehicles/tri_axle_truck.json")));
+  json v = json::parse(test::slurp(test::source_path("netlists/vehicles/tri_axle_truck.json")));
   if (struts_on_beams)
     for (int c = 2; c < 6; ++c) {
       json& s = v["struts"][c];

@@ -179,13 +179,6 @@ struct SpiceResult {
 
 bool ngspice_on_path() { return std::system("command -v ngspice >/dev/null 2>&1") == 0; }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // Writes netlist and deck to a temp directory, runs ngspice, parses wrdata's
 // columns (frequency, re, im per probe). Failures are reported as gtest
 // failures with the ngspice log.
@@ -194,7 +187,7 @@ SpiceResult run_ngspice(const AnalogueWriter& w, const std::string& base, const 
   SpiceResult res;
   const std::string netlist_path =
       test::write_temp("spice/" + base + ".json", w.netlist_text("ngspice oracle " + base));
-  res.netlist_text = slurp(netlist_path);
+  res.netlist_text = test::slurp(netlist_path);
   const std::filesystem::path dir = std::filesystem::path(netlist_path).parent_path();
   const std::string data_path = (dir / (base + ".data")).string();
   const std::string log_path = (dir / (base + ".log")).string();
@@ -204,10 +197,10 @@ SpiceResult run_ngspice(const AnalogueWriter& w, const std::string& base, const 
                                                         ac_command, data_path));
   const std::string cmd = "ngspice -b '" + deck_path + "' >'" + log_path + "' 2>&1";
   const int status = std::system(cmd.c_str());
-  EXPECT_EQ(status, 0) << "ngspice failed: " << cmd << "\n" << slurp(log_path);
+  EXPECT_EQ(status, 0) << "ngspice failed: " << cmd << "\n" << test::slurp(log_path);
   std::ifstream in(data_path);
   if (!in) {
-    ADD_FAILURE() << "ngspice wrote no data file " << data_path << "\n" << slurp(log_path);
+    ADD_FAILURE() << "ngspice wrote no data file " << data_path << "\n" << test::slurp(log_path);
     return res;
   }
   res.v.assign(probes.size(), {});

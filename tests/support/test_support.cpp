@@ -49,13 +49,22 @@ std::string shell_quote(const std::string& s) {
   return out + "'";
 }
 
+}  // namespace
+
 std::string slurp(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
-}  // namespace
+
+std::string fresh_dir(const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(write_temp(name + "/.keep", "")).parent_path();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = temp_dir() + "/" + name;

@@ -29,6 +29,10 @@ CliResult run_cli(const std::vector<std::string>& args);
 
 // Writes text to a fresh file under the test temp dir; returns its path.
 std::string write_temp(const std::string& name, const std::string& text);
+// A fresh, empty directory NAME under the test temp dir; returns its path.
+std::string fresh_dir(const std::string& name);
+// The whole contents of a file ("" when it cannot be read).
+std::string slurp(const std::string& path);
 
 // Shortest exact text of a double for netlist JSON ("%.17g").
 std::string num(double v);

@@ -33,21 +33,6 @@ using nlohmann::json;
 std::string truck() { return source_path("netlists/systems/tri_axle_his.json"); }
 std::string quarter() { return source_path("netlists/systems/quarter_car_strut.json"); }
 
-// A fresh, empty directory under the test temp dir.
-std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(write_temp("sweep_cli/" + name + "/.keep", "")).parent_path();
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 bool has(const std::string& text, const std::string& needle) { return text.find(needle) != std::string::npos; }
 
 std::vector<std::string> lines_of(const std::string& text) {
@@ -82,7 +67,7 @@ const std::vector<std::string> kTruckGrid = {"sweep",  truck(),          "--vary
 // result for the same spec; the CSV has one row per point with the documented
 // header and the JSON's numbers.
 TEST(SweepCli, JobsIdenticalAndCsv) {
-  const std::string dir = fresh_dir("jobs");
+  const std::string dir = fresh_dir("sweep_cli/jobs");
   const CliResult r1 = run_cli(cat(kTruckGrid, {"--jobs", "1", "--json", dir + "/j1.json", "--csv", dir + "/j1.csv"}));
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
   const CliResult r2 = run_cli(cat(kTruckGrid, {"--jobs", "2", "--json", dir + "/j2.json"}));
@@ -126,7 +111,7 @@ TEST(SweepCli, JobsIdenticalAndCsv) {
 
 // --shard 0/2 and 1/2, then merge (in either order): byte-identical to the single run.
 TEST(SweepCli, ShardsMergeToSingleRun) {
-  const std::string dir = fresh_dir("shards");
+  const std::string dir = fresh_dir("sweep_cli/shards");
   ASSERT_EQ(run_cli(cat(kQuarterGrid, {"--jobs", "2", "--json", dir + "/all.json"})).exit_code, 0);
   for (const char* s : {"0", "1"}) {
     const CliResult r = run_cli(cat(kQuarterGrid, {"--jobs", "1", "--shard", std::string(s) + "/2", "--json",
@@ -154,7 +139,7 @@ TEST(SweepCli, ShardsMergeToSingleRun) {
 // of another sweep, is refused (exit 2, naming the checkpoint); --resume finishes with
 // a result byte-identical to an uninterrupted run and removes the checkpoint.
 TEST(SweepCli, BudgetAndResume) {
-  const std::string dir = fresh_dir("budget");
+  const std::string dir = fresh_dir("sweep_cli/budget");
   const std::string out = dir + "/run.json", ck = out + ".checkpoint";
   ASSERT_EQ(run_cli(cat(kQuarterGrid, {"--json", dir + "/ref.json", "--jobs", "2"})).exit_code, 0);
 
@@ -198,7 +183,7 @@ TEST(SweepCli, BudgetAndResume) {
 // its group: two SIGINTs, and the second one ends hydronet at once by design);
 // --preserve-status passes hydronet's exit code through.
 TEST(SweepCli, InterruptedRunResumes) {
-  const std::string dir = fresh_dir("interrupt");
+  const std::string dir = fresh_dir("sweep_cli/interrupt");
   const std::vector<std::string> grid = {"sweep", truck(), "--vary", "R_T=1e9:2e9:8", "--vary", "R_B=3e9:6e9:8",
                                          "--metrics", "roll_angle,a_w,dlc.fl", "--no-progress", "--quiet"};
   const std::string out = dir + "/run.json", ck = out + ".checkpoint";
@@ -247,7 +232,7 @@ TEST(SweepCli, InterruptedRunResumes) {
 // compromise" and writes the same result plus a selection whose feasible sets
 // and best points match a by-hand computation over the saved JSON (and select_points).
 TEST(SweepCli, SelectMatchesHandCheck) {
-  const std::string dir = fresh_dir("select");
+  const std::string dir = fresh_dir("sweep_cli/select");
   ASSERT_EQ(run_cli(cat(kTruckGrid, {"--jobs", "2", "--json", dir + "/res.json"})).exit_code, 0);
   const json res = json::parse(slurp(dir + "/res.json"));
   // X = the 4th smallest roll angle: 4 of 6 points feasible.
@@ -322,7 +307,7 @@ TEST(SweepCli, SelectMatchesHandCheck) {
 // A failing point (P_W below the precharge) is exit 3 with the results written:
 // the error on stdout and in the JSON, null metrics, the other point fine.
 TEST(SweepCli, FailedPointExitsThree) {
-  const std::string dir = fresh_dir("failed");
+  const std::string dir = fresh_dir("sweep_cli/failed");
   const CliResult r = run_cli({"sweep", truck(), "--vary", "P_W=1.5e6,3.5e6", "--metrics", "roll_angle", "--jobs", "1",
                                "--no-progress", "--json", dir + "/f.json"});
   EXPECT_EQ(r.exit_code, 3) << r.err;
@@ -338,7 +323,7 @@ TEST(SweepCli, FailedPointExitsThree) {
 
 // Bad input: exit 2, a message naming the input and the rule, no file written.
 TEST(SweepCli, BadInputExitsTwoAndWritesNothing) {
-  const std::string dir = fresh_dir("bad");
+  const std::string dir = fresh_dir("sweep_cli/bad");
   const std::string out = dir + "/o.json", csv = dir + "/o.csv";
   auto expect_bad = [&](const std::vector<std::string>& args, const std::vector<std::string>& parts) {
     const CliResult r = run_cli(cat(args, {"--json", out, "--csv", csv}));
@@ -370,7 +355,7 @@ TEST(SweepCli, BadInputExitsTwoAndWritesNothing) {
 
 // merge and select of files that are not sweep results, and merge of different sweeps.
 TEST(SweepCli, MergeRejectsForeignFiles) {
-  const std::string dir = fresh_dir("merge_bad");
+  const std::string dir = fresh_dir("sweep_cli/merge_bad");
   const std::string notes = dir + "/notes.json";
   { std::ofstream(notes) << R"({"format": "something-else", "points": []})"; }
   const CliResult a = run_cli({"merge", notes, "--json", dir + "/m.json"});
@@ -401,7 +386,7 @@ namespace {
 // plot directories, thread counts, none of which may give a wrong result,
 // a crash or exit 1.
 TEST(SweepCliRobustness, DamagedCheckpointIsRefused) {
-  const std::string dir = fresh_dir("damaged");
+  const std::string dir = fresh_dir("sweep_cli/damaged");
   const std::string out = dir + "/d.json";
   const CliResult a = run_cli(cat(kQuarterGrid, {"--json", out, "--budget", "1"}));
   ASSERT_EQ(a.exit_code, 4) << a.err;
@@ -422,7 +407,7 @@ TEST(SweepCliRobustness, DamagedCheckpointIsRefused) {
 }
 
 TEST(SweepCliRobustness, ChangedRoadTableIsAnotherSweep) {
-  const std::string dir = fresh_dir("road_table");
+  const std::string dir = fresh_dir("sweep_cli/road_table");
   const std::string table = dir + "/road.csv", out = dir + "/r.json";
   std::ofstream(table) << "n_cycle_per_m,psd_m3\n0.01,1e-3\n10,1e-9\n";
   const std::vector<std::string> args = cat(kQuarterGrid, {"--road", "table:" + table, "--json", out});
@@ -434,7 +419,7 @@ TEST(SweepCliRobustness, ChangedRoadTableIsAnotherSweep) {
 }
 
 TEST(SweepCliRobustness, BadBandsThreadsAndPlotDirectories) {
-  const std::string dir = fresh_dir("bands");
+  const std::string dir = fresh_dir("sweep_cli/bands");
   for (const char* cmd : {"sweep", "response"}) {
     std::vector<std::string> args = {cmd, quarter(), "--band-max-hz", "inf"};
     if (std::string(cmd) == "sweep") args = cat(args, {"--vary", "R_B=1e9,2e9", "--quiet"});
@@ -454,7 +439,7 @@ TEST(SweepCliRobustness, BadBandsThreadsAndPlotDirectories) {
 }
 
 TEST(SweepCliRobustness, PlotAloneKeepsACheckpointAndQuotesAreSafe) {
-  const std::string dir = fresh_dir("plot_quote");
+  const std::string dir = fresh_dir("sweep_cli/plot_quote");
   const std::string plot = dir + "/it's here";  // a quote and a space in the name
   const CliResult a = run_cli(cat(kQuarterGrid, {"--plot", plot, "--budget", "2"}));
   EXPECT_EQ(a.exit_code, 4) << a.err;

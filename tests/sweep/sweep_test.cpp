@@ -99,14 +99,6 @@ SweepSpec spec_of(const std::string& system, const std::vector<std::string>& var
   return s;
 }
 
-// A fresh, empty directory under the test temp dir.
-std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(write_temp("sweep/" + name + "/.keep", "")).parent_path();
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
-
 // ---------------------------------------------------------------- (a) parsing
 
 // Linear and log ranges: exact end points (forced, not computed), equal steps /
@@ -343,7 +335,7 @@ TEST(SweepShards, MergeEqualsSingleRun) {
 // The fingerprint is deterministic and covers the input files' bytes: a copy of
 // the quarter car whose vehicle file differs in one description character gets another one.
 TEST(SweepShards, FingerprintCoversFileContents) {
-  const std::string dir = fresh_dir("fingerprint");
+  const std::string dir = fresh_dir("sweep/fingerprint");
   for (const char* f : {"systems/quarter_car_strut.json", "vehicles/quarter_car.json",
                         "circuits/quarter_car_strut.json", "common/iso_vg32.json"}) {
     fs::create_directories((fs::path(dir) / f).parent_path());
@@ -447,7 +439,7 @@ TEST(SweepJson, RoundTripAndRejects) {
 // for appending; a point written twice counts once; another fingerprint or
 // shard is refused, naming the file.
 TEST(SweepCheckpointFile, TornLineAndResume) {
-  const std::string path = fresh_dir("checkpoint") + "/run.checkpoint";
+  const std::string path = fresh_dir("sweep/checkpoint") + "/run.checkpoint";
   const Shard shard{1, 2};
   SweepPoint a, b, c, d;
   a.index = 1;
