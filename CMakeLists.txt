@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.20)
-project(hydronet VERSION 0.1.0 LANGUAGES CXX)
+# The version is written here only; hydronet/version.hpp and the package's
+# version file are generated from it.
+project(hydronet VERSION 0.2.0 LANGUAGES CXX)
 
 # Release by default: the per-frequency loop is the product.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -13,12 +15,19 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(HYDRONET_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(HYDRONET_BUILD_TESTS "Build the test suite" ON)
+option(BUILD_SHARED_LIBS "Build the hydronet libraries as shared libraries" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(KLU REQUIRED)
 find_package(Threads REQUIRED)
+# Scripts (tests, plots) and the Python module use the interpreter CMake finds;
+# tools/setup.sh points it at Debian's python3, which its python3-* packages serve.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 add_library(hydronet_warnings INTERFACE)
 target_compile_options(hydronet_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
@@ -31,74 +40,55 @@ if(HYDRONET_WERROR)
   target_compile_options(hydronet_warnings INTERFACE -Werror)
 endif()
 
-# core/: network, reader, assembly, solvers, analyses. Knows no concrete component.
-file(GLOB HYDRONET_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
-add_library(hydronet_core STATIC ${HYDRONET_CORE_SOURCES})
-target_include_directories(hydronet_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(hydronet_core PUBLIC JSON_DIAGNOSTICS=1)
-target_link_libraries(hydronet_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json KLU::KLU Threads::Threads
-  PRIVATE hydronet_warnings)
-set_target_properties(hydronet_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The layers, bottom up (docs/architecture.md); each links only those below it.
+include(HydronetLayers)
+configure_file(cmake/version.hpp.in ${HYDRONET_BUILD_INCLUDE_DIR}/hydronet/version.hpp @ONLY)
+install(FILES ${HYDRONET_BUILD_INCLUDE_DIR}/hydronet/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hydronet)
+add_subdirectory(core/base)
+add_subdirectory(core/network)
+add_subdirectory(core/vehicle)
+add_subdirectory(core/analysis)
+add_subdirectory(components)
 
-# components/: the generic component library; registered by an explicit list
-# (components/register.cpp) so no linker can drop a self-registering object.
-file(GLOB_RECURSE HYDRONET_COMPONENT_SOURCES CONFIGURE_DEPENDS components/*.cpp)
-add_library(hydronet_components STATIC ${HYDRONET_COMPONENT_SOURCES})
-target_link_libraries(hydronet_components PUBLIC hydronet_core PRIVATE hydronet_warnings)
-set_target_properties(hydronet_components PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Umbrellas: hydronet::core (the four core layers) and hydronet::hydronet
+# (core and the component library), with the header <hydronet/hydronet.hpp>.
+add_library(hydronet_core INTERFACE)
+target_link_libraries(hydronet_core INTERFACE hydronet::analysis)
+set_target_properties(hydronet_core PROPERTIES EXPORT_NAME core)
+add_library(hydronet::core ALIAS hydronet_core)
+add_library(hydronet_hydronet INTERFACE)
+target_link_libraries(hydronet_hydronet INTERFACE hydronet::core hydronet::components)
+set_target_properties(hydronet_hydronet PROPERTIES EXPORT_NAME hydronet)
+add_library(hydronet::hydronet ALIAS hydronet_hydronet)
+install(TARGETS hydronet_core hydronet_hydronet EXPORT hydronetTargets)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/core/hydronet.hpp ${HYDRONET_BUILD_INCLUDE_DIR}/hydronet/hydronet.hpp SYMBOLIC)
+install(FILES core/hydronet.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hydronet)
 
-add_library(hydronet::hydronet INTERFACE IMPORTED GLOBAL)
-target_link_libraries(hydronet::hydronet INTERFACE hydronet_components)
-
-# The command-line tool: the commands in a library shared with the MPI driver.
-file(GLOB HYDRONET_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
-list(REMOVE_ITEM HYDRONET_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
-add_library(hydronet_cli STATIC ${HYDRONET_CLI_SOURCES})
-target_link_libraries(hydronet_cli PUBLIC hydronet_components CLI11::CLI11 PRIVATE hydronet_warnings)
-target_compile_definitions(hydronet_cli PRIVATE HYDRONET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-add_executable(hydronet cli/main.cpp)
-target_link_libraries(hydronet PRIVATE hydronet_cli hydronet_warnings)
-
-# hydronet_mpi: `sweep` split over MPI ranks, one result file on rank 0.
-# Optional: built when an MPI implementation is found (OpenMPI from Debian).
-option(HYDRONET_MPI "Build the MPI sweep driver hydronet_mpi when MPI is found" ON)
-if(HYDRONET_MPI)
-  find_package(MPI COMPONENTS CXX QUIET)
-  if(MPI_CXX_FOUND)
-    add_executable(hydronet_mpi cli/mpi/hydronet_mpi.cpp)
-    target_link_libraries(hydronet_mpi PRIVATE hydronet_cli MPI::MPI_CXX hydronet_warnings)
-    message(STATUS "hydronet: MPI ${MPI_CXX_VERSION} found; building hydronet_mpi")
-  else()
-    message(STATUS "hydronet: no MPI found; hydronet_mpi is not built (apt install libopenmpi-dev openmpi-bin)")
-  endif()
-endif()
+# The command-line tool and the MPI driver, on top of everything.
+add_subdirectory(cli)
 
 include(HydronetRegression)
 
-# Install: the tool, the shipped netlists, and a CMake package so that user
-# projects can register golden files with hydronet_add_netlist_test().
-include(GNUInstallDirs)
-include(CMakePackageConfigHelpers)
-install(TARGETS hydronet EXPORT hydronetTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The CMake package: find_package(hydronet) gives the library targets, the
+# hydronet::cli executable and hydronet_add_netlist_test().
 install(DIRECTORY netlists/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hydronet/netlists)
 install(FILES tools/plot_response.py tools/plot_sweep.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hydronet/tools)
-if(TARGET hydronet_mpi)
-  install(TARGETS hydronet_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-endif()
-install(EXPORT hydronetTargets NAMESPACE hydronet:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hydronet)
-set_target_properties(hydronet PROPERTIES EXPORT_NAME cli)
+set(HYDRONET_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hydronet)
+install(EXPORT hydronetTargets NAMESPACE hydronet:: DESTINATION ${HYDRONET_CMAKE_DIR})
 configure_package_config_file(cmake/hydronetConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/hydronetConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hydronet)
+  INSTALL_DESTINATION ${HYDRONET_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hydronetConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hydronetConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/hydronetConfigVersion.cmake
-  cmake/HydronetRegression.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hydronet)
+  cmake/HydronetRegression.cmake cmake/FindKLU.cmake DESTINATION ${HYDRONET_CMAKE_DIR})
 
 if(HYDRONET_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
 
-option(HYDRONET_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Benchmarks: on when Google Benchmark is installed (tools/setup.sh installs it).
+find_package(benchmark QUIET)
+option(HYDRONET_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${benchmark_FOUND})
 if(HYDRONET_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

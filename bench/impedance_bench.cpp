@@ -7,9 +7,9 @@
 #include <cmath>
 #include <string>
 
-#include "components/register.hpp"
-#include "core/ac_solver.hpp"
-#include "core/netlist.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/network/ac_solver.hpp>
+#include <hydronet/network/netlist.hpp>
 
 namespace {
 

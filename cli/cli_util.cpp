@@ -6,11 +6,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <system_error>
 
-#include "core/frequency_grid.hpp"
-#include "core/json_io.hpp"
+#include <hydronet/base/frequency_grid.hpp>
+#include <hydronet/base/json_io.hpp>
 
 namespace hydronet::cli {
 
@@ -92,6 +93,12 @@ std::string tool_path(const std::string& name) {
     if (fs::exists(installed, ec)) return installed.string();
   }
   return std::string(HYDRONET_SOURCE_DIR) + "/tools/" + name;
+}
+
+std::string python_interpreter() {
+  // HYDRONET_PYTHON overrides the interpreter CMake found at build time.
+  if (const char* env = std::getenv("HYDRONET_PYTHON"); env != nullptr && *env != '\0') return env;
+  return HYDRONET_PYTHON;
 }
 
 int run_program(const std::vector<std::string>& args, bool quiet) {

@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
-#include "core/ac_solver.hpp"
-#include "core/netlist.hpp"
+#include <hydronet/network/ac_solver.hpp>
+#include <hydronet/network/netlist.hpp>
 
 namespace hydronet::cli {
 
@@ -29,6 +29,8 @@ void make_output_dir(const std::string& dir, const std::string& option);
 // A support script (tools/NAME): beside an installed hydronet
 // (<prefix>/share/hydronet/tools/NAME), else in the source tree it was built from.
 std::string tool_path(const std::string& name);
+// The Python interpreter for the plotting scripts (found by CMake; $HYDRONET_PYTHON overrides).
+std::string python_interpreter();
 // Runs args[0] with args (no shell); quiet sends its stdout to /dev/null.
 // Returns its exit status (-1 when it could not be started or was killed).
 int run_program(const std::vector<std::string>& args, bool quiet);

@@ -11,12 +11,12 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "components/register.hpp"
-#include "core/ac_solver.hpp"
-#include "core/frequency_grid.hpp"
-#include "core/json_io.hpp"
-#include "core/netlist.hpp"
-#include "core/reference_docs.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/network/ac_solver.hpp>
+#include <hydronet/base/frequency_grid.hpp>
+#include <hydronet/base/json_io.hpp>
+#include <hydronet/network/netlist.hpp>
+#include <hydronet/network/reference_docs.hpp>
 
 namespace hydronet::cli {
 

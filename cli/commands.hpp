@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/sweep.hpp"
+#include <hydronet/analysis/sweep.hpp>
 
 namespace hydronet::cli {
 

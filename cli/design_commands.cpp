@@ -6,11 +6,11 @@
 
 #include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
-#include "components/register.hpp"
-#include "core/design.hpp"
-#include "core/frequency_grid.hpp"
-#include "core/mode_stiffness.hpp"
-#include "core/system.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/analysis/design.hpp>
+#include <hydronet/base/frequency_grid.hpp>
+#include <hydronet/analysis/mode_stiffness.hpp>
+#include <hydronet/vehicle/system.hpp>
 
 namespace hydronet::cli {
 

@@ -11,14 +11,15 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "core/diagnostics.hpp"
+#include <hydronet/version.hpp>
+#include <hydronet/base/diagnostics.hpp>
 
 namespace hydronet::cli {
 
 int main_entry(int argc, char** argv, Distribution distribution) {
   CLI::App app{"hydronet: lumped-parameter hydraulic networks in the frequency domain"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "hydronet 0.1.0");
+  app.set_version_flag("--version", "hydronet " HYDRONET_VERSION_STRING);
   Commands commands(app);
   commands.set_distribution(std::move(distribution));
   // CLI11 reports a misspelt subcommand as "A subcommand is required"; name it.

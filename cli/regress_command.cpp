@@ -6,8 +6,8 @@
 #include <cstdio>
 
 #include "cli/commands.hpp"
-#include "components/register.hpp"
-#include "core/regression.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/analysis/regression.hpp>
 
 namespace hydronet::cli {
 

@@ -8,10 +8,10 @@
 
 #include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
-#include "components/register.hpp"
-#include "core/modes.hpp"
-#include "core/random_response.hpp"
-#include "core/system.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/vehicle/modes.hpp>
+#include <hydronet/analysis/random_response.hpp>
+#include <hydronet/vehicle/system.hpp>
 
 namespace hydronet::cli {
 
@@ -220,7 +220,7 @@ int Commands::run_response() {
   if (!o.plot_dir.empty()) make_output_dir(o.plot_dir, "--plot");
   write_outputs({{json_out_, json_text}, {csv_path, csv_text}});
   if (!o.plot_dir.empty()) {
-    const std::vector<std::string> args{"/usr/bin/python3", tool_path("plot_response.py"), csv_path, o.plot_dir};
+    const std::vector<std::string> args{python_interpreter(), tool_path("plot_response.py"), csv_path, o.plot_dir};
     if (run_program(args, /*quiet=*/false) != 0)
       throw InputError("--plot: the plotting script failed (" + join(args, " ") +
                        "); is python3-matplotlib installed? (tools/setup.sh)");

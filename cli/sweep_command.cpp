@@ -20,9 +20,9 @@
 
 #include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
-#include "components/register.hpp"
-#include "core/json_io.hpp"
-#include "core/sweep.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/base/json_io.hpp>
+#include <hydronet/analysis/sweep.hpp>
 
 namespace hydronet::cli {
 
@@ -123,7 +123,7 @@ std::string point_label(const SweepResult& r, long index) {
 // The plotting script with an argument vector (no shell: any file name is safe).
 void run_plot(const std::string& json_path, const std::string& dir) {
   const std::string script = tool_path("plot_sweep.py");
-  const std::vector<std::string> args{"/usr/bin/python3", script, json_path, dir};
+  const std::vector<std::string> args{python_interpreter(), script, json_path, dir};
   if (run_program(args, /*quiet=*/true) != 0)
     throw InputError("--plot: the plotting script failed (" + join(args, " ") +
                      "); is python3-matplotlib installed? (tools/setup.sh)");

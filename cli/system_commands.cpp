@@ -6,13 +6,13 @@
 
 #include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
-#include "components/register.hpp"
-#include "core/coupled_response.hpp"
-#include "core/mode_stiffness.hpp"
-#include "core/modes.hpp"
-#include "core/outputs.hpp"
-#include "core/frequency_grid.hpp"
-#include "core/system.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/vehicle/coupled_response.hpp>
+#include <hydronet/analysis/mode_stiffness.hpp>
+#include <hydronet/vehicle/modes.hpp>
+#include <hydronet/vehicle/outputs.hpp>
+#include <hydronet/base/frequency_grid.hpp>
+#include <hydronet/vehicle/system.hpp>
 
 namespace hydronet::cli {
 

@@ -1,7 +1,7 @@
-#include "components/register.hpp"
+#include <hydronet/components/register.hpp>
 
-#include "components/hydraulic/hydraulic.hpp"
-#include "components/transducers/transducers.hpp"
+#include <hydronet/components/hydraulic/hydraulic.hpp>
+#include <hydronet/components/transducers/transducers.hpp>
 
 namespace hydronet {
 

@@ -2,7 +2,7 @@
 // library would drop self-registering objects).
 #pragma once
 
-#include "core/registry.hpp"
+#include <hydronet/network/registry.hpp>
 
 namespace hydronet {
 

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "components/register.hpp"
-#include "core/sweep.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/analysis/sweep.hpp>
 
 int main(int argc, char** argv) {
   if (argc != 2) {

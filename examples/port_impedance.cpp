@@ -9,10 +9,10 @@
 #include <cstdio>
 #include <exception>
 
-#include "components/register.hpp"
-#include "core/ac_solver.hpp"
-#include "core/frequency_grid.hpp"
-#include "core/netlist.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/network/ac_solver.hpp>
+#include <hydronet/base/frequency_grid.hpp>
+#include <hydronet/network/netlist.hpp>
 
 int main(int argc, char** argv) {
   if (argc < 3) {

@@ -7,12 +7,12 @@
 #include <cstdio>
 #include <exception>
 
-#include "components/register.hpp"
-#include "core/coupled_response.hpp"
-#include "core/mode_stiffness.hpp"
-#include "core/modes.hpp"
-#include "core/outputs.hpp"
-#include "core/system.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/vehicle/coupled_response.hpp>
+#include <hydronet/analysis/mode_stiffness.hpp>
+#include <hydronet/vehicle/modes.hpp>
+#include <hydronet/vehicle/outputs.hpp>
+#include <hydronet/vehicle/system.hpp>
 
 int main(int argc, char** argv) {
   if (argc < 2) {

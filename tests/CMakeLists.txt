@@ -5,7 +5,7 @@ include(GoogleTest)
 file(GLOB_RECURSE HYDRONET_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER HYDRONET_TEST_SOURCES EXCLUDE REGEX "/alloc/")  # its own executable, below
 add_executable(hydronet_tests ${HYDRONET_TEST_SOURCES} support/test_support.cpp)
-target_link_libraries(hydronet_tests PRIVATE hydronet_components GTest::gtest GTest::gtest_main
+target_link_libraries(hydronet_tests PRIVATE hydronet::hydronet GTest::gtest GTest::gtest_main
   hydronet_warnings)
 target_include_directories(hydronet_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(hydronet_tests PRIVATE
@@ -18,7 +18,7 @@ gtest_discover_tests(hydronet_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISC
 file(GLOB HYDRONET_SHIPPED_NETLISTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/netlists/circuits/*.json
   ${PROJECT_SOURCE_DIR}/netlists/examples/*.json ${PROJECT_SOURCE_DIR}/netlists/common/*.json)
 add_test(NAME schema.shipped_netlists
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_schema.py
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_schema.py
           ${PROJECT_SOURCE_DIR}/docs/netlist.schema.json ${HYDRONET_SHIPPED_NETLISTS})
 
 # The examples run as a user would run them.
@@ -57,15 +57,20 @@ foreach(study IN ITEMS rt-rb radar)
   add_test(NAME study.${study}
     COMMAND ${PROJECT_SOURCE_DIR}/tests/study/check_study.sh ${study} ${CMAKE_CURRENT_BINARY_DIR}/design-study
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(study.${study} PROPERTIES ENVIRONMENT "HYDRONET=$<TARGET_FILE:hydronet>")
+  set_tests_properties(study.${study} PROPERTIES ENVIRONMENT "HYDRONET=$<TARGET_FILE:hydronet>;HYDRONET_PYTHON=${Python3_EXECUTABLE}")
 endforeach()
 
 # "No allocation per frequency", counted: malloc is interposed for this whole
 # process, so it is its own executable.
 add_executable(hydronet_alloc_tests alloc/no_allocation_test.cpp)
-target_link_libraries(hydronet_alloc_tests PRIVATE hydronet_components GTest::gtest GTest::gtest_main hydronet_warnings)
+target_link_libraries(hydronet_alloc_tests PRIVATE hydronet::hydronet GTest::gtest GTest::gtest_main hydronet_warnings)
 target_compile_definitions(hydronet_alloc_tests PRIVATE HYDRONET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hydronet_alloc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 add_test(NAME examples.design_sweep
   COMMAND example_design_sweep ${PROJECT_SOURCE_DIR}/netlists/systems/tri_axle_his.json)
 set_tests_properties(examples.design_sweep PROPERTIES PASS_REGULAR_EXPRESSION "best compromise R_A = ")
+
+# The layers only look down (docs/architecture.md): the include graph, and a
+# planted upward include that the check must report.
+add_test(NAME layers.include_graph COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layers.planted_violation COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py --self-test)

@@ -8,7 +8,8 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libeigen3-dev libsuitesparse-dev nlohmann-json3-dev
           libcli11-dev libgtest-dev libbenchmark-dev ngspice python3-matplotlib
-          python3-jsonschema libopenmpi-dev openmpi-bin)
+          python3-jsonschema libopenmpi-dev openmpi-bin
+          python3-dev python3-numpy python3-pytest pybind11-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -21,5 +22,7 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHYDRONET_WERROR="${HYDRONET_WERROR:-OFF}" >/dev/null
+# Debian's python3-* packages serve /usr/bin/python3 (not a pyenv or venv python3 on PATH).
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHYDRONET_WERROR="${HYDRONET_WERROR:-OFF}" \
+      -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null
 cmake --build build -j"$(nproc)" >&2

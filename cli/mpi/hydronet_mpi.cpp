@@ -18,7 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
-#include "core/diagnostics.hpp"
+#include <hydronet/base/diagnostics.hpp>
 
 namespace {
 

@@ -14,7 +14,7 @@
 // Optional neck: loss R_n [kg s^-1 m^-4] and inertance L_n [kg m^-4] in series.
 #include <cmath>
 
-#include "components/hydraulic/hydraulic.hpp"
+#include <hydronet/components/hydraulic/hydraulic.hpp>
 
 namespace hydronet {
 

@@ -6,7 +6,7 @@
 // Excitation only: with sources zeroed (impedance analyses) it is an open circuit.
 #include <cmath>
 
-#include "components/hydraulic/hydraulic.hpp"
+#include <hydronet/components/hydraulic/hydraulic.hpp>
 
 namespace hydronet {
 

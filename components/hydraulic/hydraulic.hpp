@@ -1,7 +1,7 @@
 // The hydraulic component library: one type declaration per file.
 #pragma once
 
-#include "core/registry.hpp"
+#include <hydronet/network/registry.hpp>
 
 namespace hydronet {
 

@@ -3,8 +3,8 @@
 //    a o---[ L ]---o b        p_a - p_b = s L q,  q from a to b [m^3 s^-1]
 //
 // L [kg m^-4]: a slug of fluid of length l in area A has L = rho l / A.
-#include "components/hydraulic/hydraulic.hpp"
-#include "components/hydraulic/series_branch.hpp"
+#include <hydronet/components/hydraulic/hydraulic.hpp>
+#include <hydronet/components/hydraulic/series_branch.hpp>
 
 namespace hydronet {
 

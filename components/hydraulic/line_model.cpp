@@ -1,4 +1,4 @@
-#include "components/hydraulic/line_model.hpp"
+#include <hydronet/components/hydraulic/line_model.hpp>
 
 #include <cmath>
 

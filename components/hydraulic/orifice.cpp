@@ -8,8 +8,8 @@
 // the square law has zero slope at rest (standard small-signal result).
 #include <cmath>
 
-#include "components/hydraulic/hydraulic.hpp"
-#include "components/hydraulic/series_branch.hpp"
+#include <hydronet/components/hydraulic/hydraulic.hpp>
+#include <hydronet/components/hydraulic/series_branch.hpp>
 
 namespace hydronet {
 

@@ -17,9 +17,9 @@
 #include <cmath>
 #include <vector>
 
-#include "components/hydraulic/hydraulic.hpp"
-#include "components/hydraulic/line_model.hpp"
-#include "components/hydraulic/series_branch.hpp"
+#include <hydronet/components/hydraulic/hydraulic.hpp>
+#include <hydronet/components/hydraulic/line_model.hpp>
+#include <hydronet/components/hydraulic/series_branch.hpp>
 
 namespace hydronet {
 

@@ -6,7 +6,7 @@
 // as an unknown. With sources zeroed (impedance analyses) it is a short.
 #include <cmath>
 
-#include "components/hydraulic/hydraulic.hpp"
+#include <hydronet/components/hydraulic/hydraulic.hpp>
 
 namespace hydronet {
 

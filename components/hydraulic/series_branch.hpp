@@ -6,7 +6,7 @@
 // Valve, Orifice and Inertance are this element with different parameters.
 #pragma once
 
-#include "core/component.hpp"
+#include <hydronet/network/component.hpp>
 
 namespace hydronet {
 

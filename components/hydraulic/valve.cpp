@@ -7,8 +7,8 @@
 // (RDV, R_A) are Valves (Ding et al. 2016, sec. 2.2). R = 0 is an ideal
 // connection (the paper sweeps R_A from 0). A valve on a cylinder chamber of
 // area S acts as a strut damper c = R S^2.
-#include "components/hydraulic/hydraulic.hpp"
-#include "components/hydraulic/series_branch.hpp"
+#include <hydronet/components/hydraulic/hydraulic.hpp>
+#include <hydronet/components/hydraulic/series_branch.hpp>
 
 namespace hydronet {
 

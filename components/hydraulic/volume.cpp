@@ -4,7 +4,7 @@
 //
 // V [m^3]; beta [Pa] is the component's bulk_modulus if given, else the
 // fluid's effective bulk modulus (with entrained air).
-#include "components/hydraulic/hydraulic.hpp"
+#include <hydronet/components/hydraulic/hydraulic.hpp>
 
 namespace hydronet {
 

@@ -19,7 +19,7 @@
 // node of the Mechanical domain: its row is the force balance.
 #include <cmath>
 
-#include "components/transducers/transducers.hpp"
+#include <hydronet/components/transducers/transducers.hpp>
 
 namespace hydronet {
 

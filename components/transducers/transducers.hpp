@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "core/registry.hpp"
+#include <hydronet/network/registry.hpp>
 
 namespace hydronet {
 

@@ -10,11 +10,11 @@
 #include <cstddef>
 #include <cstdlib>
 
-#include "components/register.hpp"
-#include "core/coupled_response.hpp"
-#include "core/random_response.hpp"
-#include "core/road.hpp"
-#include "core/system.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/vehicle/coupled_response.hpp>
+#include <hydronet/analysis/random_response.hpp>
+#include <hydronet/analysis/road.hpp>
+#include <hydronet/vehicle/system.hpp>
 
 extern "C" {
 void* __libc_malloc(std::size_t);

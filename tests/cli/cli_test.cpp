@@ -13,9 +13,9 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "components/register.hpp"
-#include "core/ac_solver.hpp"
-#include "core/netlist.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/network/ac_solver.hpp>
+#include <hydronet/network/netlist.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet::test {

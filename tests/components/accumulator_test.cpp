@@ -11,8 +11,8 @@
 
 #include <Eigen/Core>
 
-#include "components/hydraulic/hydraulic.hpp"
-#include "core/ac_solver.hpp"
+#include <hydronet/components/hydraulic/hydraulic.hpp>
+#include <hydronet/network/ac_solver.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet {

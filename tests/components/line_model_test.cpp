@@ -8,7 +8,7 @@
 #include <cmath>
 #include <complex>
 
-#include "components/hydraulic/line_model.hpp"
+#include <hydronet/components/hydraulic/line_model.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet {

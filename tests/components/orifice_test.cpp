@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "core/ac_solver.hpp"
+#include <hydronet/network/ac_solver.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet {

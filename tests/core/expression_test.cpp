@@ -9,11 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "components/register.hpp"
-#include "core/expression.hpp"
-#include "core/random_response.hpp"
-#include "core/road.hpp"
-#include "core/system.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/base/expression.hpp>
+#include <hydronet/analysis/random_response.hpp>
+#include <hydronet/analysis/road.hpp>
+#include <hydronet/vehicle/system.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet {

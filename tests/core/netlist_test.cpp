@@ -9,12 +9,12 @@
 
 #include <Eigen/Core>
 
-#include "components/hydraulic/series_branch.hpp"
-#include "components/register.hpp"
-#include "core/ac_solver.hpp"
-#include "core/diagnostics.hpp"
-#include "core/json_io.hpp"
-#include "core/netlist.hpp"
+#include <hydronet/components/hydraulic/series_branch.hpp>
+#include <hydronet/components/register.hpp>
+#include <hydronet/network/ac_solver.hpp>
+#include <hydronet/base/diagnostics.hpp>
+#include <hydronet/base/json_io.hpp>
+#include <hydronet/network/netlist.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet::test {

@@ -11,7 +11,7 @@
 #include <cstdlib>
 #include <new>
 
-#include "core/ac_solver.hpp"
+#include <hydronet/network/ac_solver.hpp>
 #include "support/test_support.hpp"
 
 namespace {

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "components/register.hpp"
-#include "core/reference_docs.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/network/reference_docs.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet {

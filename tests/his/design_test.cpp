@@ -20,10 +20,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "components/register.hpp"
-#include "core/design.hpp"
-#include "core/mode_stiffness.hpp"
-#include "core/system.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/analysis/design.hpp>
+#include <hydronet/analysis/mode_stiffness.hpp>
+#include <hydronet/vehicle/system.hpp>
 #include "his/his_fixture.hpp"
 #include "support/test_support.hpp"
 

@@ -25,9 +25,9 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "components/register.hpp"
-#include "core/mode_stiffness.hpp"
-#include "core/system.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/analysis/mode_stiffness.hpp>
+#include <hydronet/vehicle/system.hpp>
 #include "his/his_fixture.hpp"
 #include "support/test_support.hpp"
 

@@ -19,12 +19,12 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "components/hydraulic/series_branch.hpp"
-#include "components/register.hpp"
-#include "core/ac_solver.hpp"
-#include "core/component.hpp"
-#include "core/netlist.hpp"
-#include "core/strut_stiffness.hpp"
+#include <hydronet/components/hydraulic/series_branch.hpp>
+#include <hydronet/components/register.hpp>
+#include <hydronet/network/ac_solver.hpp>
+#include <hydronet/network/component.hpp>
+#include <hydronet/network/netlist.hpp>
+#include <hydronet/network/strut_stiffness.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet::test {

@@ -20,9 +20,9 @@
 #include <string>
 #include <vector>
 
-#include "components/register.hpp"
-#include "core/diagnostics.hpp"
-#include "core/netlist.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/base/diagnostics.hpp>
+#include <hydronet/network/netlist.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet::test {

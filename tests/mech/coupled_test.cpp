@@ -17,14 +17,14 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
-#include "components/register.hpp"
-#include "core/coupled_response.hpp"
-#include "core/modes.hpp"
-#include "core/outputs.hpp"
-#include "core/strut_stiffness.hpp"
-#include "core/system.hpp"
-#include "core/vehicle.hpp"
-#include "core/wheel_stations.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/vehicle/coupled_response.hpp>
+#include <hydronet/vehicle/modes.hpp>
+#include <hydronet/vehicle/outputs.hpp>
+#include <hydronet/network/strut_stiffness.hpp>
+#include <hydronet/vehicle/system.hpp>
+#include <hydronet/vehicle/vehicle.hpp>
+#include <hydronet/vehicle/wheel_stations.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet {

@@ -17,13 +17,13 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "components/register.hpp"
-#include "core/diagnostics.hpp"
-#include "core/modes.hpp"
-#include "core/netlist.hpp"
-#include "core/strut_stiffness.hpp"
-#include "core/system.hpp"
-#include "core/vehicle.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/base/diagnostics.hpp>
+#include <hydronet/vehicle/modes.hpp>
+#include <hydronet/network/netlist.hpp>
+#include <hydronet/network/strut_stiffness.hpp>
+#include <hydronet/vehicle/system.hpp>
+#include <hydronet/vehicle/vehicle.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet {

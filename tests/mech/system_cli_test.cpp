@@ -17,11 +17,11 @@
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
-#include "components/register.hpp"
-#include "core/coupled_response.hpp"
-#include "core/modes.hpp"
-#include "core/outputs.hpp"
-#include "core/system.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/vehicle/coupled_response.hpp>
+#include <hydronet/vehicle/modes.hpp>
+#include <hydronet/vehicle/outputs.hpp>
+#include <hydronet/vehicle/system.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet {

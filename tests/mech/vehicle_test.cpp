@@ -15,12 +15,12 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 
-#include "components/register.hpp"
-#include "core/coupled_response.hpp"
-#include "core/diagnostics.hpp"
-#include "core/modes.hpp"
-#include "core/system.hpp"
-#include "core/vehicle.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/vehicle/coupled_response.hpp>
+#include <hydronet/base/diagnostics.hpp>
+#include <hydronet/vehicle/modes.hpp>
+#include <hydronet/vehicle/system.hpp>
+#include <hydronet/vehicle/vehicle.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet {

@@ -20,7 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/ac_solver.hpp"
+#include <hydronet/network/ac_solver.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet {

@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "components/register.hpp"
-#include "core/regression.hpp"
-#include "core/sha256.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/analysis/regression.hpp>
+#include <hydronet/base/sha256.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/iso2631.hpp"
+#include <hydronet/analysis/iso2631.hpp>
 
 namespace hydronet::test {
 namespace {

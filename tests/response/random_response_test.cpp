@@ -22,12 +22,12 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "components/register.hpp"
-#include "core/coupled_response.hpp"
-#include "core/iso2631.hpp"
-#include "core/random_response.hpp"
-#include "core/road.hpp"
-#include "core/system.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/vehicle/coupled_response.hpp>
+#include <hydronet/analysis/iso2631.hpp>
+#include <hydronet/analysis/random_response.hpp>
+#include <hydronet/analysis/road.hpp>
+#include <hydronet/vehicle/system.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet::test {

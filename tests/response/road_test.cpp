@@ -18,14 +18,14 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
-#include "components/register.hpp"
-#include "core/coupled_response.hpp"
-#include "core/diagnostics.hpp"
-#include "core/outputs.hpp"
-#include "core/random_response.hpp"
-#include "core/road.hpp"
-#include "core/system.hpp"
-#include "core/vehicle.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/vehicle/coupled_response.hpp>
+#include <hydronet/base/diagnostics.hpp>
+#include <hydronet/vehicle/outputs.hpp>
+#include <hydronet/analysis/random_response.hpp>
+#include <hydronet/analysis/road.hpp>
+#include <hydronet/vehicle/system.hpp>
+#include <hydronet/vehicle/vehicle.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet::test {

@@ -11,7 +11,7 @@ case "$study" in
 esac
 rm -rf "${out:?}/$dir"
 tools/design_study.sh --out "$out" --jobs 2 "$study" > "$out.$dir.log"
-/usr/bin/python3 - "$out/$dir/sweep.json" <<'PY'
+"${HYDRONET_PYTHON:-python3}" - "$out/$dir/sweep.json" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["format"] == "hydronet-sweep/1"

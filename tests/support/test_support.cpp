@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "components/register.hpp"
-#include "core/ac_solver.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/network/ac_solver.hpp>
 
 namespace hydronet::test {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/netlist.hpp"
-#include "core/network.hpp"
+#include <hydronet/network/netlist.hpp>
+#include <hydronet/network/network.hpp>
 
 namespace hydronet::test {
 

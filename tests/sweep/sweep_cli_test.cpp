@@ -20,8 +20,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "components/register.hpp"
-#include "core/sweep.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/analysis/sweep.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet::test {

@@ -23,12 +23,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "components/register.hpp"
-#include "core/diagnostics.hpp"
-#include "core/random_response.hpp"
-#include "core/road.hpp"
-#include "core/sweep.hpp"
-#include "core/system.hpp"
+#include <hydronet/components/register.hpp>
+#include <hydronet/base/diagnostics.hpp>
+#include <hydronet/analysis/random_response.hpp>
+#include <hydronet/analysis/road.hpp>
+#include <hydronet/analysis/sweep.hpp>
+#include <hydronet/vehicle/system.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet::test {

@@ -1,0 +1,149 @@
+#include <hydronet/analysis/road.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace hydronet {
+
+RoadSpectrum RoadSpectrum::parse(const std::string& spec) {
+  RoadSpectrum r;
+  r.name_ = spec;
+  if (spec == "gravel") {
+    r.kind_ = Kind::Power;
+    r.coefficient_ = 4.4e-6;
+    r.waviness_ = 2.1;
+    r.n_ref_ = 1.0;
+    r.description_ = "gravel road: Wong's 'highway with gravel' fit S(n) = 4.4e-6 n^-2.1 m^3 (the paper's measured PSD is not public)";
+    return r;
+  }
+  if (spec.rfind("iso8608:", 0) == 0 && spec.size() == 9 && spec[8] >= 'A' && spec[8] <= 'H') {
+    const int k = spec[8] - 'A' + 1;
+    r.kind_ = Kind::Power;
+    r.coefficient_ = std::pow(4.0, k + 1) * 1e-6;
+    r.waviness_ = 2.0;
+    r.n_ref_ = 0.1;
+    r.n_min_ = 0.011;
+    r.n_max_ = 2.83;
+    r.description_ = std::string("ISO 8608 class ") + spec[8] + ": G_d(0.1) = " + format_number(r.coefficient_) +
+                     " m^3 (geometric mean), w = 2, 0.011-2.83 cycle/m";
+    return r;
+  }
+  if (spec.rfind("table:", 0) == 0) {
+    const std::string path = spec.substr(6);
+    std::ifstream in(path);
+    if (!in) throw InputError(path + ": cannot open road PSD table (--road table:FILE)");
+    std::string line;
+    int lineno = 0;
+    while (std::getline(in, line)) {
+      ++lineno;
+      if (line.empty() || line[0] == '#') continue;
+      std::replace(line.begin(), line.end(), ',', ' ');
+      std::istringstream ss(line);
+      double n, g;
+      if (!(ss >> n >> g)) {
+        if (lineno == 1) continue;  // header
+        throw InputError(path + ":" + std::to_string(lineno) + ": expected 'n_cycle_per_m,psd_m3'");
+      }
+      if (!(n > 0) || !(g >= 0) || (!r.table_n_.empty() && n <= r.table_n_.back()))
+        throw InputError(path + ":" + std::to_string(lineno) + ": n must be > 0 and increasing, psd >= 0");
+      r.table_n_.push_back(n);
+      r.table_g_.push_back(g);
+    }
+    if (r.table_n_.size() < 2) throw InputError(path + ": a road PSD table needs at least two rows");
+    r.kind_ = Kind::Table;
+    r.waviness_ = 2.0;
+    r.description_ = "table " + path + " (" + std::to_string(r.table_n_.size()) + " rows)";
+    return r;
+  }
+  throw InputError("--road " + spec + ": expected gravel, iso8608:A..H or table:FILE");
+}
+
+double RoadSpectrum::spatial_psd(double n) const {
+  if (!(n > 0)) return 0.0;
+  if (kind_ == Kind::Power) {
+    if (n < n_min_ || n > n_max_) return 0.0;
+    return coefficient_ * std::pow(n / n_ref_, -waviness_);
+  }
+  if (n < table_n_.front() || n > table_n_.back()) return 0.0;
+  const auto it = std::upper_bound(table_n_.begin(), table_n_.end(), n);
+  const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(it - table_n_.begin()), table_n_.size() - 1);
+  const double n0 = table_n_[i - 1], n1 = table_n_[i], g0 = table_g_[i - 1], g1 = table_g_[i];
+  if (g0 <= 0 || g1 <= 0) return g0 + (g1 - g0) * (n - n0) / (n1 - n0);
+  return g0 * std::pow(g1 / g0, std::log(n / n0) / std::log(n1 / n0));
+}
+
+Coherence parse_coherence(const std::string& t) {
+  if (t == "isotropic") return Coherence::Isotropic;
+  if (t == "full") return Coherence::Full;
+  if (t == "none") return Coherence::None;
+  throw InputError("--coherence " + t + ": expected isotropic, full or none");
+}
+
+const char* coherence_name(Coherence c) {
+  switch (c) {
+    case Coherence::Isotropic: return "isotropic";
+    case Coherence::Full: return "full";
+    case Coherence::None: return "none";
+  }
+  return "";
+}
+
+double isotropic_coherence(double n, double b, double w) {
+  const double z = 2.0 * M_PI * n * b;
+  if (z < 1e-12) return 1.0;
+  if (z > 700.0) return 0.0;  // z^nu K_nu(z) ~ e^-z: below 1e-300 (and cyl_bessel_k would throw)
+  const double nu = 0.5 * w;
+  // [2/Gamma(nu)] (z/2)^nu K_nu(z)
+  return 2.0 / std::tgamma(nu) * std::pow(0.5 * z, nu) * std::cyl_bessel_k(nu, z);
+}
+
+RoadInputs::RoadInputs(const VehicleModel& v, RoadSpectrum spectrum, double speed, Coherence coherence)
+    : spectrum_(std::move(spectrum)), speed_(speed), coherence_(coherence) {
+  if (!(speed > 0)) throw InputError("--speed-kmh: the speed must be > 0");
+  if (v.road_inputs.empty()) throw InputError(v.file + ": the vehicle has no road inputs");
+  double lead = -1e300;
+  for (const auto& r : v.road_inputs) lead = std::max(lead, r.x);
+  double yl = 0, yr = 0;
+  int nl = 0, nr = 0;
+  for (const auto& r : v.road_inputs) {
+    delay_.push_back((lead - r.x) / speed);
+    y_.push_back(r.y);
+    if (r.y >= 0) {
+      yl += r.y;
+      ++nl;
+    } else {
+      yr += r.y;
+      ++nr;
+    }
+  }
+  if (nl > 0 && nr > 0) track_ = yl / nl - yr / nr;
+  num_tracks_ = (nl > 0 && nr > 0) ? 2 : 1;
+  for (double y : y_) track_of_.push_back(num_tracks_ == 2 && y < 0 ? 1 : 0);
+}
+
+double RoadInputs::track_coherence(double f_hz) const {
+  if (num_tracks_ == 1) return 1.0;
+  switch (coherence_) {
+    case Coherence::Full: return 1.0;
+    case Coherence::None: return 0.0;
+    case Coherence::Isotropic: break;
+  }
+  return isotropic_coherence(f_hz / speed_, track_, spectrum_.waviness());
+}
+
+void RoadInputs::spectral_matrix(double f_hz, Eigen::MatrixXcd& s) const {
+  const int n = static_cast<int>(delay_.size());
+  if (s.rows() != n || s.cols() != n) s.resize(n, n);
+  const double g = spectrum_.temporal_psd(f_hz, speed_);
+  const double gamma01 = track_coherence(f_hz);
+  const double w = 2.0 * M_PI * f_hz;
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < n; ++k) {
+      const double gamma = track_of_[i] == track_of_[k] ? 1.0 : gamma01;
+      s(i, k) = g * gamma * std::polar(1.0, -w * (delay_[i] - delay_[k]));
+    }
+}
+
+}  // namespace hydronet

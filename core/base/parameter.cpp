@@ -1,0 +1,249 @@
+#include <hydronet/base/parameter.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+#include <hydronet/base/expression.hpp>
+#include <hydronet/base/json_io.hpp>
+
+namespace hydronet {
+
+ParamSpec ParamSpec::real(std::string name, std::string unit, std::string doc) {
+  ParamSpec p;
+  p.name = std::move(name);
+  p.kind = ParamKind::Real;
+  p.unit = std::move(unit);
+  p.doc = std::move(doc);
+  return p;
+}
+
+ParamSpec ParamSpec::integer(std::string name, std::string doc) {
+  ParamSpec p = real(std::move(name), "1", std::move(doc));
+  p.kind = ParamKind::Integer;
+  return p;
+}
+
+ParamSpec ParamSpec::choice(std::string name, std::vector<std::string> choices, std::string doc) {
+  ParamSpec p;
+  p.name = std::move(name);
+  p.kind = ParamKind::Choice;
+  p.doc = std::move(doc);
+  p.choices = std::move(choices);
+  return p;
+}
+
+ParamSpec& ParamSpec::with_default(double v) {
+  required = false;
+  has_default = true;
+  default_real = v;
+  return *this;
+}
+ParamSpec& ParamSpec::with_default(const char* v) {
+  required = false;
+  has_default = true;
+  default_choice = v;
+  return *this;
+}
+ParamSpec& ParamSpec::optional() {
+  required = false;
+  has_default = false;
+  return *this;
+}
+ParamSpec& ParamSpec::greater_than(double v) {
+  lower = {true, v, false};
+  return *this;
+}
+ParamSpec& ParamSpec::at_least(double v) {
+  lower = {true, v, true};
+  return *this;
+}
+ParamSpec& ParamSpec::less_than(double v) {
+  upper = {true, v, false};
+  return *this;
+}
+ParamSpec& ParamSpec::at_most(double v) {
+  upper = {true, v, true};
+  return *this;
+}
+
+std::string ParamSpec::rule() const {
+  if (kind == ParamKind::Choice) return name + " in {" + join(choices) + "}";
+  std::string r;
+  if (lower.active && upper.active) {
+    r = format_number(lower.value) + (lower.inclusive ? " <= " : " < ") + name +
+        (upper.inclusive ? " <= " : " < ") + format_number(upper.value);
+  } else if (lower.active) {
+    r = name + (lower.inclusive ? " >= " : " > ") + format_number(lower.value);
+  } else if (upper.active) {
+    r = name + (upper.inclusive ? " <= " : " < ") + format_number(upper.value);
+  }
+  if (kind == ParamKind::Integer) r = r.empty() ? name + " is an integer" : r + ", integer";
+  return r;
+}
+
+bool ParamSpec::satisfies(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (lower.active && (lower.inclusive ? v < lower.value : v <= lower.value)) return false;
+  if (upper.active && (upper.inclusive ? v > upper.value : v >= upper.value)) return false;
+  if (kind == ParamKind::Integer && std::floor(v) != v) return false;
+  return true;
+}
+
+std::string ParamSpec::default_text() const {
+  if (required) return "required";
+  if (!has_default) return "optional";
+  if (kind == ParamKind::Choice) return "\"" + default_choice + "\"";
+  return format_number(default_real);
+}
+
+double ParamValues::real(const std::string& name) const { return at(name).real; }
+long ParamValues::integer(const std::string& name) const {
+  return static_cast<long>(std::lround(at(name).real));
+}
+const std::string& ParamValues::choice(const std::string& name) const { return at(name).text; }
+bool ParamValues::given(const std::string& name) const {
+  auto it = values_.find(name);
+  return it != values_.end() && it->second.given;
+}
+const ParamValue& ParamValues::at(const std::string& name) const {
+  auto it = values_.find(name);
+  if (it == values_.end())
+    throw std::logic_error("hydronet: parameter '" + name + "' is not declared by this component");
+  return it->second;
+}
+std::string ParamValues::show(const std::string& name) const {
+  const ParamValue& v = at(name);
+  std::string out = name + " = ";
+  if (!v.reference.empty()) out += v.reference + " = ";
+  if (!v.text.empty()) return out + "\"" + v.text + "\"";
+  return out + format_number(v.real);
+}
+
+namespace {
+
+std::string describe_json(const nlohmann::json& v) {
+  std::string s = v.dump();
+  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  return s;
+}
+}  // namespace
+
+ParamValues read_params(const std::vector<ParamSpec>& specs, const nlohmann::json& obj,
+                        const Where& where, const ParameterTable& table, Diagnostics& diags) {
+  ParamValues out;
+  std::vector<std::string> names;
+  for (const auto& s : specs) names.push_back(s.name);
+
+  if (!obj.is_object() && !obj.is_null()) {
+    diags.error(where.file, where.pointer, where.component,
+                "expected an object of parameters, got " + describe_json(obj));
+  }
+  if (obj.is_object()) {
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+      bool known = false;
+      for (const auto& s : specs) known = known || s.name == it.key();
+      if (!known) {
+        diags.error(where.file, where.pointer + "/" + json_pointer_escape(it.key()), where.component,
+                    "unknown parameter '" + it.key() + "'" + did_you_mean(it.key(), names) +
+                        "; known: " + join(names));
+      }
+    }
+  }
+
+  for (const auto& spec : specs) {
+    ParamValue v;
+    v.pointer = where.pointer + "/" + json_pointer_escape(spec.name);
+    const bool present = obj.is_object() && obj.contains(spec.name);
+    auto fallback = [&] {
+      v.given = false;
+      v.real = spec.has_default ? spec.default_real : 0.0;
+      v.text = spec.kind == ParamKind::Choice ? (spec.has_default ? spec.default_choice : "") : "";
+      if (spec.kind == ParamKind::Choice && v.text.empty() && !spec.choices.empty())
+        v.text = spec.choices.front();
+    };
+    if (!present) {
+      fallback();
+      if (spec.required) {
+        diags.error(where.file, where.pointer, where.component,
+                    "missing required parameter '" + spec.name + "'" +
+                        (spec.unit.empty() || spec.unit == "1" ? "" : " [" + spec.unit + "]") +
+                        ": " + spec.doc);
+      }
+      out.set(spec.name, v);
+      continue;
+    }
+    const nlohmann::json& j = obj.at(spec.name);
+    if (spec.kind == ParamKind::Choice) {
+      if (!j.is_string()) {
+        diags.error(where.file, v.pointer, where.component,
+                    spec.name + " = " + describe_json(j) + " must be one of: " + join(spec.choices));
+        fallback();
+      } else {
+        const std::string s = j.get<std::string>();
+        bool ok = false;
+        for (const auto& c : spec.choices) ok = ok || c == s;
+        if (!ok) {
+          diags.error(where.file, v.pointer, where.component,
+                      spec.name + " = \"" + s + "\" violates " + spec.rule() +
+                          did_you_mean(s, spec.choices));
+          fallback();
+        } else {
+          v.given = true;
+          v.text = s;
+        }
+      }
+      out.set(spec.name, v);
+      continue;
+    }
+    // Real / Integer: a JSON number, "$NAME" of a named parameter, or an
+    // expression of named parameters ("-$l_tf", "$x_pivot + $b_wm"; expression.hpp).
+    bool have = false;
+    const bool is_expression = j.is_string() && j.get<std::string>().find('$') != std::string::npos;
+    if (j.is_number()) {
+      v.real = j.get<double>();
+      have = true;
+    } else if (is_expression) {
+      const std::string text = j.get<std::string>();
+      v.reference = text;
+      const ExpressionValue e = evaluate_expression(text, table);
+      std::vector<std::string> defined;
+      for (const auto& kv : table) defined.push_back(kv.first);
+      for (const auto& ref : e.undefined)
+        diags.error(where.file, v.pointer, where.component,
+                    spec.name + " = \"" + text + "\" refers to undefined parameter '" + ref + "'" +
+                        did_you_mean(ref, defined) +
+                        (defined.empty() ? "; the netlist defines no parameters" : "; defined: " + join(defined)));
+      if (!e.error.empty())
+        diags.error(where.file, v.pointer, where.component,
+                    spec.name + " = \"" + text + "\" is not a valid expression: " + e.error +
+                        " (numbers, $NAME, + - * / and parentheses)");
+      if (e.ok) {
+        v.real = e.value;
+        have = true;
+      }
+    } else {
+      diags.error(where.file, v.pointer, where.component,
+                  spec.name + " = " + describe_json(j) +
+                      " must be a number or \"$NAME\" of a named parameter" +
+                      (spec.unit.empty() || spec.unit == "1" ? "" : " (in " + spec.unit + ")"));
+    }
+    if (have && !spec.satisfies(v.real)) {
+      ParamValue shown = v;
+      ParamValues tmp;
+      tmp.set(spec.name, shown);
+      diags.error(where.file, v.pointer, where.component,
+                  tmp.show(spec.name) + " violates " +
+                      (spec.rule().empty() ? spec.name + " is finite" : spec.rule()));
+      have = false;
+    }
+    if (!have) {
+      fallback();
+    } else {
+      v.given = true;
+    }
+    out.set(spec.name, v);
+  }
+  return out;
+}
+
+}  // namespace hydronet

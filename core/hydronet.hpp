@@ -1,0 +1,42 @@
+// hydronet: everything a user program needs, in one include.
+//   #include <hydronet/hydronet.hpp>   // link hydronet::hydronet
+// Layers (docs/architecture.md): base -> network -> vehicle -> analysis; the
+// component library sits on network. Include single headers to build less.
+#pragma once
+
+#include <hydronet/version.hpp>
+
+#include <hydronet/base/diagnostics.hpp>
+#include <hydronet/base/expression.hpp>
+#include <hydronet/base/frequency_grid.hpp>
+#include <hydronet/base/json_io.hpp>
+#include <hydronet/base/parameter.hpp>
+#include <hydronet/base/parameter_table.hpp>
+#include <hydronet/base/sha256.hpp>
+
+#include <hydronet/network/ac_solver.hpp>
+#include <hydronet/network/component.hpp>
+#include <hydronet/network/fluid.hpp>
+#include <hydronet/network/linear_solver.hpp>
+#include <hydronet/network/netlist.hpp>
+#include <hydronet/network/network.hpp>
+#include <hydronet/network/reference_docs.hpp>
+#include <hydronet/network/registry.hpp>
+#include <hydronet/network/strut_stiffness.hpp>
+
+#include <hydronet/vehicle/coupled_response.hpp>
+#include <hydronet/vehicle/modes.hpp>
+#include <hydronet/vehicle/outputs.hpp>
+#include <hydronet/vehicle/system.hpp>
+#include <hydronet/vehicle/vehicle.hpp>
+#include <hydronet/vehicle/wheel_stations.hpp>
+
+#include <hydronet/analysis/design.hpp>
+#include <hydronet/analysis/iso2631.hpp>
+#include <hydronet/analysis/mode_stiffness.hpp>
+#include <hydronet/analysis/random_response.hpp>
+#include <hydronet/analysis/regression.hpp>
+#include <hydronet/analysis/road.hpp>
+#include <hydronet/analysis/sweep.hpp>
+
+#include <hydronet/components/register.hpp>

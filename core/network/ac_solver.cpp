@@ -1,0 +1,96 @@
+#include <hydronet/network/ac_solver.hpp>
+
+#include <cmath>
+#include <set>
+
+namespace hydronet {
+
+AcSolver::AcSolver(const Network& network, SolverKind kind)
+    : network_(network), values_(network.pattern().nnz()) {
+  if (kind == SolverKind::Klu) solver_ = std::make_unique<KluSolver>();
+  else solver_ = std::make_unique<DenseSolver>();
+  solver_->analyze(network.pattern());
+}
+
+void AcSolver::factor(cplx s) {
+  network_.assemble(s, values_.data());
+  const FactorStatus st = solver_->factor(values_.data());
+  if (!st.ok) {
+    const double f_hz = std::abs(s) / (2.0 * M_PI);
+    std::string where;
+    if (st.singular_unknown >= 0) {
+      const UnknownInfo& u = network_.unknowns()[st.singular_unknown];
+      where = u.is_node ? " at node '" + u.name + "'" : " at unknown '" + u.name + "'";
+    }
+    throw SingularError("the network is singular at f = " + format_number(f_hz) + " Hz" + where +
+                        ": a part of it has no defined pressure or flow (a floating sub-network, "
+                        "a loop of ideal connections, or a resonance of lossless elements)");
+  }
+}
+
+void AcSolver::solve(cplx* b, int nrhs) { solver_->solve(b, nrhs); }
+
+int AcSolver::full_factorizations() const {
+  auto* klu = dynamic_cast<const KluSolver*>(solver_.get());
+  return klu ? klu->full_factorizations() : 0;
+}
+
+std::vector<int> resolve_hydraulic_nodes(const Network& network,
+                                         const std::vector<std::string>& names,
+                                         const std::string& what) {
+  Diagnostics d;
+  std::vector<int> out;
+  std::set<std::string> seen;
+  const std::vector<std::string> known = network.node_names();
+  for (const auto& name : names) {
+    const int idx = network.node_index(name);
+    if (name == kTankNode) {
+      d.error("", "", "", what + ": '" + name +
+                              "' is the pressure reference; a port must be another node");
+    } else if (idx < 0) {
+      d.error("", "", "", what + ": no node named '" + name + "'" + did_you_mean(name, known) +
+                              "; nodes: " + join(known));
+    } else if (network.unknowns()[idx].domain != Domain::Hydraulic) {
+      d.error("", "", "", what + ": node '" + name + "' is mechanical, not hydraulic");
+    } else if (!seen.insert(name).second) {
+      d.error("", "", "", what + ": node '" + name + "' is listed twice");
+    }
+    out.push_back(idx);
+  }
+  if (names.empty()) d.error("", "", "", what + ": give at least one node");
+  d.throw_if_any();
+  return out;
+}
+
+PortImpedance::PortImpedance(const Network& network, const std::vector<std::string>& ports,
+                             SolverKind kind)
+    : ac_(network, kind), ports_(resolve_hydraulic_nodes(network, ports)),
+      rhs_(static_cast<std::size_t>(network.size()) * ports_.size()) {}
+
+void PortImpedance::compute(cplx s, Eigen::MatrixXcd& z) {
+  const int np = num_ports();
+  const int n = ac_.size();
+  if (z.rows() != np || z.cols() != np) z.resize(np, np);
+  ac_.factor(s);
+  std::fill(rhs_.begin(), rhs_.end(), cplx(0.0));
+  for (int j = 0; j < np; ++j) rhs_[static_cast<std::size_t>(j) * n + ports_[j]] = 1.0;
+  ac_.solve(rhs_.data(), np);
+  for (int j = 0; j < np; ++j)
+    for (int i = 0; i < np; ++i) z(i, j) = rhs_[static_cast<std::size_t>(j) * n + ports_[i]];
+}
+
+TransferRatio::TransferRatio(const Network& network, const std::string& from,
+                             const std::vector<std::string>& to, SolverKind kind)
+    : ac_(network, kind), from_(resolve_hydraulic_nodes(network, {from}, "--from").front()),
+      to_(resolve_hydraulic_nodes(network, to, "--to")), rhs_(network.size()) {}
+
+void TransferRatio::compute(cplx s, Eigen::VectorXcd& h) {
+  if (h.size() != static_cast<Eigen::Index>(to_.size())) h.resize(to_.size());
+  ac_.factor(s);
+  std::fill(rhs_.begin(), rhs_.end(), cplx(0.0));
+  rhs_[from_] = 1.0;
+  ac_.solve(rhs_.data(), 1);
+  for (std::size_t k = 0; k < to_.size(); ++k) h[k] = rhs_[to_[k]] / rhs_[from_];
+}
+
+}  // namespace hydronet

@@ -1,0 +1,90 @@
+// Frequency-domain solves of a Network: the per-frequency loop.
+//
+//   AcSolver ac(network);            // pattern analysed once
+//   for (double f : freqs_hz) {
+//     ac.factor(cplx(0, 2*pi*f));    // restamp values, refactor; no allocation
+//     ac.solve(rhs, nrhs);
+//   }
+//
+// PortImpedance reduces the network to the ports' impedance matrix: p = Z q,
+// with q the flow injected INTO the network at each port [m^3 s^-1] and p the
+// port pressure [Pa] (sources zeroed: flow sources open, pressure sources
+// shorted). Z is the inverse of the Schur complement of Y(s) onto the ports.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <hydronet/network/linear_solver.hpp>
+#include <hydronet/network/network.hpp>
+
+namespace hydronet {
+
+enum class SolverKind { Klu, Dense };
+
+// The network cannot be solved at this s (floating part, ideal loop, ...).
+class SingularError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+class AcSolver {
+ public:
+  explicit AcSolver(const Network& network, SolverKind kind = SolverKind::Klu);
+  const Network& network() const { return network_; }
+  int size() const { return network_.size(); }
+  // Assembles Y(s) and factorises it. Throws SingularError naming the unknown
+  // KLU found singular and the frequency.
+  void factor(cplx s);
+  // In place: b (nrhs columns of length size(), column-major) <- Y(s)^-1 b.
+  void solve(cplx* b, int nrhs);
+  int full_factorizations() const;
+
+ private:
+  const Network& network_;
+  std::unique_ptr<LinearSolver> solver_;
+  std::vector<cplx> values_;
+};
+
+// Resolves node names for a port list. Throws InputError naming the bad entry:
+// unknown node (with a suggestion), the reference 'tank', a duplicate, or a
+// mechanical node.
+// Pressure transfer ratios p_to / p_from when a flow is injected at `from`
+// (all other nodes unexcited, sources zeroed): H_k = Z(to_k, from) / Z(from, from).
+class TransferRatio {
+ public:
+  TransferRatio(const Network& network, const std::string& from, const std::vector<std::string>& to,
+                SolverKind kind = SolverKind::Klu);
+  // h is resized once to to.size().
+  void compute(cplx s, Eigen::VectorXcd& h);
+
+ private:
+  AcSolver ac_;
+  int from_;
+  std::vector<int> to_;
+  std::vector<cplx> rhs_;
+};
+
+std::vector<int> resolve_hydraulic_nodes(const Network& network,
+                                         const std::vector<std::string>& names,
+                                         const std::string& what = "--ports");
+
+class PortImpedance {
+ public:
+  PortImpedance(const Network& network, const std::vector<std::string>& ports,
+                SolverKind kind = SolverKind::Klu);
+  int num_ports() const { return static_cast<int>(ports_.size()); }
+  // Z is resized once to num_ports x num_ports; afterwards no allocation.
+  void compute(cplx s, Eigen::MatrixXcd& z);
+  AcSolver& solver() { return ac_; }
+
+ private:
+  AcSolver ac_;
+  std::vector<int> ports_;
+  std::vector<cplx> rhs_;
+};
+
+}  // namespace hydronet

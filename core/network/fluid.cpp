@@ -1,0 +1,55 @@
+#include <hydronet/network/fluid.hpp>
+
+namespace hydronet {
+
+double Fluid::effective_bulk_modulus() const {
+  if (entrained_air_fraction <= 0.0) return bulk_modulus;
+  const double x = entrained_air_fraction;
+  return 1.0 / ((1.0 - x) / bulk_modulus + x / (air_polytropic_index * operating_pressure));
+}
+
+const std::vector<ParamSpec>& Fluid::specs() {
+  static const std::vector<ParamSpec> s = {
+      ParamSpec::real("density", "kg m^-3", "Fluid density rho").greater_than(0),
+      ParamSpec::real("kinematic_viscosity", "m^2 s^-1", "Kinematic viscosity nu").at_least(0),
+      ParamSpec::real("bulk_modulus", "Pa", "Bulk modulus of the air-free liquid").greater_than(0),
+      ParamSpec::real("entrained_air_fraction", "1",
+                      "Volume fraction of entrained air at operating_pressure")
+          .with_default(0.0)
+          .at_least(0)
+          .less_than(1),
+      ParamSpec::real("air_polytropic_index", "1", "Polytropic index of the entrained air")
+          .with_default(1.4)
+          .at_least(1),
+      ParamSpec::real("operating_pressure", "Pa",
+                      "Absolute pressure at which entrained_air_fraction is given "
+                      "(required when entrained_air_fraction > 0)")
+          .optional()
+          .greater_than(0),
+  };
+  return s;
+}
+
+Fluid Fluid::read(const nlohmann::json& obj, const Where& where, const ParameterTable& table,
+                  Diagnostics& diags) {
+  const ParamValues v = read_params(specs(), obj, where, table, diags);
+  Fluid f;
+  f.density = v.real("density");
+  f.kinematic_viscosity = v.real("kinematic_viscosity");
+  f.bulk_modulus = v.real("bulk_modulus");
+  f.entrained_air_fraction = v.real("entrained_air_fraction");
+  f.air_polytropic_index = v.real("air_polytropic_index");
+  f.operating_pressure = v.real("operating_pressure");
+  if (f.entrained_air_fraction > 0.0 && !v.given("operating_pressure")) {
+    diags.error(where.file, where.pointer, where.component,
+                v.show("entrained_air_fraction") +
+                    " needs operating_pressure (absolute, Pa) to give the air's compliance");
+    f.entrained_air_fraction = 0.0;
+  }
+  // Keep the rest of the reader going with finite values when fields were bad.
+  if (!(f.density > 0)) f.density = 870.0;
+  if (!(f.bulk_modulus > 0)) f.bulk_modulus = 1.5e9;
+  return f;
+}
+
+}  // namespace hydronet

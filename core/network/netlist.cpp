@@ -1,0 +1,536 @@
+#include <hydronet/network/netlist.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <deque>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+
+#include <hydronet/base/json_io.hpp>
+#include <hydronet/base/parameter_table.hpp>
+
+namespace hydronet {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+// Component and node names: printable, no whitespace, no '$' (reserved for
+// parameter references) and no '/' (reserved for sub-circuit paths).
+bool is_name(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isspace(u) || !std::isprint(u) || c == '$' || c == '/') return false;
+  }
+  return true;
+}
+
+// Generated names inside sub-circuit instances: segments joined by '/'.
+bool is_path_name(const std::string& s) {
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t slash = s.find('/', start);
+    if (!is_name(s.substr(start, slash == std::string::npos ? std::string::npos : slash - start))) return false;
+    if (slash == std::string::npos) return true;
+    start = slash + 1;
+  }
+}
+
+std::string show(const json& v) {
+  std::string s = v.dump();
+  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  return s;
+}
+
+void check_keys(const json& obj, const std::vector<std::string>& allowed, const std::string& file,
+                const std::string& pointer, const std::string& component, const std::string& what,
+                Diagnostics& d) {
+  for (auto it = obj.begin(); it != obj.end(); ++it) {
+    bool ok = false;
+    for (const auto& a : allowed) ok = ok || a == it.key();
+    if (!ok)
+      d.error(file, pointer + "/" + json_pointer_escape(it.key()), component,
+              "unknown key '" + it.key() + "' in " + what + did_you_mean(it.key(), allowed) +
+                  "; allowed: " + join(allowed));
+  }
+}
+
+// Identity of a file for include-cycle detection. Never throws: a path the OS
+// rejects (too long, ...) falls back to its lexical form and fails on reading.
+std::string file_key(const fs::path& p) {
+  std::error_code ec;
+  fs::path k = fs::weakly_canonical(p, ec);
+  if (ec) k = p.lexically_normal();
+  return k.string();
+}
+
+}  // namespace
+
+Netlist Netlist::load(const std::string& path) {
+  const json doc = read_json_file(path);
+  Netlist nl;
+  nl.file_ = path;
+  nl.files_.push_back(path);
+  Diagnostics d;
+  std::vector<std::string> stack{file_key(path)};
+  nl.read_document(doc, path, fs::path(path).parent_path().string(), true, stack, d);
+  d.throw_if_any();
+  return nl;
+}
+
+Netlist Netlist::parse(const std::string& text, const std::string& file_label,
+                       const std::string& base_dir) {
+  const json doc = parse_json_text(text, file_label);
+  Netlist nl;
+  nl.file_ = file_label;
+  Diagnostics d;
+  std::vector<std::string> stack{file_label};
+  nl.read_document(doc, file_label, base_dir, true, stack, d);
+  d.throw_if_any();
+  return nl;
+}
+
+void Netlist::read_document(const json& doc, const std::string& file, const std::string& base_dir,
+                            bool is_main, std::vector<std::string>& stack, Diagnostics& d) {
+  if (!doc.is_object()) {
+    d.error(file, "", "", "a netlist must be a JSON object, got " + show(doc));
+    return;
+  }
+  const std::vector<std::string> main_keys = {"$schema", "description", "include", "fluid",
+                                              "parameters", "subcircuits", "components"};
+  const std::vector<std::string> include_keys = {"$schema", "description", "include", "fluid",
+                                                 "parameters", "subcircuits"};
+  check_keys(doc, is_main ? main_keys : include_keys, file, "", "",
+             is_main ? "a netlist" : "an included file (it may hold fluid, parameters, subcircuits, include)",
+             d);
+
+  if (doc.contains("description")) {
+    if (!doc["description"].is_string())
+      d.error(file, "/description", "", "description must be a string");
+    else if (is_main)
+      description_ = doc["description"].get<std::string>();
+  }
+
+  // Includes first, so this file's own parameters override included ones.
+  if (doc.contains("include")) {
+    const json& inc = doc["include"];
+    if (!inc.is_array()) {
+      d.error(file, "/include", "", "include must be an array of file paths, got " + show(inc));
+    } else {
+      for (std::size_t i = 0; i < inc.size(); ++i) {
+        const std::string ptr = "/include/" + std::to_string(i);
+        if (!inc[i].is_string() || inc[i].get<std::string>().empty()) {
+          d.error(file, ptr, "", "include entries must be file paths, got " + show(inc[i]));
+          continue;
+        }
+        const fs::path p = fs::path(base_dir) / inc[i].get<std::string>();
+        const std::string key = file_key(p);
+        bool cycle = false;
+        for (const auto& s : stack) cycle = cycle || s == key;
+        if (cycle) {
+          d.error(file, ptr, "", "include cycle: '" + p.string() +
+                                     "' is already being read (it includes itself, directly or "
+                                     "through the files it includes)");
+          continue;
+        }
+        json sub;
+        try {
+          sub = read_json_file(p.string());
+        } catch (const InputError& e) {
+          for (const auto& x : e.diagnostics()) {
+            Diagnostic y = x;
+            if (y.file.empty() && y.pointer.empty()) {
+              // "cannot open", syntax errors: the message starts with the
+              // included path; locate it at the include entry.
+              y.file = file;
+              y.pointer = ptr;
+            } else {
+              y.message += " (included from " + file + ": " + ptr + ")";
+            }
+            d.add(y);
+          }
+          continue;
+        }
+        stack.push_back(key);
+        files_.push_back(p.string());
+        read_document(sub, p.string(), p.parent_path().string(), false, stack, d);
+        stack.pop_back();
+      }
+    }
+  }
+
+  if (doc.contains("parameters")) read_parameter_table(doc["parameters"], file, is_main, parameters_, d);
+
+  if (doc.contains("subcircuits")) {
+    const json& subs = doc["subcircuits"];
+    if (!subs.is_object()) {
+      d.error(file, "/subcircuits", "", "subcircuits must be an object {NAME: {ports, parameters, components}}");
+    } else {
+      for (auto it = subs.begin(); it != subs.end(); ++it) {
+        const std::string ptr = "/subcircuits/" + json_pointer_escape(it.key());
+        if (!is_identifier(it.key())) {
+          d.error(file, ptr, "", "sub-circuit name '" + it.key() + "' must be an identifier");
+          continue;
+        }
+        if (subcircuits_.count(it.key())) {
+          d.error(file, ptr, "", "sub-circuit '" + it.key() + "' is already defined in " +
+                                     subcircuits_[it.key()].file + ": " + subcircuits_[it.key()].pointer);
+          continue;
+        }
+        read_subcircuit(it.key(), it.value(), file, ptr, d);
+      }
+    }
+  }
+
+  if (doc.contains("fluid")) {
+    if (has_fluid_) {
+      d.error(file, "/fluid", "", "fluid is already defined in " + fluid_file_ +
+                                      "; define it in one file only");
+    } else if (!doc["fluid"].is_object()) {
+      d.error(file, "/fluid", "", "fluid must be an object, got " + show(doc["fluid"]));
+    } else {
+      fluid_ = doc["fluid"];
+      fluid_file_ = file;
+      has_fluid_ = true;
+    }
+  }
+
+  if (is_main) {
+    if (!doc.contains("components")) {
+      d.error(file, "", "", "missing key 'components' (an array of {name, type, ports, params})");
+    } else if (!doc["components"].is_array()) {
+      d.error(file, "/components", "", "components must be an array, got " + show(doc["components"]));
+    } else if (doc["components"].empty()) {
+      d.error(file, "/components", "", "the netlist has no components");
+    } else {
+      const json& cs = doc["components"];
+      for (std::size_t i = 0; i < cs.size(); ++i)
+        components_.push_back({cs[i], file, "/components/" + std::to_string(i)});
+    }
+    if (!has_fluid_)
+      d.error(file, "", "", "missing key 'fluid' (density, kinematic_viscosity, bulk_modulus), "
+                            "here or in an included file");
+  }
+}
+
+void Netlist::read_subcircuit(const std::string& name, const json& def, const std::string& file,
+                              const std::string& ptr, Diagnostics& d) {
+  if (!def.is_object()) {
+    d.error(file, ptr, "", "a sub-circuit must be an object {ports, parameters, components, doc}");
+    return;
+  }
+  check_keys(def, {"doc", "ports", "parameters", "components"}, file, ptr, "sub-circuit '" + name + "'",
+             "a sub-circuit", d);
+  SubcircuitDef sc;
+  sc.name = name;
+  sc.file = file;
+  sc.pointer = ptr;
+  if (def.contains("doc") && def["doc"].is_string()) sc.doc = def["doc"].get<std::string>();
+  if (!def.contains("ports") || !def["ports"].is_array() || def["ports"].empty()) {
+    d.error(file, ptr, "sub-circuit '" + name + "'", "needs \"ports\": [NODE, ...], the nodes it shares with the outside");
+  } else {
+    for (std::size_t i = 0; i < def["ports"].size(); ++i) {
+      const json& p = def["ports"][i];
+      if (!p.is_string() || !is_name(p.get<std::string>()) || p.get<std::string>() == kTankNode)
+        d.error(file, ptr + "/ports/" + std::to_string(i), "sub-circuit '" + name + "'",
+                "a port must name an inner node (not 'tank'), got " + show(p));
+      else
+        sc.ports.push_back(p.get<std::string>());
+    }
+  }
+  if (def.contains("parameters"))
+    read_parameter_table(def["parameters"], file, true, sc.parameters, d, ptr + "/parameters");
+  if (!def.contains("components") || !def["components"].is_array() || def["components"].empty()) {
+    d.error(file, ptr, "sub-circuit '" + name + "'", "needs a non-empty \"components\" array");
+  } else {
+    for (std::size_t i = 0; i < def["components"].size(); ++i)
+      sc.components.push_back({def["components"][i], file, ptr + "/components/" + std::to_string(i)});
+  }
+  subcircuits_[name] = std::move(sc);
+}
+
+struct Expanded {
+  json c;                         // component with generated name and nodes
+  std::string file, pointer;
+  const ParameterTable* table;    // scope for "$NAME"
+  bool generated;                 // inside a sub-circuit instance
+};
+
+// Flattens sub-circuit instances: an instance "I" of sub-circuit S gives
+// components "I/<name>"; S's port nodes become the instance's port nodes and
+// its other nodes "I/<node>" ("tank" stays the reference). Its parameters
+// default to S's values, which the instance's "params" override; "$NAME"
+// inside S looks there first, then in the enclosing scope.
+void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::string& prefix,
+                     const std::map<std::string, std::string>& port_map, const ParameterTable* table,
+                     std::vector<std::string>& stack, std::deque<ParameterTable>& tables,
+                     std::vector<Expanded>& out, Diagnostics& d, const Registry& registry) const {
+  auto rename = [&](const std::string& node) {
+    if (prefix.empty() || node == kTankNode) return node;
+    auto it = port_map.find(node);
+    return it != port_map.end() ? it->second : prefix + node;
+  };
+  // Names at this level (components and instances): an instance sharing its
+  // name with a sibling would merge their generated nodes silently.
+  std::map<std::string, std::string> level_names, instance_names;  // name -> pointer of its first use
+  auto duplicate = [&](const ComponentEntry& e, const std::string& label, const std::string& name,
+                       const std::string& first_use) {
+    d.error(e.file, e.pointer + "/name", label,
+            "duplicate component name '" + prefix + name + "' (already used by " + first_use +
+                "); component and instance names must be unique");
+  };
+  for (const auto& e : entries) {
+    const json& c = e.json;
+    const std::string type = c.is_object() && c.contains("type") && c["type"].is_string() ? c["type"].get<std::string>() : "";
+    auto sc_it = subcircuits_.find(type);
+    if (sc_it == subcircuits_.end() || registry.find(type)) {
+      if (c.is_object() && c.contains("name") && c["name"].is_string()) {
+        const std::string n = c["name"].get<std::string>();
+        level_names.emplace(n, e.pointer);  // duplicates among plain components: build()
+        if (instance_names.count(n)) {
+          duplicate(e, "'" + prefix + n + "'", n, instance_names[n]);
+          continue;
+        }
+      }
+      Expanded x{c, e.file, e.pointer, table, !prefix.empty()};
+      if (!prefix.empty() && c.is_object()) {
+        if (c.contains("name") && c["name"].is_string()) {
+          const std::string n = c["name"].get<std::string>();
+          if (is_name(n)) x.c["name"] = prefix + n;
+        }
+        if (c.contains("ports") && c["ports"].is_object())
+          for (auto it = x.c["ports"].begin(); it != x.c["ports"].end(); ++it)
+            if (it->is_string() && is_name(it->get<std::string>())) *it = rename(it->get<std::string>());
+      }
+      out.push_back(std::move(x));
+      continue;
+    }
+    // A sub-circuit instance.
+    const SubcircuitDef& sc = sc_it->second;
+    const std::string name = c.contains("name") && c["name"].is_string() ? c["name"].get<std::string>() : "";
+    const std::string label = "sub-circuit " + type + " '" + prefix + name + "'";
+    check_keys(c, {"name", "type", "ports", "params", "doc"}, e.file, e.pointer, label, "a sub-circuit instance", d);
+    if (!is_name(name)) {
+      d.error(e.file, e.pointer + "/name", label, "an instance needs a name without spaces, '$' or '/'");
+      continue;
+    }
+    const auto first = level_names.emplace(name, e.pointer);
+    if (!first.second) {
+      duplicate(e, label, name, first.first->second);
+      continue;
+    }
+    instance_names.emplace(name, e.pointer);
+    if (std::find(stack.begin(), stack.end(), type) != stack.end() || stack.size() > 16) {
+      d.error(e.file, e.pointer + "/type", label, "sub-circuit '" + type + "' instantiates itself (" + join(stack, " -> ") + " -> " + type + ")");
+      continue;
+    }
+    std::map<std::string, std::string> inner_ports;
+    const json ports = c.contains("ports") && c["ports"].is_object() ? c["ports"] : json::object();
+    if (!c.contains("ports") || !c["ports"].is_object())
+      d.error(e.file, e.pointer, label, "missing \"ports\": {PORT: NODE} for ports " + join(sc.ports));
+    for (auto it = ports.begin(); it != ports.end(); ++it)
+      if (std::find(sc.ports.begin(), sc.ports.end(), it.key()) == sc.ports.end())
+        d.error(e.file, e.pointer + "/ports/" + json_pointer_escape(it.key()), label,
+                "unknown port '" + it.key() + "'" + did_you_mean(it.key(), sc.ports) + "; " + type + " has ports " + join(sc.ports));
+    bool ok = true;
+    for (const auto& p : sc.ports) {
+      if (!ports.contains(p)) {
+        if (c.contains("ports")) d.error(e.file, e.pointer + "/ports", label, "missing port '" + p + "'");
+        ok = false;
+      } else if (!ports[p].is_string() || !is_name(ports[p].get<std::string>())) {
+        d.error(e.file, e.pointer + "/ports/" + json_pointer_escape(p), label, "port " + p + " must name a node");
+        ok = false;
+      } else {
+        inner_ports[p] = rename(ports[p].get<std::string>());
+      }
+    }
+    // Parameter scope: enclosing names, then the sub-circuit's (instance values win).
+    tables.emplace_back(*table);
+    ParameterTable& scope = tables.back();
+    for (const auto& kv : sc.parameters) scope[kv.first] = kv.second;
+    if (c.contains("params")) {
+      if (!c["params"].is_object()) {
+        d.error(e.file, e.pointer + "/params", label, "params must be an object {NAME: value}");
+        ok = false;
+      } else {
+        std::vector<std::string> declared;
+        for (const auto& kv : sc.parameters) declared.push_back(kv.first);
+        for (auto it = c["params"].begin(); it != c["params"].end(); ++it) {
+          const std::string pp = e.pointer + "/params/" + json_pointer_escape(it.key());
+          if (!sc.parameters.count(it.key())) {
+            d.error(e.file, pp, label, "unknown parameter '" + it.key() + "'" + did_you_mean(it.key(), declared) +
+                                           (declared.empty() ? "; " + type + " declares none" : "; " + type + " declares " + join(declared)));
+            ok = false;
+            continue;
+          }
+          const std::vector<ParamSpec> spec{ParamSpec::real(it.key(), "", "sub-circuit parameter")};
+          json one = json::object();
+          one[it.key()] = *it;
+          const std::size_t before = d.size();
+          const ParamValues v = read_params(spec, one, {e.file, e.pointer + "/params", label}, *table, d);
+          if (d.size() != before) {
+            ok = false;
+            continue;
+          }
+          NamedParameter np = sc.parameters.at(it.key());
+          np.value = v.real(it.key());
+          np.file = e.file;
+          np.pointer = pp;
+          scope[it.key()] = np;
+        }
+      }
+    }
+    if (!ok) continue;
+    stack.push_back(type);
+    expand(sc.components, prefix + name + "/", inner_ports, &scope, stack, tables, out, d, registry);
+    stack.pop_back();
+  }
+}
+
+void Netlist::set(const std::string& name, double value) {
+  set_parameter(parameters_, file_, name, value, "the netlist");
+}
+
+void Netlist::set_from_string(const std::string& assignment) {
+  set_parameter_from_string(parameters_, file_, assignment, "the netlist");
+}
+
+Fluid Netlist::fluid() const {
+  Diagnostics d;
+  Fluid f = Fluid::read(fluid_, {fluid_file_, "/fluid", "fluid"}, parameters_, d);
+  d.throw_if_any();
+  return f;
+}
+
+Network Netlist::build(const Registry& registry, const BuildOptions& options) const {
+  Diagnostics d;
+  const Fluid fluid = Fluid::read(fluid_, {fluid_file_, "/fluid", "fluid"}, parameters_, d);
+  NetworkBuilder builder;
+  std::map<std::string, std::string> names;  // component name -> pointer of its first use
+  const std::vector<std::string> type_names = registry.names();
+
+  for (const auto& kv : subcircuits_)
+    if (registry.find(kv.first))
+      d.error(kv.second.file, kv.second.pointer, "sub-circuit '" + kv.first + "'",
+              "the name is a component type; rename the sub-circuit");
+  std::vector<Expanded> flat;
+  std::deque<ParameterTable> scopes;
+  std::vector<std::string> stack;
+  expand(components_, "", {}, &parameters_, stack, scopes, flat, d, registry);
+
+  for (const auto& entry : flat) {
+    const json& c = entry.c;
+    const std::string& file = entry.file;
+    const std::string& ptr = entry.pointer;
+    const auto valid_name = [&entry](const std::string& n) {
+      return entry.generated ? is_path_name(n) : is_name(n);
+    };
+    if (!c.is_object()) {
+      d.error(file, ptr, "", "a component must be an object {name, type, ports, params}, got " +
+                                 show(c));
+      continue;
+    }
+    const std::size_t errors_before = d.size();
+    // Name and type first: every later message is labelled with them.
+    std::string name = "#" + ptr.substr(ptr.rfind('/') + 1);
+    if (!c.contains("name")) {
+      d.error(file, ptr, "", "missing key 'name'");
+    } else if (!c["name"].is_string() || !valid_name(c["name"].get<std::string>())) {
+      d.error(file, ptr + "/name", "", "name = " + show(c["name"]) +
+                                           " must be a non-empty string without spaces, '$' or '/'");
+    } else {
+      name = c["name"].get<std::string>();
+      const auto first = names.emplace(name, ptr);
+      if (!first.second)
+        d.error(file, ptr + "/name", "'" + name + "'",
+                "duplicate component name '" + name + "' (already used by " + first.first->second +
+                    "); component names must be unique");
+    }
+    std::string type_name;
+    const ComponentType* type = nullptr;
+    if (!c.contains("type")) {
+      d.error(file, ptr, "'" + name + "'", "missing key 'type'; types: " + join(type_names));
+    } else if (!c["type"].is_string()) {
+      d.error(file, ptr + "/type", "'" + name + "'", "type = " + show(c["type"]) + " must be a string");
+    } else {
+      type_name = c["type"].get<std::string>();
+      type = registry.find(type_name);
+      if (!type)
+        d.error(file, ptr + "/type", "'" + name + "'",
+                "unknown component type '" + type_name + "'" + did_you_mean(type_name, type_names) +
+                    "; types: " + join(type_names));
+    }
+    const std::string label = type ? type_name + " '" + name + "'" : "'" + name + "'";
+    check_keys(c, {"name", "type", "ports", "params", "doc"}, file, ptr, label, "a component", d);
+    if (c.contains("doc") && !c["doc"].is_string())
+      d.error(file, ptr + "/doc", label, "doc must be a string");
+    if (!type) continue;
+
+    // Ports: every declared port exactly once, each to a node name.
+    std::vector<std::string> nodes(type->ports.size());
+    std::vector<Domain> domains;
+    std::vector<std::string> port_names;
+    for (const auto& p : type->ports) {
+      port_names.push_back(p.name);
+      domains.push_back(p.domain);
+    }
+    if (!c.contains("ports")) {
+      d.error(file, ptr, label, "missing key 'ports'; " + type_name + " has ports " + join(port_names));
+    } else if (!c["ports"].is_object()) {
+      d.error(file, ptr + "/ports", label, "ports must be an object {PORT: NODE}, got " + show(c["ports"]));
+    } else {
+      const json& ports = c["ports"];
+      for (auto it = ports.begin(); it != ports.end(); ++it) {
+        bool known = false;
+        for (const auto& p : port_names) known = known || p == it.key();
+        if (!known)
+          d.error(file, ptr + "/ports/" + json_pointer_escape(it.key()), label,
+                  "unknown port '" + it.key() + "'" + did_you_mean(it.key(), port_names) + "; " +
+                      type_name + " has ports " + join(port_names));
+      }
+      for (std::size_t i = 0; i < type->ports.size(); ++i) {
+        const std::string& pn = type->ports[i].name;
+        if (!ports.contains(pn)) {
+          d.error(file, ptr + "/ports", label, "missing port '" + pn + "' (" + type->ports[i].doc + ")");
+        } else if (!ports[pn].is_string() || !valid_name(ports[pn].get<std::string>())) {
+          d.error(file, ptr + "/ports/" + pn, label,
+                  "port " + pn + " = " + show(ports[pn]) +
+                      " must name a node: a non-empty string without spaces, '$' or '/'");
+        } else {
+          nodes[i] = ports[pn].get<std::string>();
+        }
+      }
+    }
+
+    const json params = c.contains("params") ? c["params"] : json::object();
+    const Where where{file, ptr + "/params", label};
+    const ParamValues values = read_params(type->params, params, where, *entry.table, d);
+    if (d.size() != errors_before) continue;  // do not build on bad values
+
+    ComponentContext ctx(name, values, fluid, options, where, d);
+    std::unique_ptr<Component> comp;
+    try {
+      comp = type->create(ctx);
+    } catch (const InputError& e) {
+      for (const auto& x : e.diagnostics()) d.error(file, ptr, label, x.message);
+      continue;
+    }
+    if (!comp || ctx.failed()) continue;
+    builder.add(std::move(comp), nodes, domains);
+  }
+  d.throw_if_any();
+  return builder.finish(file_);
+}
+
+}  // namespace hydronet

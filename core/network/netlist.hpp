@@ -1,0 +1,91 @@
+// Netlist reader: JSON file(s) -> Network. Format: docs/netlist-format.md.
+//
+//   Netlist nl = Netlist::load("circuit.json");   // file + includes, parameters
+//   nl.set("R_A", 1.6e9);                          // same as --set R_A=1.6e9
+//   Network net = nl.build(default_registry());    // validated, immutable
+//
+// Every problem in the files is collected and reported at once (InputError),
+// each naming file, JSON Pointer, component, value and the rule it breaks.
+#pragma once
+
+#include <deque>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <hydronet/network/fluid.hpp>
+#include <hydronet/network/network.hpp>
+#include <hydronet/base/parameter.hpp>
+#include <hydronet/network/registry.hpp>
+
+namespace hydronet {
+
+struct ComponentEntry {
+  nlohmann::json json;
+  std::string file;
+  std::string pointer;  // e.g. "/components/3"
+};
+
+// A reusable sub-circuit ("subcircuits": {NAME: {...}}), instantiated by a
+// component whose "type" is NAME.
+struct SubcircuitDef {
+  std::string name, file, pointer, doc;
+  std::vector<std::string> ports;  // inner nodes shared with the outside
+  ParameterTable parameters;       // defaults; an instance's params override
+  std::vector<ComponentEntry> components;
+};
+
+struct Expanded;
+
+class Netlist {
+ public:
+  // Reads `path` and its includes. Throws InputError.
+  static Netlist load(const std::string& path);
+  // Same from text already in memory (tests); includes resolve against base_dir.
+  static Netlist parse(const std::string& text, const std::string& file_label,
+                       const std::string& base_dir = ".");
+
+  // Overrides a named parameter. Throws InputError if the netlist defines no
+  // parameter of that name (names the file and the defined names).
+  void set(const std::string& name, double value);
+  // "NAME=VALUE" as given to --set.
+  void set_from_string(const std::string& assignment);
+
+  // Builds the network. Throws InputError with every problem found.
+  Network build(const Registry& registry, const BuildOptions& options = {}) const;
+  // The fluid as read (after parameters); throws InputError if invalid.
+  Fluid fluid() const;
+
+  const std::string& file() const { return file_; }
+  // Every file read: the netlist and its includes (for input hashes).
+  const std::vector<std::string>& files() const { return files_; }
+  const std::string& description() const { return description_; }
+  const ParameterTable& parameters() const { return parameters_; }
+  const std::vector<ComponentEntry>& components() const { return components_; }
+  const std::map<std::string, SubcircuitDef>& subcircuits() const { return subcircuits_; }
+
+ private:
+  void read_subcircuit(const std::string& name, const nlohmann::json& def, const std::string& file,
+                       const std::string& ptr, Diagnostics& diags);
+  void expand(const std::vector<ComponentEntry>& entries, const std::string& prefix,
+              const std::map<std::string, std::string>& port_map, const ParameterTable* table,
+              std::vector<std::string>& stack, std::deque<ParameterTable>& tables, std::vector<Expanded>& out,
+              Diagnostics& diags, const Registry& registry) const;
+  void read_document(const nlohmann::json& doc, const std::string& file,
+                     const std::string& base_dir, bool is_main, std::vector<std::string>& stack,
+                     Diagnostics& diags);
+
+  std::string file_;
+  std::vector<std::string> files_;
+  std::string description_;
+  ParameterTable parameters_;
+  nlohmann::json fluid_;
+  std::string fluid_file_;
+  bool has_fluid_ = false;
+  std::vector<ComponentEntry> components_;
+  std::map<std::string, SubcircuitDef> subcircuits_;
+};
+
+}  // namespace hydronet

@@ -1,0 +1,211 @@
+#include <hydronet/network/network.hpp>
+
+#include <algorithm>
+#include <numeric>
+#include <set>
+#include <stdexcept>
+
+namespace hydronet {
+
+Network::~Network() = default;
+
+const Component* Network::find_component(const std::string& name) const {
+  for (const auto& c : components_)
+    if (c->name() == name) return c.get();
+  return nullptr;
+}
+
+int Network::node_index(const std::string& node) const {
+  if (node == kTankNode) return kGround;
+  auto it = node_index_.find(node);
+  return it == node_index_.end() ? -2 : it->second;
+}
+
+std::vector<std::string> Network::node_names() const {
+  std::vector<std::string> out;
+  for (const auto& u : unknowns_)
+    if (u.is_node) out.push_back(u.name);
+  return out;
+}
+
+void Network::assemble(cplx s, cplx* values) const {
+  std::fill(values, values + pattern_.nnz(), cplx(0.0));
+  Stamp st(values, slot_to_value_.data());
+  for (const auto& c : components_) c->stamp(s, st);
+}
+
+void Network::assemble_sources(cplx* rhs) const {
+  std::fill(rhs, rhs + pattern_.n, cplx(0.0));
+  SourceStamp st(rhs);
+  for (const auto& c : components_) c->stamp_source(st);
+}
+
+bool Network::has_sources() const {
+  return std::any_of(components_.begin(), components_.end(),
+                     [](const auto& c) { return c->is_source(); });
+}
+
+bool Network::assemble_gc(double* g, double* c, std::string* culprit) const {
+  std::fill(g, g + pattern_.nnz(), 0.0);
+  std::fill(c, c + pattern_.nnz(), 0.0);
+  GCStamp st(g, c, slot_to_value_.data());
+  for (const auto& comp : components_) {
+    if (!comp->stamp_gc(st)) {
+      if (culprit) *culprit = comp->label();
+      return false;
+    }
+  }
+  return true;
+}
+
+void NetworkBuilder::add(std::unique_ptr<Component> component, std::vector<std::string> port_nodes,
+                         std::vector<Domain> port_domains) {
+  if (port_nodes.size() != port_domains.size())
+    throw std::logic_error("hydronet: NetworkBuilder::add: port and domain counts differ");
+  pending_.push_back({std::move(component), std::move(port_nodes), std::move(port_domains)});
+}
+
+namespace {
+
+struct DisjointSets {
+  std::vector<int> parent;
+  explicit DisjointSets(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  }
+  void unite(int a, int b) { parent[find(a)] = find(b); }
+};
+
+class BuilderContext : public SetupContext {
+ public:
+  BuilderContext(std::vector<UnknownInfo>& unknowns, std::vector<std::pair<int, int>>& entries)
+      : unknowns_(unknowns), entries_(entries) {}
+  void bind(const Component* c, const std::vector<int>* ports) {
+    component_ = c;
+    ports_ = ports;
+  }
+  int port(std::size_t i) const override { return ports_->at(i); }
+  int add_unknown(const std::string& suffix, UnknownKind kind) override {
+    const Domain d = (kind == UnknownKind::Displacement || kind == UnknownKind::Force)
+                         ? Domain::Mechanical
+                         : Domain::Hydraulic;
+    unknowns_.push_back({component_->name() + "." + suffix, kind, d, false});
+    return static_cast<int>(unknowns_.size()) - 1;
+  }
+  int entry(int row, int col) override {
+    if (row < 0 || col < 0) return -1;
+    entries_.emplace_back(row, col);
+    return static_cast<int>(entries_.size()) - 1;
+  }
+
+ private:
+  std::vector<UnknownInfo>& unknowns_;
+  std::vector<std::pair<int, int>>& entries_;
+  const Component* component_ = nullptr;
+  const std::vector<int>* ports_ = nullptr;
+};
+
+}  // namespace
+
+Network NetworkBuilder::finish(const std::string& file) {
+  Network net;
+  Diagnostics diags;
+
+  // 1. Nodes, in order of first appearance; a node keeps one domain.
+  std::map<std::string, std::string> first_user;  // node -> "Type 'name'.port" for messages
+  for (const auto& p : pending_) {
+    for (std::size_t i = 0; i < p.port_nodes.size(); ++i) {
+      const std::string& node = p.port_nodes[i];
+      if (node == kTankNode) {
+        if (p.port_domains[i] != Domain::Hydraulic)
+          diags.error(file, "", p.component->label(),
+                      "a mechanical port cannot connect to the hydraulic reference 'tank'");
+        continue;
+      }
+      auto it = net.node_index_.find(node);
+      if (it == net.node_index_.end()) {
+        const int idx = static_cast<int>(net.unknowns_.size());
+        net.node_index_[node] = idx;
+        const bool mech = p.port_domains[i] == Domain::Mechanical;
+        net.unknowns_.push_back({node, mech ? UnknownKind::Displacement : UnknownKind::Pressure,
+                                 p.port_domains[i], true});
+        first_user[node] = p.component->label();
+      } else if (net.unknowns_[it->second].domain != p.port_domains[i]) {
+        diags.error(file, "", p.component->label(),
+                    "node '" + node + "' joins a mechanical and a hydraulic port (first used by " +
+                        first_user[node] + ")");
+      }
+    }
+  }
+  diags.throw_if_any();
+
+  // 2. Structural check: every hydraulic node needs a path to the reference.
+  const int n_nodes = static_cast<int>(net.unknowns_.size());
+  DisjointSets sets(n_nodes + 1);
+  const int ref = n_nodes;
+  for (const auto& p : pending_) {
+    const Topology t = p.component->topology();
+    std::vector<int> idx;
+    for (const auto& node : p.port_nodes) idx.push_back(node == kTankNode ? ref : net.node_index_[node]);
+    if (t.joins_ports)
+      for (std::size_t i = 1; i < idx.size(); ++i) sets.unite(idx[0], idx[i]);
+    if (t.shunts_to_reference && !idx.empty()) sets.unite(idx[0], ref);
+  }
+  std::map<int, std::vector<std::string>> floating;
+  for (int i = 0; i < n_nodes; ++i) {
+    if (net.unknowns_[i].domain != Domain::Hydraulic) continue;
+    if (sets.find(i) != sets.find(ref)) floating[sets.find(i)].push_back(net.unknowns_[i].name);
+  }
+  for (const auto& kv : floating) {
+    diags.error(file, "", "",
+                "node" + std::string(kv.second.size() > 1 ? "s " : " ") + join(kv.second) +
+                    (kv.second.size() > 1 ? " have" : " has") +
+                    " no path to 'tank': the sub-network floats and its pressure is undefined "
+                    "(connect it to tank, or add a Volume, Accumulator or Pipe compliance)");
+  }
+  diags.throw_if_any();
+
+  // 3. Setup: internal unknowns and reserved entries.
+  std::vector<std::pair<int, int>> entries;
+  BuilderContext ctx(net.unknowns_, entries);
+  for (auto& p : pending_) {
+    std::vector<int> ports;
+    for (const auto& node : p.port_nodes) ports.push_back(net.node_index(node));
+    ctx.bind(p.component.get(), &ports);
+    p.component->setup(ctx);
+    net.components_.push_back(std::move(p.component));
+    net.component_ports_.push_back(ports);
+  }
+  pending_.clear();
+
+  // Mechanical nodes always get a diagonal entry: analyses that prescribe a
+  // strut's motion replace its row by delta = value (StrutStiffness).
+  for (int i = 0; i < static_cast<int>(net.unknowns_.size()); ++i)
+    if (net.unknowns_[i].is_node && net.unknowns_[i].domain == Domain::Mechanical) entries.emplace_back(i, i);
+
+  // 4. Fixed CSC pattern; map each reserved slot to its value position.
+  const int n = static_cast<int>(net.unknowns_.size());
+  std::vector<std::vector<int>> rows_of_col(n);
+  for (const auto& e : entries) rows_of_col[e.second].push_back(e.first);
+  SparsePattern& pat = net.pattern_;
+  pat.n = n;
+  pat.col_ptr.assign(n + 1, 0);
+  for (int c = 0; c < n; ++c) {
+    auto& rows = rows_of_col[c];
+    std::sort(rows.begin(), rows.end());
+    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+    pat.col_ptr[c + 1] = pat.col_ptr[c] + static_cast<int>(rows.size());
+    pat.row_idx.insert(pat.row_idx.end(), rows.begin(), rows.end());
+  }
+  net.slot_to_value_.resize(entries.size());
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const int r = entries[k].first, c = entries[k].second;
+    auto first = pat.row_idx.begin() + pat.col_ptr[c];
+    auto last = pat.row_idx.begin() + pat.col_ptr[c + 1];
+    net.slot_to_value_[k] = static_cast<int>(std::lower_bound(first, last, r) - pat.row_idx.begin());
+  }
+  return net;
+}
+
+}  // namespace hydronet

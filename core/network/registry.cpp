@@ -1,0 +1,30 @@
+#include <hydronet/network/registry.hpp>
+
+#include <stdexcept>
+
+namespace hydronet {
+
+void ComponentContext::error(const std::string& param, const std::string& message) {
+  failed_ = true;
+  const std::string ptr = param.empty() ? where_.pointer : params_.at(param).pointer;
+  diags_.error(where_.file, ptr, where_.component, message);
+}
+
+void Registry::add(ComponentType type) {
+  const std::string key = type.name;
+  if (!types_.emplace(key, std::move(type)).second)
+    throw std::logic_error("hydronet: component type '" + key + "' registered twice");
+}
+
+const ComponentType* Registry::find(const std::string& name) const {
+  auto it = types_.find(name);
+  return it == types_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> Registry::names() const {
+  std::vector<std::string> out;
+  for (const auto& kv : types_) out.push_back(kv.first);
+  return out;
+}
+
+}  // namespace hydronet

@@ -1,0 +1,91 @@
+// Component types: each declares its ports and typed parameters once, with a
+// factory. The same declaration drives reading, validation, error messages and
+// the generated reference docs (docs/components.md, docs/netlist.schema.json).
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <hydronet/network/component.hpp>
+#include <hydronet/network/fluid.hpp>
+#include <hydronet/base/parameter.hpp>
+
+namespace hydronet {
+
+struct PortSpec {
+  std::string name;
+  Domain domain = Domain::Hydraulic;
+  std::string doc;
+};
+
+// Options that change how components realise themselves when a network is built.
+struct BuildOptions {
+  // 0: distributed lines stay distributed (exact, frequency domain only).
+  // N > 0: every distributed line is realised as N lumped Pi segments (modal analysis).
+  int distributed_as_lumped_segments = 0;
+  // Remove every resistance (valves, orifices, line friction, leakage, seal
+  // friction) for undamped modal analysis.
+  bool lossless = false;
+  // The lumped incompressible limit of Ding et al. (2016) eqs. 10-11: lines
+  // become ideal connections (no friction, inertia or compliance), volumes and
+  // cylinder dead volumes lose their compliance; valves and accumulators stay.
+  bool incompressible_limit = false;
+  // System::build only: skip the lumped realisation for modes (random-road
+  // responses and sweeps use the frequency-domain network alone).
+  bool skip_lumped_network = false;
+};
+
+// What a factory gets: the resolved parameters, the fluid, and a way to report
+// cross-parameter problems against the right JSON pointer.
+class ComponentContext {
+ public:
+  ComponentContext(std::string name, const ParamValues& params, const Fluid& fluid,
+                   const BuildOptions& options, Where where, Diagnostics& diags)
+      : name_(std::move(name)), params_(params), fluid_(fluid), options_(options),
+        where_(std::move(where)), diags_(diags) {}
+  const std::string& name() const { return name_; }
+  const ParamValues& params() const { return params_; }
+  const Fluid& fluid() const { return fluid_; }
+  const BuildOptions& options() const { return options_; }
+  // Reports a problem with parameter `param` (its pointer), or with the
+  // component's params object when param is empty.
+  void error(const std::string& param, const std::string& message);
+  bool failed() const { return failed_; }
+
+ private:
+  std::string name_;
+  const ParamValues& params_;
+  const Fluid& fluid_;
+  const BuildOptions& options_;
+  Where where_;
+  Diagnostics& diags_;
+  bool failed_ = false;
+};
+
+using ComponentFactory = std::function<std::unique_ptr<Component>(ComponentContext&)>;
+
+struct ComponentType {
+  std::string name;      // "Pipe"
+  std::string summary;   // one line
+  std::string equations; // model, sign convention, reference (Markdown)
+  std::vector<PortSpec> ports;
+  std::vector<ParamSpec> params;
+  ComponentFactory create;  // returns nullptr after reporting through ctx.error
+};
+
+class Registry {
+ public:
+  // Throws std::logic_error on a duplicate type name (a developer error).
+  void add(ComponentType type);
+  const ComponentType* find(const std::string& name) const;
+  std::vector<std::string> names() const;  // sorted
+  const std::map<std::string, ComponentType>& types() const { return types_; }
+
+ private:
+  std::map<std::string, ComponentType> types_;
+};
+
+}  // namespace hydronet

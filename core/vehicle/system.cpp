@@ -1,0 +1,188 @@
+#include <hydronet/vehicle/system.hpp>
+
+#include <filesystem>
+#include <set>
+
+#include <hydronet/base/json_io.hpp>
+#include <hydronet/base/parameter_table.hpp>
+#include <hydronet/network/strut_stiffness.hpp>
+
+namespace hydronet {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::vector<std::string> SystemModel::strut_nodes() const {
+  std::vector<std::string> out;
+  for (const auto& a : attachments) out.push_back(a.node);
+  return out;
+}
+
+System System::load(const std::string& path) {
+  const json doc = read_json_file(path);
+  Diagnostics d;
+  if (!doc.is_object()) throw InputError(path + ": a system file must be a JSON object");
+  if (doc.contains("bodies")) {
+    System s;
+    s.file_ = path;
+    s.vehicle_ = Vehicle::load(path);
+    return s;
+  }
+  const std::vector<std::string> keys{"$schema", "description", "vehicle", "netlist", "attach",
+                                      "parameters", "operating_point", "modes"};
+  for (auto it = doc.begin(); it != doc.end(); ++it) {
+    bool ok = false;
+    for (const auto& k : keys) ok = ok || k == it.key();
+    if (!ok)
+      d.error(path, "/" + json_pointer_escape(it.key()), "",
+              "unknown key '" + it.key() + "'" + did_you_mean(it.key(), keys) + "; allowed: " + join(keys));
+  }
+  d.throw_if_any();
+  const fs::path base = fs::path(path).parent_path();
+  System s;
+  s.file_ = path;
+
+  if (doc.contains("description") && doc["description"].is_string()) s.description_ = doc["description"];
+  if (!doc.contains("vehicle") || !doc["vehicle"].is_string())
+    throw InputError(path + ": missing key 'vehicle' (path of a vehicle file, relative to this file)");
+  s.vehicle_ = Vehicle::load((base / doc["vehicle"].get<std::string>()).string());
+  if (doc.contains("netlist")) {
+    if (!doc["netlist"].is_string()) throw InputError(path + ": /netlist: must be a file path");
+    s.netlist_ = Netlist::load((base / doc["netlist"].get<std::string>()).string());
+    if (!doc.contains("attach") || !doc["attach"].is_object())
+      throw InputError(path + ": a system with a netlist needs \"attach\": {NETLIST_NODE: VEHICLE_STRUT}");
+  }
+  if (doc.contains("attach")) {
+    if (!s.netlist_) d.error(path, "/attach", "", "attach given without a netlist");
+    else if (!doc["attach"].is_object()) d.error(path, "/attach", "", "attach must be an object {NODE: STRUT}");
+    else
+      for (auto it = doc["attach"].begin(); it != doc["attach"].end(); ++it) {
+        if (!it->is_string())
+          d.error(path, "/attach/" + json_pointer_escape(it.key()), "", "the vehicle strut must be a string name");
+        else
+          s.attach_.emplace_back(it.key(), it->get<std::string>());
+      }
+  }
+  if (doc.contains("operating_point")) {
+    const json& op = doc["operating_point"];
+    if (!op.is_object()) {
+      d.error(path, "/operating_point", "", "operating_point must be an object");
+    } else {
+      for (auto it = op.begin(); it != op.end(); ++it)
+        if (it.key() != "speed_kmh")
+          d.error(path, "/operating_point/" + json_pointer_escape(it.key()), "",
+                  "unknown key '" + it.key() + "'; allowed: speed_kmh");
+      if (op.contains("speed_kmh")) {
+        if (!op["speed_kmh"].is_number() || !(op["speed_kmh"].get<double>() > 0))
+          d.error(path, "/operating_point/speed_kmh", "", "speed_kmh must be a number > 0");
+        else
+          s.op_.speed_kmh = op["speed_kmh"].get<double>();
+      }
+    }
+  }
+  if (doc.contains("modes")) {
+    const json& m = doc["modes"];
+    if (!m.is_object() || (m.contains("lumped_segments") &&
+                           !(m["lumped_segments"].is_number_integer() && m["lumped_segments"].get<int>() >= 1)))
+      d.error(path, "/modes", "", "modes must be {\"lumped_segments\": integer >= 1}");
+    else if (m.contains("lumped_segments"))
+      s.lumped_segments_ = m["lumped_segments"].get<int>();
+  }
+  d.throw_if_any();
+  if (doc.contains("parameters")) {
+    if (!doc["parameters"].is_object()) throw InputError(path + ": /parameters: must be an object of NAME: number");
+    for (auto it = doc["parameters"].begin(); it != doc["parameters"].end(); ++it) {
+      if (!it->is_number())
+        d.error(path, "/parameters/" + json_pointer_escape(it.key()), "", "the override must be a number");
+      else
+        try {
+          s.set(it.key(), it->get<double>());
+        } catch (const InputError& e) {
+          d.error(path, "/parameters/" + json_pointer_escape(it.key()), "", e.what());
+        }
+    }
+  }
+  d.throw_if_any();
+  return s;
+}
+
+std::vector<std::string> System::files() const {
+  std::vector<std::string> out{file_};
+  if (vehicle_.file() != file_) out.push_back(vehicle_.file());
+  if (netlist_)
+    for (const auto& f : netlist_->files()) out.push_back(f);
+  return out;
+}
+
+void System::set(const std::string& name, double value) {
+  bool done = false;
+  if (netlist_ && netlist_->parameters().count(name)) {
+    netlist_->set(name, value);
+    done = true;
+  }
+  if (vehicle_.parameters().count(name)) {
+    vehicle_.set(name, value);
+    done = true;
+  }
+  if (!done) {
+    std::vector<std::string> names;
+    if (netlist_)
+      for (const auto& kv : netlist_->parameters()) names.push_back(kv.first);
+    for (const auto& kv : vehicle_.parameters()) names.push_back(kv.first);
+    throw InputError(file_ + ": --set " + name + ": neither the netlist nor the vehicle defines '" + name + "'" +
+                     did_you_mean(name, names) + "; defined: " + join(names));
+  }
+}
+
+void System::set_from_string(const std::string& assignment) {
+  ParameterTable probe;  // parse NAME=VALUE with the shared rules
+  const auto eq = assignment.find('=');
+  const std::string name = eq == std::string::npos ? assignment : assignment.substr(0, eq);
+  probe[name] = {};
+  set_parameter_from_string(probe, file_, assignment);
+  set(name, probe[name].value);
+}
+
+SystemModel System::build(const Registry& registry, const BuildOptions& options) const {
+  SystemModel m;
+  m.file = file_;
+  m.description = description_;
+  m.vehicle = vehicle_.build();
+  m.operating_point = op_;
+  m.lumped_segments = lumped_segments_;
+  if (!netlist_) return m;
+  BuildOptions freq_opts = options;
+  freq_opts.distributed_as_lumped_segments = 0;
+  m.network = std::make_shared<const Network>(netlist_->build(registry, freq_opts));
+  if (!options.skip_lumped_network) {
+    BuildOptions lumped_opts = freq_opts;
+    lumped_opts.distributed_as_lumped_segments = lumped_segments_;
+    m.lumped_network = std::make_shared<const Network>(netlist_->build(registry, lumped_opts));
+  }
+  Diagnostics d;
+  const std::vector<std::string> mech = mechanical_nodes(*m.network);
+  std::set<std::string> attached;
+  for (const auto& [node, strut] : attach_) {
+    const std::string ptr = "/attach/" + json_pointer_escape(node);
+    Attachment a;
+    a.node = node;
+    a.strut = m.vehicle.strut_index(strut);
+    if (std::find(mech.begin(), mech.end(), node) == mech.end())
+      d.error(file_, ptr, "", "'" + node + "' is not a mechanical node of " + netlist_->file() +
+                                  did_you_mean(node, mech) + "; mechanical nodes: " + join(mech));
+    if (a.strut < 0) {
+      std::vector<std::string> names;
+      for (const auto& s : m.vehicle.struts) names.push_back(s.name);
+      d.error(file_, ptr, "", "'" + strut + "' is not a strut of " + m.vehicle.file + did_you_mean(strut, names) +
+                                  "; struts: " + join(names));
+    }
+    attached.insert(node);
+    m.attachments.push_back(a);
+  }
+  for (const auto& n : mech)
+    if (!attached.count(n)) d.error(file_, "/attach", "", "mechanical node '" + n + "' of the netlist is not attached");
+  d.throw_if_any();
+  return m;
+}
+
+}  // namespace hydronet
