@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include <hydronet/components/register.hpp>
 #include <hydronet/analysis/sweep.hpp>
+#include <hydronet/components/register.hpp>
 
 namespace {
 

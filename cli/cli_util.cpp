@@ -76,7 +76,6 @@ json cplx_json(cplx z) { return json::array({z.real(), z.imag()}); }
 
 double phase_deg(cplx z) { return std::arg(z) * 180.0 / M_PI; }
 
-
 void make_output_dir(const std::string& dir, const std::string& option) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/commands.hpp"
 #include <hydronet/network/ac_solver.hpp>
 #include <hydronet/network/netlist.hpp>
+#include "cli/commands.hpp"
 
 namespace hydronet::cli {
 

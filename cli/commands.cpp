@@ -11,17 +11,16 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include <hydronet/components/register.hpp>
-#include <hydronet/network/ac_solver.hpp>
 #include <hydronet/base/frequency_grid.hpp>
 #include <hydronet/base/json_io.hpp>
+#include <hydronet/components/register.hpp>
+#include <hydronet/network/ac_solver.hpp>
 #include <hydronet/network/netlist.hpp>
 #include <hydronet/network/reference_docs.hpp>
 
 namespace hydronet::cli {
 
 using nlohmann::json;
-
 
 Commands::Commands(CLI::App& app) {
   impedance_ = app.add_subcommand("impedance", "Port impedance matrix Z(f) of a netlist (p = Z q)");
@@ -33,7 +32,8 @@ Commands::Commands(CLI::App& app) {
   impedance_->add_option("--csv", csv_out_, "Write results as CSV to FILE");
   impedance_->add_flag("--quiet", quiet_, "Do not print the table");
 
-  transfer_ = app.add_subcommand("transfer", "Pressure transfer ratios p_to/p_from for a flow injected at --from");
+  transfer_ =
+      app.add_subcommand("transfer", "Pressure transfer ratios p_to/p_from for a flow injected at --from");
   transfer_->add_option("NETLIST", netlist_, "Netlist JSON file")->required();
   transfer_->add_option("--from", from_, "Node where the flow is injected")->required();
   transfer_->add_option("--to", to_, "Nodes N1,N2,... whose pressure is compared")->required();
@@ -91,8 +91,8 @@ int Commands::run_impedance() {
   std::string json_text, csv_text;
   if (!quiet_) {
     std::printf("# port impedance of %s (p = Z q, q injected into the network)\n", netlist_.c_str());
-    std::printf("%14s %-12s %-12s %16s %16s %16s %10s\n", "f [Hz]", "port i", "port j",
-                "Re Z [Pa s/m^3]", "Im Z [Pa s/m^3]", "|Z| [Pa s/m^3]", "arg [deg]");
+    std::printf("%14s %-12s %-12s %16s %16s %16s %10s\n", "f [Hz]", "port i", "port j", "Re Z [Pa s/m^3]",
+                "Im Z [Pa s/m^3]", "|Z| [Pa s/m^3]", "arg [deg]");
     for (std::size_t k = 0; k < freqs.size(); ++k)
       for (int i = 0; i < np; ++i)
         for (int j = 0; j < np; ++j) {
@@ -152,8 +152,8 @@ int Commands::run_transfer() {
     for (std::size_t k = 0; k < freqs.size(); ++k)
       for (std::size_t i = 0; i < to.size(); ++i) {
         const cplx v = h[k][i];
-        std::printf("%14.6g %-12s %16.8e %16.8e %16.8e %10.4f\n", freqs[k], to[i].c_str(), v.real(),
-                    v.imag(), std::abs(v), phase_deg(v));
+        std::printf("%14.6g %-12s %16.8e %16.8e %16.8e %10.4f\n", freqs[k], to[i].c_str(), v.real(), v.imag(),
+                    std::abs(v), phase_deg(v));
       }
   }
   if (!json_out_.empty()) {

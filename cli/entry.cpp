@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
-#include "cli/commands.hpp"
-#include <hydronet/version.hpp>
 #include <hydronet/base/diagnostics.hpp>
+#include <hydronet/version.hpp>
+#include "cli/commands.hpp"
 
 namespace hydronet::cli {
 
@@ -30,8 +30,8 @@ int main_entry(int argc, char** argv, Distribution distribution) {
     for (const auto& n : names) known = known || n == argv[1];
     if (!known) {
       std::cerr << "hydronet: error: unknown subcommand '" << argv[1] << "'"
-                << hydronet::did_you_mean(argv[1], names)
-                << "; subcommands: " << hydronet::join(names) << "\n";
+                << hydronet::did_you_mean(argv[1], names) << "; subcommands: " << hydronet::join(names)
+                << "\n";
       return 2;
     }
   }

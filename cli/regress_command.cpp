@@ -5,46 +5,53 @@
 #include <cmath>
 #include <cstdio>
 
-#include "cli/commands.hpp"
-#include <hydronet/components/register.hpp>
 #include <hydronet/analysis/regression.hpp>
+#include <hydronet/components/register.hpp>
+#include "cli/commands.hpp"
 
 namespace hydronet::cli {
 
 void Commands::add_regress_command(CLI::App& app) {
   regress_ = app.add_subcommand("regress", "Re-run golden-result files and compare with their tolerances");
   regress_->add_option("FILE", golden_files_, "Golden files (*.golden.json)")->required();
-  regress_->add_flag("--update", update_, "Rewrite the expected values and input hashes on purpose, showing what moved");
+  regress_->add_flag("--update", update_,
+                     "Rewrite the expected values and input hashes on purpose, showing what moved");
 }
 
 int Commands::run_regress() {
   bool any_fail = false, any_stale = false;
   for (const auto& file : golden_files_) {
-    std::printf("%s\n  %-38s %-10s %-7s %-34s %11s %10s  %s\n", file.c_str(), "case", "analysis", "status", "quantity",
-                "worst/allow", "rel. dev.", "where");
+    std::printf("%s\n  %-38s %-10s %-7s %-34s %11s %10s  %s\n", file.c_str(), "case", "analysis", "status",
+                "quantity", "worst/allow", "rel. dev.", "where");
     const std::vector<CaseResult> results =
         update_ ? update_golden_file(file, default_registry()) : run_golden_file(file, default_registry());
     for (const CaseResult& r : results) {
       const std::string label = r.name.size() > 38 ? r.name.substr(0, 35) + "..." : r.name;
       std::string status = !r.error.empty() ? "ERROR" : r.pass ? "pass" : "FAIL";
-      if (update_) status = "updated";
-      else if (r.stale) status += "+STALE";
+      if (update_)
+        status = "updated";
+      else if (r.stale)
+        status += "+STALE";
       any_fail = any_fail || (!r.pass && !update_);
       any_stale = any_stale || r.stale;
       if (!r.error.empty()) {
-        std::printf("  %-38s %-10s %-7s %s\n", label.c_str(), r.analysis.c_str(), status.c_str(), r.error.c_str());
+        std::printf("  %-38s %-10s %-7s %s\n", label.c_str(), r.analysis.c_str(), status.c_str(),
+                    r.error.c_str());
         continue;
       }
-      if (r.quantities.empty()) std::printf("  %-38s %-10s %-7s (new expected values)\n", label.c_str(), r.analysis.c_str(), status.c_str());
+      if (r.quantities.empty())
+        std::printf("  %-38s %-10s %-7s (new expected values)\n", label.c_str(), r.analysis.c_str(),
+                    status.c_str());
       for (const QuantityResult& q : r.quantities) {
         const std::string mark = update_ ? "" : (q.pass ? "" : "  <-- outside tolerance");
-        std::printf("  %-38s %-10s %-7s %-34s %11.3g %10.3g  %s%s\n", label.c_str(), r.analysis.c_str(), status.c_str(),
-                    q.quantity.c_str(), q.worst_ratio, q.worst_relative, q.where.c_str(), mark.c_str());
+        std::printf("  %-38s %-10s %-7s %-34s %11.3g %10.3g  %s%s\n", label.c_str(), r.analysis.c_str(),
+                    status.c_str(), q.quantity.c_str(), q.worst_ratio, q.worst_relative, q.where.c_str(),
+                    mark.c_str());
       }
       if (r.stale && !update_)
         for (const auto& f : r.changed_inputs)
-          std::printf("  %-38s %-10s %-7s input changed since the golden values were written: %s\n", label.c_str(),
-                      r.analysis.c_str(), status.c_str(), f.c_str());
+          std::printf("  %-38s %-10s %-7s input changed since the golden values were written: %s\n",
+                      label.c_str(), r.analysis.c_str(), status.c_str(), f.c_str());
     }
   }
   if (update_) {
@@ -53,7 +60,8 @@ int Commands::run_regress() {
   }
   if (any_fail) return 3;
   if (any_stale) {
-    std::printf("# every value is within tolerance, but inputs changed: review and run --update on purpose\n");
+    std::printf(
+        "# every value is within tolerance, but inputs changed: review and run --update on purpose\n");
     return 4;
   }
   return 0;

@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <sstream>
 
-#include "cli/cli_util.hpp"
-#include "cli/commands.hpp"
+#include <hydronet/analysis/random_response.hpp>
 #include <hydronet/components/register.hpp>
 #include <hydronet/vehicle/modes.hpp>
-#include <hydronet/analysis/random_response.hpp>
 #include <hydronet/vehicle/system.hpp>
+#include "cli/cli_util.hpp"
+#include "cli/commands.hpp"
 
 namespace hydronet::cli {
 
@@ -19,18 +19,23 @@ using nlohmann::json;
 
 void Commands::add_response_command(CLI::App& app) {
   ResponseOptions& o = response_opts_;
-  response_ = app.add_subcommand("response", "Random-road RMS indexes (Tables 1-2 of Ding et al. 2016), PSDs and plots");
+  response_ = app.add_subcommand("response",
+                                 "Random-road RMS indexes (Tables 1-2 of Ding et al. 2016), PSDs and plots");
   response_->add_option("SYSTEM", system_, "System JSON file")->required();
-  response_->add_option("--speed-kmh", o.speed_kmh, "Forward speed [km/h] (default: the system's operating point)");
+  response_->add_option("--speed-kmh", o.speed_kmh,
+                        "Forward speed [km/h] (default: the system's operating point)");
   response_->add_option("--road", o.road, "gravel | iso8608:A..H | table:FILE (default gravel)");
   response_->add_option("--coherence", o.coherence, "Left/right track coherence: isotropic | full | none");
-  response_->add_option("--compare", o.compare, "A second system, shown side by side with the relative change");
+  response_->add_option("--compare", o.compare,
+                        "A second system, shown side by side with the relative change");
   response_->add_option("--band-hz", o.f_min_hz, "Lower end of the RMS band [Hz] (default 0.5)");
   response_->add_option("--band-max-hz", o.f_max_hz, "Upper end of the RMS band [Hz] (default 80)");
-  response_->add_option("--set", sets_, "Override a named parameter NAME=VALUE in the system(s) (repeatable)");
+  response_->add_option("--set", sets_,
+                        "Override a named parameter NAME=VALUE in the system(s) (repeatable)");
   response_->add_option("--json", json_out_, "Write results as JSON to FILE");
   response_->add_option("--csv-psd", o.csv_psd, "Write the output PSDs as CSV to FILE");
-  response_->add_option("--plot", o.plot_dir, "Write PNG and SVG plots of the PSDs to DIR (uses --csv-psd or DIR/psd.csv)");
+  response_->add_option("--plot", o.plot_dir,
+                        "Write PNG and SVG plots of the PSDs to DIR (uses --csv-psd or DIR/psd.csv)");
 }
 
 namespace {
@@ -55,7 +60,8 @@ Run run_one(const std::string& path, const std::vector<std::string>& sets, const
   Run run;
   run.file = path;
   run.speed_kmh = o.speed_kmh > 0 ? o.speed_kmh : m.operating_point.speed_kmh;
-  const RoadInputs road(m.vehicle, RoadSpectrum::parse(o.road), run.speed_kmh / 3.6, parse_coherence(o.coherence));
+  const RoadInputs road(m.vehicle, RoadSpectrum::parse(o.road), run.speed_kmh / 3.6,
+                        parse_coherence(o.coherence));
   RandomResponseOptions ro;
   ro.f_min_hz = o.f_min_hz;
   ro.f_max_hz = o.f_max_hz;
@@ -114,19 +120,20 @@ int Commands::run_response() {
 
   // Table layout of the paper: Table 1 (body and corner indexes), Table 2 (wheel-station modes).
   const Run& a = runs[0];
-  std::vector<std::pair<std::string, std::string>> rows = {
-      {"roll_angle", "RAD body roll [rad]"},
-      {"suspension_roll_angle", "suspension roll [rad]"},
-      {"pitch_angle", "PAD pitch [rad]"},
-      {"heave_acceleration", "SMA heave accel. [m/s^2]"},
-      {"a_w", "a_w ISO 2631 [m/s^2]"}};
+  std::vector<std::pair<std::string, std::string>> rows = {{"roll_angle", "RAD body roll [rad]"},
+                                                           {"suspension_roll_angle", "suspension roll [rad]"},
+                                                           {"pitch_angle", "PAD pitch [rad]"},
+                                                           {"heave_acceleration", "SMA heave accel. [m/s^2]"},
+                                                           {"a_w", "a_w ISO 2631 [m/s^2]"}};
   for (const auto& kv : a.r.rms)
     if (kv.first.rfind("sws.", 0) == 0) rows.push_back({kv.first, "SWS " + kv.first.substr(4) + " [m]"});
   for (const auto& kv : a.r.rms)
     if (kv.first.rfind("dlc.", 0) == 0) rows.push_back({kv.first, "DLC " + kv.first.substr(4) + " [-]"});
   std::vector<std::pair<std::string, std::string>> rows2;
-  for (const auto& m : WheelStations::mode_names()) rows2.push_back({"wheel_station_mode_displacement." + m, "disp. " + m});
-  for (const auto& m : WheelStations::mode_names()) rows2.push_back({"wheel_station_mode_force." + m, "force " + m});
+  for (const auto& m : WheelStations::mode_names())
+    rows2.push_back({"wheel_station_mode_displacement." + m, "disp. " + m});
+  for (const auto& m : WheelStations::mode_names())
+    rows2.push_back({"wheel_station_mode_force." + m, "force " + m});
 
   auto print_table = [&](const char* title, const std::vector<std::pair<std::string, std::string>>& rs) {
     std::printf("\n%s\n%-30s", title, "index (RMS)");
@@ -138,8 +145,10 @@ int Commands::run_response() {
       std::printf("%-30s", row.second.c_str());
       for (const Run& r : runs) {
         auto it = r.r.rms.find(row.first);
-        if (it == r.r.rms.end()) std::printf(" %16s", "-");
-        else std::printf(" %16.5e", it->second);
+        if (it == r.r.rms.end())
+          std::printf(" %16s", "-");
+        else
+          std::printf(" %16.5e", it->second);
       }
       if (runs.size() == 2 && runs[1].r.rms.count(row.first)) {
         const double x0 = a.r.rms.at(row.first), x1 = runs[1].r.rms.at(row.first);
@@ -148,12 +157,15 @@ int Commands::run_response() {
       std::printf("\n");
     }
   };
-  std::printf("# random-road response at %g km/h on %s, left/right coherence %s, RMS over %g-%g Hz\n", a.speed_kmh,
-              RoadSpectrum::parse(o.road).description().c_str(), o.coherence.c_str(), o.f_min_hz, o.f_max_hz);
+  std::printf("# random-road response at %g km/h on %s, left/right coherence %s, RMS over %g-%g Hz\n",
+              a.speed_kmh, RoadSpectrum::parse(o.road).description().c_str(), o.coherence.c_str(), o.f_min_hz,
+              o.f_max_hz);
   for (const Run& r : runs)
-    std::printf("# %s: %d frequencies, %s (last refinement changed the RMS values by %.2g %%), body roll mode %.3f Hz\n",
-                r.file.c_str(), r.r.grid_points, r.r.converged ? "converged" : "NOT converged", 100 * r.r.last_change,
-                r.roll_hz);
+    std::printf(
+        "# %s: %d frequencies, %s (last refinement changed the RMS values by %.2g %%), body roll mode %.3f "
+        "Hz\n",
+        r.file.c_str(), r.r.grid_points, r.r.converged ? "converged" : "NOT converged", 100 * r.r.last_change,
+        r.roll_hz);
   print_table("Table 1: ride and handling indexes", rows);
   if (a.r.rms.count("wheel_station_mode_displacement.bounce"))
     print_table("Table 2: wheel-station modes (displacement: m, rad; force: N, N m)", rows2);
@@ -161,8 +173,9 @@ int Commands::run_response() {
   // Outputs, all built before any is written.
   std::string json_text, csv_text;
   const std::string csv_path = !o.csv_psd.empty() ? o.csv_psd
-                               : !o.plot_dir.empty() ? (std::filesystem::path(o.plot_dir) / "psd.csv").string()
-                                                     : "";
+                               : !o.plot_dir.empty()
+                                   ? (std::filesystem::path(o.plot_dir) / "psd.csv").string()
+                                   : "";
   if (!json_out_.empty()) {
     json out;
     out["inputs"] = {{"speed_kmh", a.speed_kmh},
@@ -175,16 +188,20 @@ int Commands::run_response() {
       json rms = json::object();
       for (const auto& kv : r.r.rms) {
         const auto dot = kv.first.find('.');
-        if (dot == std::string::npos) rms[kv.first] = kv.second;
-        else rms[kv.first.substr(0, dot)][kv.first.substr(dot + 1)] = kv.second;
+        if (dot == std::string::npos)
+          rms[kv.first] = kv.second;
+        else
+          rms[kv.first.substr(0, dot)][kv.first.substr(dot + 1)] = kv.second;
       }
       json loads = json::object();
       for (const auto& kv : r.r.static_load) loads[kv.first] = kv.second;
-      systems.push_back({{"system", r.file},
-                         {"rms", rms},
-                         {"static_tyre_load_n", loads},
-                         {"modes", {{"body_roll_frequency_hz", r.roll_hz}}},
-                         {"grid", {{"points", r.r.grid_points}, {"converged", r.r.converged}, {"last_change", r.r.last_change}}}});
+      systems.push_back(
+          {{"system", r.file},
+           {"rms", rms},
+           {"static_tyre_load_n", loads},
+           {"modes", {{"body_roll_frequency_hz", r.roll_hz}}},
+           {"grid",
+            {{"points", r.r.grid_points}, {"converged", r.r.converged}, {"last_change", r.r.last_change}}}});
     }
     if (runs.size() == 1) {
       json one = systems[0];
@@ -220,7 +237,8 @@ int Commands::run_response() {
   if (!o.plot_dir.empty()) make_output_dir(o.plot_dir, "--plot");
   write_outputs({{json_out_, json_text}, {csv_path, csv_text}});
   if (!o.plot_dir.empty()) {
-    const std::vector<std::string> args{python_interpreter(), tool_path("plot_response.py"), csv_path, o.plot_dir};
+    const std::vector<std::string> args{python_interpreter(), tool_path("plot_response.py"), csv_path,
+                                        o.plot_dir};
     if (run_program(args, /*quiet=*/false) != 0)
       throw InputError("--plot: the plotting script failed (" + join(args, " ") +
                        "); is python3-matplotlib installed? (tools/setup.sh)");

@@ -10,19 +10,19 @@
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <thread>
 
+#include <hydronet/analysis/sweep.hpp>
+#include <hydronet/base/json_io.hpp>
+#include <hydronet/components/register.hpp>
 #include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
-#include <hydronet/components/register.hpp>
-#include <hydronet/base/json_io.hpp>
-#include <hydronet/analysis/sweep.hpp>
 
 namespace hydronet::cli {
 
@@ -68,7 +68,8 @@ struct SignalGuard {
 // Progress bar with rate and ETA on stderr, redrawn at most 10 times a second.
 class Progress {
  public:
-  Progress(bool enabled, long total, long already) : on_(enabled), total_(total), done_(already), start_done_(already) {
+  Progress(bool enabled, long total, long already)
+      : on_(enabled), total_(total), done_(already), start_done_(already) {
     start_ = last_ = std::chrono::steady_clock::now();
   }
   void step() {
@@ -80,15 +81,23 @@ class Progress {
     const double rate = t > 0 ? static_cast<double>(done_ - start_done_) / t : 0.0;
     const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0.0;
     const int width = 30;
-    const int fill = total_ > 0 ? static_cast<int>(width * static_cast<double>(done_) / static_cast<double>(total_)) : width;
+    const int fill = total_ > 0
+                         ? static_cast<int>(width * static_cast<double>(done_) / static_cast<double>(total_))
+                         : width;
     std::string bar(static_cast<std::size_t>(fill), '#');
     bar.resize(width, '.');
     char eta_text[32];
-    if (eta < 60) std::snprintf(eta_text, sizeof eta_text, "%.0f s", eta);
-    else if (eta < 3600) std::snprintf(eta_text, sizeof eta_text, "%d min %02d s", static_cast<int>(eta) / 60, static_cast<int>(eta) % 60);
-    else std::snprintf(eta_text, sizeof eta_text, "%d h %02d min", static_cast<int>(eta) / 3600, static_cast<int>(eta) % 3600 / 60);
+    if (eta < 60)
+      std::snprintf(eta_text, sizeof eta_text, "%.0f s", eta);
+    else if (eta < 3600)
+      std::snprintf(eta_text, sizeof eta_text, "%d min %02d s", static_cast<int>(eta) / 60,
+                    static_cast<int>(eta) % 60);
+    else
+      std::snprintf(eta_text, sizeof eta_text, "%d h %02d min", static_cast<int>(eta) / 3600,
+                    static_cast<int>(eta) % 3600 / 60);
     std::fprintf(stderr, "\r  %ld/%ld [%s] %3.0f%%  %.1f points/s  ETA %s   ", done_, total_, bar.c_str(),
-                 total_ > 0 ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0, rate, eta_text);
+                 total_ > 0 ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0, rate,
+                 eta_text);
     std::fflush(stderr);
     drawn_ = true;
   }
@@ -116,7 +125,8 @@ std::string short_number(double x) {
 std::string point_label(const SweepResult& r, long index) {
   std::string s;
   const std::vector<double> v = r.point_values(index);
-  for (std::size_t k = 0; k < v.size(); ++k) s += (k ? ", " : "") + r.variables[k].name + "=" + short_number(v[k]);
+  for (std::size_t k = 0; k < v.size(); ++k)
+    s += (k ? ", " : "") + r.variables[k].name + "=" + short_number(v[k]);
   return s.empty() ? "the system as given" : s;
 }
 
@@ -131,7 +141,8 @@ void run_plot(const std::string& json_path, const std::string& dir) {
 
 void add_selection_options(CLI::App* c, SweepOptions& o) {
   c->add_option("--limit", o.limits, "Upper limit METRIC<=VALUE defining the feasible set (repeatable)");
-  c->add_option("--group-by", o.group_by, "Select the best compromise separately for each value of this variable");
+  c->add_option("--group-by", o.group_by,
+                "Select the best compromise separately for each value of this variable");
   c->add_option("--select-metrics", o.select_metrics,
                 "Indexes normalised for the best compromise, M1,M2,... (default: every metric of the sweep)");
 }
@@ -139,8 +150,10 @@ void add_selection_options(CLI::App* c, SweepOptions& o) {
 void add_output_options(CLI::App* c, std::string& json_out, SweepOptions& o) {
   c->add_option("--json", json_out, "Write the result (format hydronet-sweep/1) to FILE");
   c->add_option("--csv", o.csv, "Write one CSV row per point to FILE");
-  c->add_option("--plot", o.plot_dir, "Draw the design-study figures (PNG and SVG) into DIR (tools/plot_sweep.py)");
-  c->add_flag("--quiet", o.quiet, "Print the header, the summary and the best compromise, not the table of metrics");
+  c->add_option("--plot", o.plot_dir,
+                "Draw the design-study figures (PNG and SVG) into DIR (tools/plot_sweep.py)");
+  c->add_flag("--quiet", o.quiet,
+              "Print the header, the summary and the best compromise, not the table of metrics");
 }
 
 SelectionSpec selection_spec(const SweepOptions& o) {
@@ -155,22 +168,29 @@ SelectionSpec selection_spec(const SweepOptions& o) {
 
 void Commands::add_sweep_commands(CLI::App& app) {
   SweepOptions& o = sweep_opts_;
-  sweep_ = app.add_subcommand("sweep", "Full-factorial parameter sweep of the random-road indexes (threads, shards, resume)");
+  sweep_ = app.add_subcommand(
+      "sweep", "Full-factorial parameter sweep of the random-road indexes (threads, shards, resume)");
   sweep_->add_option("SYSTEM", system_, "System JSON file")->required();
-  sweep_->add_option("--vary", o.vary,
-                     "NAME=START:STOP:COUNT[:log] or NAME=V1,V2,... (repeatable; NAME a parameter or speed_kmh)");
+  sweep_->add_option(
+      "--vary", o.vary,
+      "NAME=START:STOP:COUNT[:log] or NAME=V1,V2,... (repeatable; NAME a parameter or speed_kmh)");
   sweep_->add_option("--set", sets_, "Fixed override NAME=VALUE applied before the variables (repeatable)");
-  sweep_->add_option("--metrics", o.metrics,
-                     "Metrics M1,M2,... ('all', keys of `response --json`, prefixes like dlc.*; default Table 1)");
-  sweep_->add_option("--speed-kmh", o.speed_kmh, "Forward speed [km/h] (default: the system's operating point)");
+  sweep_->add_option(
+      "--metrics", o.metrics,
+      "Metrics M1,M2,... ('all', keys of `response --json`, prefixes like dlc.*; default Table 1)");
+  sweep_->add_option("--speed-kmh", o.speed_kmh,
+                     "Forward speed [km/h] (default: the system's operating point)");
   sweep_->add_option("--road", o.road, "gravel | iso8608:A..H | table:FILE (default gravel)");
   sweep_->add_option("--coherence", o.coherence, "Left/right track coherence: isotropic | full | none");
   sweep_->add_option("--band-hz", o.f_min_hz, "Lower end of the RMS band [Hz] (default 0.5)");
   sweep_->add_option("--band-max-hz", o.f_max_hz, "Upper end of the RMS band [Hz] (default 80)");
-  sweep_->add_option("--tolerance", o.tolerance, "Relative RMS convergence of the frequency grid (default 1e-3)");
+  sweep_->add_option("--tolerance", o.tolerance,
+                     "Relative RMS convergence of the frequency grid (default 1e-3)");
   sweep_->add_option("--jobs,-j", o.jobs, "Worker threads (default: every core)");
-  sweep_->add_option("--shard", o.shard, "Evaluate only the points p with p % N == I (I/N, for batch schedulers)");
-  sweep_->add_option("--checkpoint", o.checkpoint, "Checkpoint file (default: the --json or --csv file + .checkpoint)");
+  sweep_->add_option("--shard", o.shard,
+                     "Evaluate only the points p with p % N == I (I/N, for batch schedulers)");
+  sweep_->add_option("--checkpoint", o.checkpoint,
+                     "Checkpoint file (default: the --json or --csv file + .checkpoint)");
   sweep_->add_flag("--resume", o.resume, "Continue an interrupted run from its checkpoint");
   sweep_->add_option("--budget", o.budget, "Evaluate at most N new points, keep the checkpoint (exit 4)");
   sweep_->add_flag("--progress", o.progress, "Draw the progress bar even when stderr is not a terminal");
@@ -183,7 +203,8 @@ void Commands::add_sweep_commands(CLI::App& app) {
   add_output_options(merge_, json_out_, o);
   add_selection_options(merge_, o);
 
-  select_ = app.add_subcommand("select", "Feasible set and best compromise (normalised radar factor) of a sweep result");
+  select_ = app.add_subcommand(
+      "select", "Feasible set and best compromise (normalised radar factor) of a sweep result");
   select_->add_option("FILE", system_, "Sweep result (hydronet-sweep/1 JSON)")->required();
   add_output_options(select_, json_out_, o);
   add_selection_options(select_, o);
@@ -195,21 +216,27 @@ int Commands::finish_sweep(SweepResult& r, const std::string& label, const std::
   if (!ss.empty()) r.selection = select_points(r, ss);
   long failed = 0, unconverged = 0;
   for (const auto& p : r.points) {
-    if (!p.ok()) ++failed;
-    else if (!p.converged) ++unconverged;
+    if (!p.ok())
+      ++failed;
+    else if (!p.converged)
+      ++unconverged;
   }
-  std::printf("# %s of %s: %zu of %ld points%s, %zu metrics\n", label.c_str(), r.system.c_str(), r.points.size(),
-              r.num_points,
-              r.shard.count > 1 ? (" (shard " + std::to_string(r.shard.index) + "/" + std::to_string(r.shard.count) + ")").c_str() : "",
-              r.metrics.size());
+  std::printf(
+      "# %s of %s: %zu of %ld points%s, %zu metrics\n", label.c_str(), r.system.c_str(), r.points.size(),
+      r.num_points,
+      r.shard.count > 1
+          ? (" (shard " + std::to_string(r.shard.index) + "/" + std::to_string(r.shard.count) + ")").c_str()
+          : "",
+      r.metrics.size());
   for (const auto& v : r.variables)
-    std::printf("#   %s: %zu values, %s .. %s\n", v.name.c_str(), v.values.size(), short_number(v.values.front()).c_str(),
-                short_number(v.values.back()).c_str());
+    std::printf("#   %s: %zu values, %s .. %s\n", v.name.c_str(), v.values.size(),
+                short_number(v.values.front()).c_str(), short_number(v.values.back()).c_str());
   if (!time_note.empty()) std::printf("# %s\n", time_note.c_str());
   std::printf("# %ld failed, %ld with a grid that did not converge\n", failed, unconverged);
   if (!o.quiet) {
     for (const auto& p : r.points)
-      if (!p.ok()) std::printf("point %ld (%s) failed: %s\n", p.index, point_label(r, p.index).c_str(), p.error.c_str());
+      if (!p.ok())
+        std::printf("point %ld (%s) failed: %s\n", p.index, point_label(r, p.index).c_str(), p.error.c_str());
     // The range of every metric and where its minimum is.
     std::printf("\n%-36s %12s %12s  %s\n", "metric", "min", "max", "minimum at");
     for (std::size_t k = 0; k < r.metrics.size(); ++k) {
@@ -231,8 +258,10 @@ int Commands::finish_sweep(SweepResult& r, const std::string& label, const std::
   {
     if (r.selection) {
       const Selection& s = *r.selection;
-      std::printf("\nBest compromise: the feasible point with the largest mean eta = (max - x)/(max - min) over %zu indexes\n",
-                  s.metrics.size());
+      std::printf(
+          "\nBest compromise: the feasible point with the largest mean eta = (max - x)/(max - min) over %zu "
+          "indexes\n",
+          s.metrics.size());
       for (const auto& l : s.spec.limits) std::printf("  limit %s <= %g\n", l.metric.c_str(), l.upper);
       for (const SelectionGroup& g : s.groups) {
         const std::string head = g.has_value ? s.spec.group_by + "=" + short_number(g.value) + ": " : "";
@@ -243,16 +272,18 @@ int Commands::finish_sweep(SweepResult& r, const std::string& label, const std::
         const auto& eta = g.eta.at(g.best);
         double mean = 0;
         for (double e : eta) mean += e / static_cast<double>(eta.size());
-        std::printf("  %s%zu feasible; best point %ld (%s), mean eta %.3f\n", head.c_str(), g.feasible.size(), g.best,
-                    point_label(r, g.best).c_str(), mean);
+        std::printf("  %s%zu feasible; best point %ld (%s), mean eta %.3f\n", head.c_str(), g.feasible.size(),
+                    g.best, point_label(r, g.best).c_str(), mean);
       }
     }
   }
   std::string json_path = json_out_;
-  if (json_path.empty() && !o.plot_dir.empty()) json_path = (std::filesystem::path(o.plot_dir) / "sweep.json").string();
+  if (json_path.empty() && !o.plot_dir.empty())
+    json_path = (std::filesystem::path(o.plot_dir) / "sweep.json").string();
   if (!o.plot_dir.empty()) make_output_dir(o.plot_dir, "--plot");
   const std::string text =
-      json_path.empty() ? "" : r.to_json().dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+      json_path.empty() ? ""
+                        : r.to_json().dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   write_outputs({{json_path, text}, {o.csv, o.csv.empty() ? "" : r.to_csv()}});
   if (!o.plot_dir.empty()) {
     try {
@@ -305,14 +336,17 @@ int Commands::run_sweep() {
   std::string ck = o.checkpoint;
   if (ck.empty() && !json_out_.empty()) ck = json_out_ + ".checkpoint";
   if (ck.empty() && !o.csv.empty()) ck = o.csv + ".checkpoint";
-  if (ck.empty() && !o.plot_dir.empty()) ck = (std::filesystem::path(o.plot_dir) / "sweep.json.checkpoint").string();
+  if (ck.empty() && !o.plot_dir.empty())
+    ck = (std::filesystem::path(o.plot_dir) / "sweep.json.checkpoint").string();
   if (!ck.empty() && dist.size > 1) ck += ".rank" + std::to_string(dist.rank);
-  if (o.resume && ck.empty()) throw InputError("--resume: give --json, --csv or --checkpoint so that the checkpoint has a name");
+  if (o.resume && ck.empty())
+    throw InputError("--resume: give --json, --csv or --checkpoint so that the checkpoint has a name");
   std::vector<SweepPoint> points;
   std::error_code ec;
   if (!ck.empty() && std::filesystem::exists(ck, ec)) {
     if (!o.resume)
-      throw InputError(ck + ": a checkpoint of an unfinished run exists; continue it with --resume, or delete it");
+      throw InputError(ck +
+                       ": a checkpoint of an unfinished run exists; continue it with --resume, or delete it");
     points = SweepCheckpoint::read(ck, ev.fingerprint(), shard, ev.metrics().size(), ev.num_points());
   } else if (o.resume && dist.rank == 0) {
     std::fprintf(stderr, "hydronet: note: no checkpoint %s; starting from the beginning\n", ck.c_str());
@@ -327,8 +361,8 @@ int Commands::run_sweep() {
     if (!have.count(i)) todo.push_back(i);
   }
   if (in_shard == 0)
-    std::fprintf(stderr, "hydronet: note: shard %d/%d holds none of the %ld points\n", shard.index, shard.count,
-                 ev.num_points());
+    std::fprintf(stderr, "hydronet: note: shard %d/%d holds none of the %ld points\n", shard.index,
+                 shard.count, ev.num_points());
 
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const bool bar = !o.no_progress && (o.progress || isatty(fileno(stderr))) && dist.rank == 0;
@@ -355,9 +389,11 @@ int Commands::run_sweep() {
   points.insert(points.end(), fresh.begin(), fresh.end());
   sort_by_index(points);
   char note[256];
-  std::snprintf(note, sizeof note, "%ld new points in %.2f s on %d thread%s (%.1f points/s)%s", n_new, seconds, jobs,
-                jobs == 1 ? "" : "s", seconds > 0 ? static_cast<double>(n_new) / seconds : 0.0,
-                dist.size > 1 ? (", rank " + std::to_string(dist.rank) + " of " + std::to_string(dist.size)).c_str() : "");
+  std::snprintf(note, sizeof note, "%ld new points in %.2f s on %d thread%s (%.1f points/s)%s", n_new,
+                seconds, jobs, jobs == 1 ? "" : "s", seconds > 0 ? static_cast<double>(n_new) / seconds : 0.0,
+                dist.size > 1
+                    ? (", rank " + std::to_string(dist.rank) + " of " + std::to_string(dist.size)).c_str()
+                    : "");
   std::fprintf(stderr, "hydronet: sweep: %s\n", note);
 
   // Finished when every point still to do was done (the checkpoint's points are in the shard, in range).
@@ -365,8 +401,11 @@ int Commands::run_sweep() {
   const bool any_unfinished = dist.any ? dist.any(unfinished) : unfinished;
   if (any_unfinished) {
     if (unfinished)
-      std::fprintf(stderr, "hydronet: sweep: %zu of %ld points done; the finished points are in %s; continue with --resume\n",
-                   points.size(), in_shard, ck.empty() ? "(no checkpoint: give --json, --csv or --checkpoint)" : ck.c_str());
+      std::fprintf(
+          stderr,
+          "hydronet: sweep: %zu of %ld points done; the finished points are in %s; continue with --resume\n",
+          points.size(), in_shard,
+          ck.empty() ? "(no checkpoint: give --json, --csv or --checkpoint)" : ck.c_str());
     return g_interrupted ? 130 : 4;
   }
   if (dist.size > 1) {
@@ -380,8 +419,9 @@ int Commands::run_sweep() {
     points = std::move(all);
     shard = {0, 1};
     const double t = progress.seconds();  // until every rank is done
-    std::snprintf(note, sizeof note, "%zu points on %d ranks x %d thread%s in %.2f s (%.1f points/s)", points.size(),
-                  dist.size, jobs, jobs == 1 ? "" : "s", t, t > 0 ? static_cast<double>(points.size()) / t : 0.0);
+    std::snprintf(note, sizeof note, "%zu points on %d ranks x %d thread%s in %.2f s (%.1f points/s)",
+                  points.size(), dist.size, jobs, jobs == 1 ? "" : "s", t,
+                  t > 0 ? static_cast<double>(points.size()) / t : 0.0);
   }
   SweepResult result = SweepResult::from(ev, shard, std::move(points));
   const int code = finish_sweep(result, "sweep", note);  // throws: the checkpoints stay
@@ -399,7 +439,8 @@ int Commands::run_merge() {
 
 int Commands::run_select() {
   SweepResult r = SweepResult::from_json(read_json_file(system_), system_);
-  if (r.shard.count > 1) throw InputError(system_ + ": a shard holds part of the sweep; merge the shards first (hydronet merge)");
+  if (r.shard.count > 1)
+    throw InputError(system_ + ": a shard holds part of the sweep; merge the shards first (hydronet merge)");
   return finish_sweep(r, "selection", "");
 }
 

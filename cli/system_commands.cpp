@@ -4,15 +4,15 @@
 #include <cstdio>
 #include <sstream>
 
-#include "cli/cli_util.hpp"
-#include "cli/commands.hpp"
+#include <hydronet/analysis/mode_stiffness.hpp>
+#include <hydronet/base/frequency_grid.hpp>
 #include <hydronet/components/register.hpp>
 #include <hydronet/vehicle/coupled_response.hpp>
-#include <hydronet/analysis/mode_stiffness.hpp>
 #include <hydronet/vehicle/modes.hpp>
 #include <hydronet/vehicle/outputs.hpp>
-#include <hydronet/base/frequency_grid.hpp>
 #include <hydronet/vehicle/system.hpp>
+#include "cli/cli_util.hpp"
+#include "cli/commands.hpp"
 
 namespace hydronet::cli {
 
@@ -30,7 +30,8 @@ System load_system(const std::string& path, const std::vector<std::string>& sets
 void Commands::add_system_commands(CLI::App& app) {
   modes_ = app.add_subcommand("modes", "Natural frequencies, damping ratios and mode shapes of a system");
   modes_->add_option("SYSTEM", system_, "System JSON file (or a vehicle file)")->required();
-  modes_->add_flag("--undamped", undamped_, "Undamped modes: no dampers, the network without its resistances");
+  modes_->add_flag("--undamped", undamped_,
+                   "Undamped modes: no dampers, the network without its resistances");
   modes_->add_option("--segments", segments_, "Lumped segments per distributed line (default: the system's)")
       ->check(CLI::Range(1, 1000));
   modes_->add_option("--set", sets_, "Override a named parameter NAME=VALUE (repeatable)");
@@ -47,7 +48,8 @@ void Commands::add_system_commands(CLI::App& app) {
   frf_->add_option("--csv", csv_out_, "Write results as CSV to FILE");
   frf_->add_flag("--quiet", quiet_, "Do not print the table");
 
-  stiffness_ = app.add_subcommand("stiffness", "Added mode stiffness and damping of a system's network (body, wheel stations)");
+  stiffness_ = app.add_subcommand(
+      "stiffness", "Added mode stiffness and damping of a system's network (body, wheel stations)");
   stiffness_->add_option("SYSTEM", system_, "System JSON file with a netlist")->required();
   stiffness_->add_option("--freq-hz", freq_.list, "Frequencies F1,F2,... [Hz] (default 1)");
   stiffness_->add_option("--set", sets_, "Override a named parameter NAME=VALUE (repeatable)");
@@ -72,14 +74,16 @@ int Commands::run_modes() {
                                        " segments per distributed line")
                                           .c_str()
                                     : "");
-    std::printf("%4s %12s %10s  %-18s %s\n", "#", "f [Hz]", "zeta", "dominant DOF", "shape (|x|, normalised)");
+    std::printf("%4s %12s %10s  %-18s %s\n", "#", "f [Hz]", "zeta", "dominant DOF",
+                "shape (|x|, normalised)");
     for (std::size_t k = 0; k < modes.size(); ++k) {
       const Mode& m = modes[k];
       std::string shape;
       for (int j = 0; j < v.num_dofs(); ++j) {
         if (std::abs(m.shape[j]) < 0.05) continue;
         char buf[64];
-        std::snprintf(buf, sizeof buf, "%s%s %.2f", shape.empty() ? "" : ", ", v.dofs[j].c_str(), std::abs(m.shape[j]));
+        std::snprintf(buf, sizeof buf, "%s%s %.2f", shape.empty() ? "" : ", ", v.dofs[j].c_str(),
+                      std::abs(m.shape[j]));
         shape += buf;
       }
       const double zeta = std::abs(m.damping_ratio) < 5e-10 ? 0.0 : m.damping_ratio;
@@ -127,8 +131,9 @@ int Commands::run_frf() {
       for (const auto& d : all)
         if (d.name == name) found = &d;
       if (!found)
-        diags.error("", "", "", "--outputs: no output named '" + name + "'" + did_you_mean(name, names) +
-                                    "; outputs: " + join(names));
+        diags.error("", "", "",
+                    "--outputs: no output named '" + name + "'" + did_you_mean(name, names) +
+                        "; outputs: " + join(names));
       else
         chosen.push_back(found);
     }
@@ -193,8 +198,8 @@ int Commands::run_frf() {
     for (std::size_t k = 0; k < freqs.size(); ++k)
       for (std::size_t o = 0; o < chosen.size(); ++o)
         for (int r : roads)
-          csv << freqs[k] << ',' << chosen[o]->name << ',' << v.road_inputs[r].name << ',' << h[k][o][r].real()
-              << ',' << h[k][o][r].imag() << '\n';
+          csv << freqs[k] << ',' << chosen[o]->name << ',' << v.road_inputs[r].name << ','
+              << h[k][o][r].real() << ',' << h[k][o][r].imag() << '\n';
     csv_text = csv.str();
   }
   write_outputs({{json_out_, json_text}, {csv_out_, csv_text}});
@@ -244,8 +249,10 @@ int Commands::run_stiffness() {
 
   const std::vector<std::string> body{"bounce", "pitch", "roll"}, wsn{"bounce", "pitch", "roll", "warp"};
   if (!quiet_) {
-    std::printf("# added mode stiffness [N/m, N m/rad] and damping [N s/m, N m s/rad] of the network in %s\n", system_.c_str());
-    std::printf("# positive = the circuit stiffens / damps the mode (Ding et al. 2016 print these negative)\n");
+    std::printf("# added mode stiffness [N/m, N m/rad] and damping [N s/m, N m s/rad] of the network in %s\n",
+                system_.c_str());
+    std::printf(
+        "# positive = the circuit stiffens / damps the mode (Ding et al. 2016 print these negative)\n");
     for (const auto& r : res) {
       std::printf("\nf = %g Hz\n", r.frequency_hz);
       print_matrix("body stiffness", r.body_stiffness, body);
@@ -255,21 +262,26 @@ int Commands::run_stiffness() {
         print_matrix("wheel-station damping", r.wheel_station_damping, wsn);
       }
     }
-    std::printf("\n# lumped incompressible limit (ideal lines, incompressible chambers) vs the paper's closed forms (eqs. 10-11)\n");
+    std::printf(
+        "\n# lumped incompressible limit (ideal lines, incompressible chambers) vs the paper's closed forms "
+        "(eqs. 10-11)\n");
     if (!cf) {
       std::printf("# closed forms not available: %s\n", why.c_str());
     } else {
-      std::printf("# C = %.6e m^3/Pa, sum S^ = %.6e m^2, sum S~ l = %.6e m^3\n", cf->capacity, cf->sum_s_hat, cf->roll_term);
+      std::printf("# C = %.6e m^3/Pa, sum S^ = %.6e m^2, sum S~ l = %.6e m^3\n", cf->capacity, cf->sum_s_hat,
+                  cf->roll_term);
       const double kscale = cf->stiffness.cwiseAbs().maxCoeff(), cscale = cf->damping.cwiseAbs().maxCoeff();
       for (const auto& r : lim) {
-        std::printf("f = %g Hz\n  %-26s %16s %16s %12s\n", r.frequency_hz, "term", "numeric", "closed form", "rel. diff");
+        std::printf("f = %g Hz\n  %-26s %16s %16s %12s\n", r.frequency_hz, "term", "numeric", "closed form",
+                    "rel. diff");
         const int ij[4][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}};
         for (const auto& e : ij)
           for (int kind = 0; kind < 2; ++kind) {
             const double num = kind == 0 ? r.body_stiffness(e[0], e[1]) : r.body_damping(e[0], e[1]);
             const double ref = kind == 0 ? cf->stiffness(e[0], e[1]) : cf->damping(e[0], e[1]);
             const double scale = kind == 0 ? kscale : cscale;
-            const std::string term = std::string(kind == 0 ? "K " : "C ") + body[e[0]] + (e[0] == e[1] ? "" : "-" + body[e[1]]);
+            const std::string term =
+                std::string(kind == 0 ? "K " : "C ") + body[e[0]] + (e[0] == e[1] ? "" : "-" + body[e[1]]);
             // A term that vanishes in the closed form (bounce with sum S^ = 0), or
             // is so small against the largest term of its matrix that rounding
             // (~1e-16 of that term) decides its digits, is compared against the
@@ -303,8 +315,11 @@ int Commands::run_stiffness() {
     out["results"] = pack(res);
     out["incompressible_limit"] = pack(lim);
     if (cf)
-      out["paper_closed_form"] = {{"body", {{"stiffness", matrix_json(cf->stiffness)}, {"damping", matrix_json(cf->damping)}}},
-                                  {"capacity", cf->capacity}, {"sum_s_hat", cf->sum_s_hat}, {"sum_s_tilde_l", cf->roll_term}};
+      out["paper_closed_form"] = {
+          {"body", {{"stiffness", matrix_json(cf->stiffness)}, {"damping", matrix_json(cf->damping)}}},
+          {"capacity", cf->capacity},
+          {"sum_s_hat", cf->sum_s_hat},
+          {"sum_s_tilde_l", cf->roll_term}};
     write_outputs({{json_out_, out.dump() + "\n"}});
   }
   return 0;

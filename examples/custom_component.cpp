@@ -50,8 +50,8 @@ hydronet::ComponentType capillary_type() {
               hydronet::ParamSpec::real("diameter", "m", "Bore").greater_than(0)};
   t.create = [](hydronet::ComponentContext& ctx) -> std::unique_ptr<hydronet::Component> {
     const double mu = ctx.fluid().dynamic_viscosity();
-    const double r = 128.0 * mu * ctx.params().real("length") /
-                     (M_PI * std::pow(ctx.params().real("diameter"), 4));
+    const double r =
+        128.0 * mu * ctx.params().real("length") / (M_PI * std::pow(ctx.params().real("diameter"), 4));
     if (!(r > 0.0)) {
       ctx.error("", "the fluid's viscosity must be > 0 for a laminar restrictor");
       return nullptr;

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <exception>
 
-#include <hydronet/components/register.hpp>
 #include <hydronet/analysis/sweep.hpp>
+#include <hydronet/components/register.hpp>
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
               dlc = result.metric_column("dlc.fl");
     for (const hydronet::SweepPoint& p : result.points) {
       const std::vector<double> v = result.point_values(p.index);
-      std::printf("%8.2g %8.2g %12.5e %10.4f %8.4f\n", v[0], v[1], p.metrics[rad], p.metrics[aw], p.metrics[dlc]);
+      std::printf("%8.2g %8.2g %12.5e %10.4f %8.4f\n", v[0], v[1], p.metrics[rad], p.metrics[aw],
+                  p.metrics[dlc]);
     }
 
     // Feasible designs: body roll at most 4.5 mrad; best compromise by the mean of

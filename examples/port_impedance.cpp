@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <exception>
 
+#include <hydronet/base/frequency_grid.hpp>
 #include <hydronet/components/register.hpp>
 #include <hydronet/network/ac_solver.hpp>
-#include <hydronet/base/frequency_grid.hpp>
 #include <hydronet/network/netlist.hpp>
 
 int main(int argc, char** argv) {

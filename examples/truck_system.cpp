@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <exception>
 
+#include <hydronet/analysis/mode_stiffness.hpp>
 #include <hydronet/components/register.hpp>
 #include <hydronet/vehicle/coupled_response.hpp>
-#include <hydronet/analysis/mode_stiffness.hpp>
 #include <hydronet/vehicle/modes.hpp>
 #include <hydronet/vehicle/outputs.hpp>
 #include <hydronet/vehicle/system.hpp>
@@ -43,8 +43,8 @@ int main(int argc, char** argv) {
       const Eigen::MatrixXcd& kh = response.strut_stiffness();
       std::printf("K_H(fl, fl) at %g Hz = %.4e %+.4e j N/m\n", f_hz, kh(0, 0).real(), kh(0, 0).imag());
       const auto added = hydronet::added_mode_stiffness(model, {f_hz});
-      std::printf("added roll stiffness %.4e N m/rad, roll damping %.4e N m s/rad\n", added[0].body_stiffness(2, 2),
-                  added[0].body_damping(2, 2));
+      std::printf("added roll stiffness %.4e N m/rad, roll damping %.4e N m s/rad\n",
+                  added[0].body_stiffness(2, 2), added[0].body_damping(2, 2));
     }
     for (const auto& m : hydronet::compute_modes(model))
       if (m.frequency_hz < 3.0)

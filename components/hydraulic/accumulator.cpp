@@ -60,15 +60,14 @@ class Accumulator final : public LumpedComponent {
 };
 }  // namespace
 
-double accumulator_capacity(double precharge_pressure, double precharge_volume,
-                            double working_pressure, double polytropic_index, bool polytropic_law) {
+double accumulator_capacity(double precharge_pressure, double precharge_volume, double working_pressure,
+                            double polytropic_index, bool polytropic_law) {
   if (polytropic_law) {
-    const double vw = precharge_volume *
-                      std::pow(precharge_pressure / working_pressure, 1.0 / polytropic_index);
+    const double vw =
+        precharge_volume * std::pow(precharge_pressure / working_pressure, 1.0 / polytropic_index);
     return vw / (polytropic_index * working_pressure);
   }
-  return precharge_pressure * precharge_volume /
-         (polytropic_index * working_pressure * working_pressure);
+  return precharge_pressure * precharge_volume / (polytropic_index * working_pressure * working_pressure);
 }
 
 ComponentType accumulator_type() {
@@ -92,9 +91,7 @@ ComponentType accumulator_type() {
       ParamSpec::choice("gas_law", {"paper", "polytropic"},
                         "Mean gas volume: isothermal (the paper) or polytropic")
           .with_default("paper"),
-      ParamSpec::real("neck_loss_coefficient", "kg s^-1 m^-4", "Neck loss R_n")
-          .with_default(0.0)
-          .at_least(0),
+      ParamSpec::real("neck_loss_coefficient", "kg s^-1 m^-4", "Neck loss R_n").with_default(0.0).at_least(0),
       ParamSpec::real("neck_inertance", "kg m^-4", "Neck inertance L_n").with_default(0.0).at_least(0),
   };
   t.create = [](ComponentContext& ctx) -> std::unique_ptr<Component> {
@@ -109,7 +106,8 @@ ComponentType accumulator_type() {
     const double c = accumulator_capacity(p.real("precharge_pressure"), p.real("precharge_volume"),
                                           p.real("working_pressure"), p.real("polytropic_index"),
                                           p.choice("gas_law") == "polytropic");
-    return std::make_unique<Accumulator>(ctx.name(), c, ctx.options().lossless ? 0.0 : p.real("neck_loss_coefficient"),
+    return std::make_unique<Accumulator>(ctx.name(), c,
+                                         ctx.options().lossless ? 0.0 : p.real("neck_loss_coefficient"),
                                          p.real("neck_inertance"));
   };
   return t;

@@ -36,8 +36,9 @@ ComponentType flow_source_type() {
   ComponentType t;
   t.name = "FlowSource";
   t.summary = "Ideal flow source (test rigs): flow Q from a through the source into b";
-  t.equations = "Injects Q = flow e^(j phase) into node b and draws it from node a. Open circuit "
-                "when sources are zeroed (port impedance).";
+  t.equations =
+      "Injects Q = flow e^(j phase) into node b and draws it from node a. Open circuit "
+      "when sources are zeroed (port impedance).";
   t.ports = {{"a", Domain::Hydraulic, "node the flow is drawn from (often tank)"},
              {"b", Domain::Hydraulic, "node the flow is delivered to"}};
   t.params = {

@@ -16,7 +16,7 @@ ComponentType pressure_source_type();
 
 // Accumulator capacity C [m^3 Pa^-1] (positive). polytropic_law false: the
 // paper's C = P_P V_P/(gamma P_W^2); true: V_W = V_P (P_P/P_W)^(1/gamma), C = V_W/(gamma P_W).
-double accumulator_capacity(double precharge_pressure, double precharge_volume,
-                            double working_pressure, double polytropic_index, bool polytropic_law);
+double accumulator_capacity(double precharge_pressure, double precharge_volume, double working_pressure,
+                            double polytropic_index, bool polytropic_law);
 
 }  // namespace hydronet

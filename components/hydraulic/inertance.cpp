@@ -16,8 +16,7 @@ ComponentType inertance_type() {
   t.ports = {{"a", Domain::Hydraulic, "inlet side"}, {"b", Domain::Hydraulic, "outlet side"}};
   t.params = {ParamSpec::real("inertance", "kg m^-4", "Inertance L").greater_than(0)};
   t.create = [](ComponentContext& ctx) -> std::unique_ptr<Component> {
-    return std::make_unique<SeriesBranch>("Inertance", ctx.name(), 0.0,
-                                          ctx.params().real("inertance"));
+    return std::make_unique<SeriesBranch>("Inertance", ctx.name(), 0.0, ctx.params().real("inertance"));
   };
   return t;
 }

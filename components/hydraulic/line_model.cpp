@@ -35,8 +35,8 @@ void bessel_i_ratios(cplx z, cplx& r0, cplx& r1) {
   const int depth = 40 + static_cast<int>(3.0 * az);
   cplx r = 0.0;
   for (int nu = depth; nu >= 1; --nu) r = z / (2.0 * (nu + 1) + z * r);
-  r1 = r;                       // I2/I1
-  r0 = z / (2.0 + z * r1);      // I1/I0
+  r1 = r;                   // I2/I1
+  r0 = z / (2.0 + z * r1);  // I1/I0
 }
 
 cplx series_impedance_per_length(const Geometry& g, Friction friction, cplx s) {
@@ -64,7 +64,7 @@ Propagation propagate(const Geometry& g, Friction friction, cplx s) {
   Propagation p;
   p.gamma = g.length * std::sqrt(zp * yp);
   if (p.gamma.real() < 0.0) p.gamma = -p.gamma;  // the decaying root
-  p.zc = zp * g.length / p.gamma;  // = sqrt(Z'/Y') on the branch consistent with Gamma
+  p.zc = zp * g.length / p.gamma;                // = sqrt(Z'/Y') on the branch consistent with Gamma
   return p;
 }
 

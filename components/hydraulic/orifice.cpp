@@ -29,9 +29,7 @@ ComponentType orifice_type() {
           .at_most(1),
       ParamSpec::real("area", "m^2", "Orifice area A").greater_than(0),
       ParamSpec::real("operating_flow", "m^3 s^-1", "Operating flow q0 (sign ignored)").optional(),
-      ParamSpec::real("operating_pressure_drop", "Pa", "Operating pressure drop dp0")
-          .optional()
-          .at_least(0),
+      ParamSpec::real("operating_pressure_drop", "Pa", "Operating pressure drop dp0").optional().at_least(0),
   };
   t.create = [](ComponentContext& ctx) -> std::unique_ptr<Component> {
     const ParamValues& p = ctx.params();

@@ -74,7 +74,8 @@ class LumpedPipe final : public LumpedComponent {
       : LumpedComponent("Pipe", std::move(name)), r_(r), l_(l), c_(c), n_(segments) {}
   void setup(SetupContext& ctx) override {
     std::vector<int> nodes{ctx.port(0)};
-    for (int k = 1; k < n_; ++k) nodes.push_back(ctx.add_unknown("n" + std::to_string(k), UnknownKind::Pressure));
+    for (int k = 1; k < n_; ++k)
+      nodes.push_back(ctx.add_unknown("n" + std::to_string(k), UnknownKind::Pressure));
     nodes.push_back(ctx.port(1));
     seg_.resize(n_);
     for (int k = 0; k < n_; ++k) {
@@ -159,8 +160,9 @@ ComponentType pipe_type() {
       ok = false;
     }
     if (model == "lumped" && friction == "dissipative") {
-      ctx.error("friction", "friction \"dissipative\" is frequency dependent and needs model "
-                            "\"distributed\"");
+      ctx.error("friction",
+                "friction \"dissipative\" is frequency dependent and needs model "
+                "\"distributed\"");
       ok = false;
     }
     if (p.given("wall_thickness") != p.given("wall_modulus")) {
@@ -172,22 +174,21 @@ ComponentType pipe_type() {
     if (ctx.options().incompressible_limit)
       return std::make_unique<SeriesBranch>("Pipe", ctx.name(), 0.0, 0.0);
     const double d = p.real("diameter"), l = p.real("length");
-    double inv_beta = 1.0 / (p.given("bulk_modulus") ? p.real("bulk_modulus")
-                                                     : fluid.effective_bulk_modulus());
+    double inv_beta =
+        1.0 / (p.given("bulk_modulus") ? p.real("bulk_modulus") : fluid.effective_bulk_modulus());
     if (p.given("wall_thickness")) inv_beta += d / (p.real("wall_modulus") * p.real("wall_thickness"));
     const double beta = 1.0 / inv_beta;
     const line::Friction f = friction == "lossless" || ctx.options().lossless ? line::Friction::Lossless
-                             : friction == "linear" ? line::Friction::Linear
-                                                    : line::Friction::Dissipative;
+                             : friction == "linear"                           ? line::Friction::Linear
+                                                                              : line::Friction::Dissipative;
     const int lumped_n = model == "lumped" ? static_cast<int>(p.integer("segments"))
                                            : ctx.options().distributed_as_lumped_segments;
     if (lumped_n == 0)
       return std::make_unique<DistributedPipe>(
           ctx.name(), line::Geometry{l, d / 2, fluid.density, fluid.kinematic_viscosity, beta}, f);
     const double area = M_PI * d * d / 4.0;
-    const double r = f == line::Friction::Lossless ? 0.0
-                                                   : 128.0 * fluid.dynamic_viscosity() * l /
-                                                         (M_PI * std::pow(d, 4));
+    const double r =
+        f == line::Friction::Lossless ? 0.0 : 128.0 * fluid.dynamic_viscosity() * l / (M_PI * std::pow(d, 4));
     const double inert = (f == line::Friction::Dissipative ? 4.0 / 3.0 : 1.0) * fluid.density * l / area;
     return std::make_unique<LumpedPipe>(ctx.name(), r, inert, area * l / beta, lumped_n);
   };

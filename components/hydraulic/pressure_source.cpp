@@ -13,8 +13,7 @@ namespace hydronet {
 namespace {
 class PressureSource final : public LumpedComponent {
  public:
-  PressureSource(std::string name, cplx p)
-      : LumpedComponent("PressureSource", std::move(name)), p_(p) {}
+  PressureSource(std::string name, cplx p) : LumpedComponent("PressureSource", std::move(name)), p_(p) {}
   void setup(SetupContext& ctx) override {
     const int a = ctx.port(0), b = ctx.port(1);
     q_ = ctx.add_unknown("q", UnknownKind::Flow);
@@ -45,16 +44,14 @@ ComponentType pressure_source_type() {
   t.name = "PressureSource";
   t.summary = "Ideal pressure source (test rigs): p_b - p_a = P";
   t.equations = "p_b - p_a = P = pressure e^(j phase). A short when sources are zeroed.";
-  t.ports = {{"a", Domain::Hydraulic, "low side (often tank)"},
-             {"b", Domain::Hydraulic, "high side"}};
+  t.ports = {{"a", Domain::Hydraulic, "low side (often tank)"}, {"b", Domain::Hydraulic, "high side"}};
   t.params = {
       ParamSpec::real("pressure", "Pa", "Pressure amplitude P"),
       ParamSpec::real("phase_deg", "deg", "Phase of the pressure phasor").with_default(0.0),
   };
   t.create = [](ComponentContext& ctx) -> std::unique_ptr<Component> {
     const double ph = ctx.params().real("phase_deg") * M_PI / 180.0;
-    return std::make_unique<PressureSource>(ctx.name(),
-                                            std::polar(ctx.params().real("pressure"), ph));
+    return std::make_unique<PressureSource>(ctx.name(), std::polar(ctx.params().real("pressure"), ph));
   };
   return t;
 }

@@ -20,9 +20,9 @@ ComponentType valve_type() {
       "p_a - p_b = R q, q the flow from a to b. Admittance 1/R; R = 0 is an ideal connection "
       "(stamped as a constraint, so it is exact). The paper's DDV and RDV.";
   t.ports = {{"a", Domain::Hydraulic, "inlet side"}, {"b", Domain::Hydraulic, "outlet side"}};
-  t.params = {ParamSpec::real("loss_coefficient", "kg s^-1 m^-4",
-                              "Linear loss coefficient R (0: ideal connection)")
-                  .at_least(0)};
+  t.params = {
+      ParamSpec::real("loss_coefficient", "kg s^-1 m^-4", "Linear loss coefficient R (0: ideal connection)")
+          .at_least(0)};
   t.create = [](ComponentContext& ctx) -> std::unique_ptr<Component> {
     const double r = ctx.options().lossless ? 0.0 : ctx.params().real("loss_coefficient");
     return std::make_unique<SeriesBranch>("Valve", ctx.name(), r, 0.0);

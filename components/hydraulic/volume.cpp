@@ -11,8 +11,7 @@ namespace hydronet {
 namespace {
 class Volume final : public LumpedComponent {
  public:
-  Volume(std::string name, double compliance)
-      : LumpedComponent("Volume", std::move(name)), c_(compliance) {}
+  Volume(std::string name, double compliance) : LumpedComponent("Volume", std::move(name)), c_(compliance) {}
   void setup(SetupContext& ctx) override { e_ = ctx.entry(ctx.port(0), ctx.port(0)); }
   bool stamp_gc(GCStamp& out) const override {
     out.c(e_, c_);
@@ -30,8 +29,9 @@ ComponentType volume_type() {
   ComponentType t;
   t.name = "Volume";
   t.summary = "Fluid volume: compliance V/beta to tank";
-  t.equations = "q_a = s (V/beta) p_a; beta = bulk_modulus if given, else the fluid's effective "
-                "bulk modulus.";
+  t.equations =
+      "q_a = s (V/beta) p_a; beta = bulk_modulus if given, else the fluid's effective "
+      "bulk modulus.";
   t.ports = {{"a", Domain::Hydraulic, "the node whose fluid is compressed"}};
   t.params = {
       ParamSpec::real("volume", "m^3", "Fluid volume V").greater_than(0),

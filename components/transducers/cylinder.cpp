@@ -30,8 +30,13 @@ class Cylinder final : public LumpedComponent, public StrutActuator {
   double area_bottom() const override { return sb_; }
   Cylinder(std::string name, double s_top, double s_bottom, double c_top, double c_bottom, double leak,
            double friction)
-      : LumpedComponent("Cylinder", std::move(name)), st_(s_top), sb_(s_bottom), ct_(c_top), cb_(c_bottom),
-        gl_(leak), cf_(friction) {}
+      : LumpedComponent("Cylinder", std::move(name)),
+        st_(s_top),
+        sb_(s_bottom),
+        ct_(c_top),
+        cb_(c_bottom),
+        gl_(leak),
+        cf_(friction) {}
   void setup(SetupContext& ctx) override {
     const int t = ctx.port(0), b = ctx.port(1), d = ctx.port(2);
     tt_ = ctx.entry(t, t);
@@ -72,7 +77,8 @@ bool cylinder_areas(const ParamValues& p, double& s_top, double& s_bottom, std::
   const bool by_bore = p.given("bore_diameter") || p.given("rod_diameter") || p.given("installation");
   if (by_area == by_bore) {
     param = "";
-    problem = by_area ? "give either area_top and area_bottom, or bore_diameter, rod_diameter and installation, not both"
+    problem = by_area ? "give either area_top and area_bottom, or bore_diameter, rod_diameter and "
+                        "installation, not both"
                       : "give area_top and area_bottom, or bore_diameter, rod_diameter and installation";
     return false;
   }
@@ -94,7 +100,8 @@ bool cylinder_areas(const ParamValues& p, double& s_top, double& s_bottom, std::
   const double d = p.real("bore_diameter"), r = p.real("rod_diameter");
   if (!(r < d)) {
     param = "rod_diameter";
-    problem = p.show("rod_diameter") + " violates rod_diameter < bore_diameter (" + p.show("bore_diameter") + ")";
+    problem =
+        p.show("rod_diameter") + " violates rod_diameter < bore_diameter (" + p.show("bore_diameter") + ")";
     return false;
   }
   const double full = M_PI * d * d / 4.0, annulus = M_PI * (d * d - r * r) / 4.0;
@@ -119,8 +126,12 @@ ComponentType cylinder_type() {
              {"strut", Domain::Mechanical, "strut: compression delta [m], force f [N]"}};
   t.params = {
       ParamSpec::real("area_top", "m^2", "Piston area of the top chamber S_top").optional().greater_than(0),
-      ParamSpec::real("area_bottom", "m^2", "Piston area of the bottom chamber S_bottom").optional().greater_than(0),
-      ParamSpec::real("bore_diameter", "m", "Bore (with rod_diameter and installation)").optional().greater_than(0),
+      ParamSpec::real("area_bottom", "m^2", "Piston area of the bottom chamber S_bottom")
+          .optional()
+          .greater_than(0),
+      ParamSpec::real("bore_diameter", "m", "Bore (with rod_diameter and installation)")
+          .optional()
+          .greater_than(0),
       ParamSpec::real("rod_diameter", "m", "Rod diameter").optional().greater_than(0),
       ParamSpec::choice("installation", {"rod_up", "rod_down"},
                         "rod_down: top = full bore; rod_up: top = annulus")
@@ -128,14 +139,18 @@ ComponentType cylinder_type() {
       ParamSpec::real("dead_volume_top", "m^3", "Fluid volume of the top chamber at the operating point")
           .with_default(0.0)
           .at_least(0),
-      ParamSpec::real("dead_volume_bottom", "m^3", "Fluid volume of the bottom chamber").with_default(0.0).at_least(0),
+      ParamSpec::real("dead_volume_bottom", "m^3", "Fluid volume of the bottom chamber")
+          .with_default(0.0)
+          .at_least(0),
       ParamSpec::real("bulk_modulus", "Pa", "Bulk modulus of the chamber fluid (default: the fluid's)")
           .optional()
           .greater_than(0),
       ParamSpec::real("leakage_coefficient", "m^3 s^-1 Pa^-1", "Cross-piston leakage conductance G_L")
           .with_default(0.0)
           .at_least(0),
-      ParamSpec::real("friction_damping", "N s m^-1", "Viscous seal friction c_f").with_default(0.0).at_least(0),
+      ParamSpec::real("friction_damping", "N s m^-1", "Viscous seal friction c_f")
+          .with_default(0.0)
+          .at_least(0),
   };
   t.create = [](ComponentContext& ctx) -> std::unique_ptr<Component> {
     const ParamValues& p = ctx.params();
@@ -145,7 +160,8 @@ ComponentType cylinder_type() {
       ctx.error(param, problem);
       return nullptr;
     }
-    const double beta = p.given("bulk_modulus") ? p.real("bulk_modulus") : ctx.fluid().effective_bulk_modulus();
+    const double beta =
+        p.given("bulk_modulus") ? p.real("bulk_modulus") : ctx.fluid().effective_bulk_modulus();
     const double keep = ctx.options().incompressible_limit ? 0.0 : 1.0;
     return std::make_unique<Cylinder>(ctx.name(), st, sb, keep * p.real("dead_volume_top") / beta,
                                       keep * p.real("dead_volume_bottom") / beta,

@@ -9,10 +9,12 @@ namespace hydronet {
 
 AccumulatorDesign accumulator_design(double pp, double vp, double pw, double gamma) {
   if (!(pp > 0) || !(vp > 0) || !(pw > 0) || !(gamma >= 1))
-    throw InputError("accumulator: precharge pressure, precharge volume and working pressure must be > 0, gamma >= 1");
+    throw InputError(
+        "accumulator: precharge pressure, precharge volume and working pressure must be > 0, gamma >= 1");
   if (pw < pp)
-    throw InputError("accumulator: working pressure " + format_number(pw) + " Pa violates working pressure >= precharge pressure " +
-                     format_number(pp) + " Pa (the diaphragm would sit on its stop)");
+    throw InputError("accumulator: working pressure " + format_number(pw) +
+                     " Pa violates working pressure >= precharge pressure " + format_number(pp) +
+                     " Pa (the diaphragm would sit on its stop)");
   AccumulatorDesign d;
   d.capacity = pp * vp / (gamma * pw * pw);
   d.gas_volume = pp * vp / pw;
@@ -62,10 +64,12 @@ double body_roll_frequency_hz(const System& system, const Registry& registry) {
   throw InputError(system.file() + ": no mode is dominated by the DOF 'roll'");
 }
 
-RollFrequencyDesign design_for_roll_frequency(System system, const Registry& registry, const std::string& parameter,
-                                              double target_hz, double lower, double upper, double roll_angle_rad) {
+RollFrequencyDesign design_for_roll_frequency(System system, const Registry& registry,
+                                              const std::string& parameter, double target_hz, double lower,
+                                              double upper, double roll_angle_rad) {
   if (!(lower > 0) || !(upper > lower))
-    throw InputError("--range: need 0 < LOWER < UPPER, got " + format_number(lower) + ":" + format_number(upper));
+    throw InputError("--range: need 0 < LOWER < UPPER, got " + format_number(lower) + ":" +
+                     format_number(upper));
   RollFrequencyDesign d;
   d.parameter = parameter;
   d.lower = lower;
@@ -88,8 +92,10 @@ RollFrequencyDesign design_for_roll_frequency(System system, const Registry& reg
     for (int it = 0; it < 60 && hi / lo > 1.0 + 1e-9; ++it) {
       const double mid = std::sqrt(lo * hi);
       const double fm = f_at(mid);
-      if ((fm < target_hz) == increasing) lo = mid;
-      else hi = mid;
+      if ((fm < target_hz) == increasing)
+        lo = mid;
+      else
+        hi = mid;
       d.value = mid;
       d.roll_frequency_hz = fm;
       if (std::abs(fm - target_hz) <= 1e-6 * target_hz) break;

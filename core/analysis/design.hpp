@@ -23,10 +23,10 @@
 namespace hydronet {
 
 struct AccumulatorDesign {
-  double capacity = 0;                // C [m^3 Pa^-1]
-  double gas_volume = 0;              // V_W [m^3]
-  double volume_change_ratio = 0;     // eta_V [1]
-  double capacity_change_ratio = 0;   // eta_C [1]
+  double capacity = 0;               // C [m^3 Pa^-1]
+  double gas_volume = 0;             // V_W [m^3]
+  double volume_change_ratio = 0;    // eta_V [1]
+  double capacity_change_ratio = 0;  // eta_C [1]
 };
 // Throws InputError when P_W < P_P or a value is not positive.
 AccumulatorDesign accumulator_design(double precharge_pressure, double precharge_volume,
@@ -41,10 +41,10 @@ AreaRatioDesign area_ratio_design(double lambda, double mu, double a_f, double b
                                   double l_m, double l_r);
 
 struct GasVolumeCheck {
-  double displaced_volume = 0;   // dV [m^3] at the given roll angle
-  double gas_volume = 0;         // V_W [m^3]
-  double max_roll_angle = 0;     // V_W / sum S~ l [rad]
-  bool ok = false;               // V_W - dV > 0
+  double displaced_volume = 0;  // dV [m^3] at the given roll angle
+  double gas_volume = 0;        // V_W [m^3]
+  double max_roll_angle = 0;    // V_W / sum S~ l [rad]
+  bool ok = false;              // V_W - dV > 0
 };
 // From the system's cylinders and geometry (the HIS pattern of
 // paper_closed_form) and the netlist's P_P, V_P, P_W, gamma.
@@ -52,19 +52,20 @@ GasVolumeCheck gas_volume_check(const System& system, const Registry& registry, 
 
 struct RollFrequencyDesign {
   std::string parameter;
-  double value = 0;               // the parameter value found
-  double roll_frequency_hz = 0;   // undamped body roll frequency reached
-  bool reached = false;           // within 1e-4 of the target
-  double lower = 0, upper = 0;    // search bounds
+  double value = 0;              // the parameter value found
+  double roll_frequency_hz = 0;  // undamped body roll frequency reached
+  bool reached = false;          // within 1e-4 of the target
+  double lower = 0, upper = 0;   // search bounds
   double lower_frequency_hz = 0, upper_frequency_hz = 0;
-  GasVolumeCheck gas;             // at the value found
+  GasVolumeCheck gas;  // at the value found
 };
 // Undamped body roll frequency (the lowest mode whose dominant DOF is "roll").
 double body_roll_frequency_hz(const System& system, const Registry& registry);
 // Finds `parameter` in [lower, upper] (log-bisection) so that the undamped
 // body roll frequency equals target_hz; when the target lies outside what the
 // bounds reach, returns the nearest bound with reached = false.
-RollFrequencyDesign design_for_roll_frequency(System system, const Registry& registry, const std::string& parameter,
-                                              double target_hz, double lower, double upper, double roll_angle_rad);
+RollFrequencyDesign design_for_roll_frequency(System system, const Registry& registry,
+                                              const std::string& parameter, double target_hz, double lower,
+                                              double upper, double roll_angle_rad);
 
 }  // namespace hydronet

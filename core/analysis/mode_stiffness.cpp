@@ -14,8 +14,10 @@ Eigen::MatrixXd body_map(const SystemModel& sys) {
   const char* names[3] = {"heave", "pitch", "roll"};
   for (int j = 0; j < 3; ++j) {
     const int dof = v.dof_index(names[j]);
-    if (dof < 0) throw InputError(v.file + ": the vehicle has no DOF named '" + names[j] + "' for the body modes");
-    for (std::size_t k = 0; k < sys.attachments.size(); ++k) t(k, j) = v.struts[sys.attachments[k].strut].g[dof];
+    if (dof < 0)
+      throw InputError(v.file + ": the vehicle has no DOF named '" + names[j] + "' for the body modes");
+    for (std::size_t k = 0; k < sys.attachments.size(); ++k)
+      t(k, j) = v.struts[sys.attachments[k].strut].g[dof];
   }
   return t;
 }
@@ -34,7 +36,8 @@ std::vector<int> corner_rows(const SystemModel& sys) {
 
 }  // namespace
 
-std::vector<ModeStiffnessResult> added_mode_stiffness(const SystemModel& sys, const std::vector<double>& freqs_hz) {
+std::vector<ModeStiffnessResult> added_mode_stiffness(const SystemModel& sys,
+                                                      const std::vector<double>& freqs_hz) {
   if (!sys.network) throw InputError(sys.file + ": the system has no netlist, so no added stiffness");
   const Eigen::MatrixXd tb = body_map(sys);
   const WheelStations& ws = sys.vehicle.wheel_stations;
@@ -65,7 +68,8 @@ std::vector<ModeStiffnessResult> added_mode_stiffness(const SystemModel& sys, co
   return out;
 }
 
-std::optional<PaperClosedForm> paper_closed_form(const SystemModel& sys, const Netlist& netlist, std::string* why) {
+std::optional<PaperClosedForm> paper_closed_form(const SystemModel& sys, const Netlist& netlist,
+                                                 std::string* why) {
   auto fail = [why](const std::string& m) -> std::optional<PaperClosedForm> {
     if (why) *why = m;
     return std::nullopt;
@@ -130,7 +134,8 @@ std::optional<PaperClosedForm> paper_closed_form(const SystemModel& sys, const N
   out.sum_s_hat = sum_hat;
   out.roll_term = roll;
   out.stiffness = 2.0 * kma / cap;
-  out.damping = 2.0 * (p.at("R_T").value * cma(s_t) + p.at("R_B").value * cma(s_b)) + 2.0 * p.at("R_A").value * kma;
+  out.damping =
+      2.0 * (p.at("R_T").value * cma(s_t) + p.at("R_B").value * cma(s_b)) + 2.0 * p.at("R_A").value * kma;
   return out;
 }
 

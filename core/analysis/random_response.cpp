@@ -5,8 +5,8 @@
 
 #include <Eigen/LU>
 
-#include <hydronet/vehicle/coupled_response.hpp>
 #include <hydronet/analysis/iso2631.hpp>
+#include <hydronet/vehicle/coupled_response.hpp>
 #include <hydronet/vehicle/outputs.hpp>
 #include <hydronet/vehicle/wheel_stations.hpp>
 
@@ -95,7 +95,8 @@ Plan make_plan(const VehicleModel& v) {
   p.metrics.insert(p.metrics.end(), tyre.begin(), tyre.end());
   for (const auto& m : WheelStations::mode_names())
     add("wheel_station_mode_displacement." + m, "wheel_station_displacement." + m);
-  for (const auto& m : WheelStations::mode_names()) add("wheel_station_mode_force." + m, "wheel_station_force." + m);
+  for (const auto& m : WheelStations::mode_names())
+    add("wheel_station_mode_force." + m, "wheel_station_force." + m);
   return p;
 }
 
@@ -108,8 +109,7 @@ std::vector<double> aligned_grid(double f_lo, double f_hi, int per_band) {
   const int q1 = static_cast<int>(std::ceil(10.0 * std::log10(f_hi) - 0.5 - 1e-9));
   const int n = (q1 - q0) * per_band + 1;
   std::vector<double> g(n);
-  for (int j = 0; j < n; ++j)
-    g[j] = std::pow(10.0, (q0 + 0.5 + static_cast<double>(j) / per_band) / 10.0);
+  for (int j = 0; j < n; ++j) g[j] = std::pow(10.0, (q0 + 0.5 + static_cast<double>(j) / per_band) / 10.0);
   return g;
 }
 
@@ -121,10 +121,11 @@ std::vector<MetricInfo> random_response_metrics(const VehicleModel& vehicle) {
   return out;
 }
 
-RandomResponse random_response(const SystemModel& sys, const RoadInputs& road, const RandomResponseOptions& opt) {
+RandomResponse random_response(const SystemModel& sys, const RoadInputs& road,
+                               const RandomResponseOptions& opt) {
   if (!(opt.f_min_hz > 0) || !(opt.f_max_hz > opt.f_min_hz) || !std::isfinite(opt.f_max_hz))
-    throw InputError("random response band " + format_number(opt.f_min_hz) + " .. " + format_number(opt.f_max_hz) +
-                     " Hz: need 0 < LOW < HIGH, both finite");
+    throw InputError("random response band " + format_number(opt.f_min_hz) + " .. " +
+                     format_number(opt.f_max_hz) + " Hz: need 0 < LOW < HIGH, both finite");
   const VehicleModel& v = sys.vehicle;
   const Plan plan = make_plan(v);
   RandomResponse res;
@@ -147,7 +148,8 @@ RandomResponse random_response(const SystemModel& sys, const RoadInputs& road, c
     use(plan.roll);
   }
   for (const auto& name : opt.psd_outputs) use(plan.index(name));
-  const int nu = static_cast<int>(used.size()), nd = v.num_dofs(), nr = static_cast<int>(v.road_inputs.size());
+  const int nu = static_cast<int>(used.size()), nd = v.num_dofs(),
+            nr = static_cast<int>(v.road_inputs.size());
   const int nt = road.num_tracks();
   Eigen::MatrixXd c0(nu, nd), c1(nu, nd), c2(nu, nd), w0(nu, nr), w1(nu, nr);
   for (int u = 0; u < nu; ++u) {
@@ -194,8 +196,9 @@ RandomResponse random_response(const SystemModel& sys, const RoadInputs& road, c
     // in h_0 + gamma h_1 to rounding of h, not of |h|^2.
     const double gamma = road.track_coherence(f);
     for (int u = 0; u < nu; ++u) {
-      const double acc = nt == 1 ? std::norm(he(u, 0))
-                                 : std::norm(he(u, 0) + gamma * he(u, 1)) + (1.0 - gamma * gamma) * std::norm(he(u, 1));
+      const double acc =
+          nt == 1 ? std::norm(he(u, 0))
+                  : std::norm(he(u, 0) + gamma * he(u, 1)) + (1.0 - gamma * gamma) * std::norm(he(u, 1));
       out[u] = g * acc;
     }
   };
@@ -231,8 +234,10 @@ RandomResponse random_response(const SystemModel& sys, const RoadInputs& road, c
     std::vector<double> next_psd(static_cast<std::size_t>(n) * nu);
     for (int k = 0; k < n; ++k) {
       double* out = next_psd.data() + static_cast<std::size_t>(k) * nu;
-      if (!grid.empty() && k % 2 == 0) std::copy_n(psd.data() + static_cast<std::size_t>(k / 2) * nu, nu, out);
-      else eval(next[k], out);
+      if (!grid.empty() && k % 2 == 0)
+        std::copy_n(psd.data() + static_cast<std::size_t>(k / 2) * nu, nu, out);
+      else
+        eval(next[k], out);
     }
     grid = std::move(next);
     psd = std::move(next_psd);

@@ -31,12 +31,13 @@ namespace hydronet {
 
 struct RandomResponseOptions {
   double f_min_hz = 0.5, f_max_hz = 80.0;  // RMS band
-  double tolerance = 1e-3;                  // relative change between refinements
-  int points_per_band = 8;                  // intervals per 1/3-octave band, first grid
-  int max_points = 65537;                   // largest grid
+  double tolerance = 1e-3;                 // relative change between refinements
+  int points_per_band = 8;                 // intervals per 1/3-octave band, first grid
+  int max_points = 65537;                  // largest grid
   // PSDs to keep on the final grid (output names of outputs.hpp).
-  std::vector<std::string> psd_outputs{"roll_angle", "suspension_roll_angle", "pitch_angle", "heave_acceleration",
-                                       "wheel_station_displacement.roll", "wheel_station_displacement.warp"};
+  std::vector<std::string> psd_outputs{
+      "roll_angle",         "suspension_roll_angle",           "pitch_angle",
+      "heave_acceleration", "wheel_station_displacement.roll", "wheel_station_displacement.warp"};
 };
 
 struct RandomResponse {
@@ -44,7 +45,7 @@ struct RandomResponse {
   std::map<std::string, double> static_load;  // per road input [N]
   int grid_points = 0;
   bool converged = false;
-  double last_change = 0;                     // max relative RMS change of the last refinement
+  double last_change = 0;  // max relative RMS change of the last refinement
   std::vector<double> psd_freqs_hz;
   std::map<std::string, std::vector<double>> psd;  // one-sided [unit^2/Hz]
 };

@@ -6,14 +6,14 @@
 
 #include <Eigen/Core>
 
-#include <hydronet/network/ac_solver.hpp>
+#include <hydronet/analysis/mode_stiffness.hpp>
+#include <hydronet/analysis/random_response.hpp>
 #include <hydronet/base/frequency_grid.hpp>
 #include <hydronet/base/json_io.hpp>
-#include <hydronet/analysis/mode_stiffness.hpp>
-#include <hydronet/vehicle/modes.hpp>
-#include <hydronet/network/netlist.hpp>
-#include <hydronet/analysis/random_response.hpp>
 #include <hydronet/base/sha256.hpp>
+#include <hydronet/network/ac_solver.hpp>
+#include <hydronet/network/netlist.hpp>
+#include <hydronet/vehicle/modes.hpp>
 #include <hydronet/vehicle/system.hpp>
 
 namespace hydronet {
@@ -29,14 +29,20 @@ Tolerance Tolerance::read(const json& j, const Tolerance& base, const std::strin
     if (!it->is_number() || it->get<double>() < 0)
       throw InputError(where + "/" + it.key() + ": must be a number >= 0");
     const double v = it->get<double>();
-    if (it.key() == "relative") t.relative = v;
-    else if (it.key() == "absolute") t.absolute = v;
-    else if (it.key() == "zero_floor") t.zero_floor = v;
-    else if (it.key() == "frequency_relative") t.frequency_relative = v;
-    else if (it.key() == "damping_absolute") t.damping_absolute = v;
+    if (it.key() == "relative")
+      t.relative = v;
+    else if (it.key() == "absolute")
+      t.absolute = v;
+    else if (it.key() == "zero_floor")
+      t.zero_floor = v;
+    else if (it.key() == "frequency_relative")
+      t.frequency_relative = v;
+    else if (it.key() == "damping_absolute")
+      t.damping_absolute = v;
     else
       throw InputError(where + "/" + it.key() +
-                       ": unknown tolerance; allowed: relative, absolute, zero_floor, frequency_relative, damping_absolute");
+                       ": unknown tolerance; allowed: relative, absolute, zero_floor, frequency_relative, "
+                       "damping_absolute");
   }
   return t;
 }
@@ -55,7 +61,8 @@ double deviation_ratio(double a, double b, const Tolerance& t) {
 }
 
 double deviation_ratio(std::complex<double> a, std::complex<double> b, const Tolerance& t) {
-  if (!std::isfinite(a.real()) || !std::isfinite(a.imag()) || !std::isfinite(b.real()) || !std::isfinite(b.imag()))
+  if (!std::isfinite(a.real()) || !std::isfinite(a.imag()) || !std::isfinite(b.real()) ||
+      !std::isfinite(b.imag()))
     return std::numeric_limits<double>::infinity();
   return ratio(std::abs(a - b), t.absolute + t.relative * std::max(std::abs(b), t.zero_floor));
 }
@@ -82,12 +89,14 @@ std::vector<double> frequency_option(const json& o, const std::string& where) {
     std::vector<double> f;
     if (!o["freq_hz"].is_array()) throw InputError(where + "/freq_hz: expected an array of numbers");
     for (const auto& x : o["freq_hz"]) {
-      if (!x.is_number() || !(x.get<double>() > 0)) throw InputError(where + "/freq_hz: frequencies must be numbers > 0");
+      if (!x.is_number() || !(x.get<double>() > 0))
+        throw InputError(where + "/freq_hz: frequencies must be numbers > 0");
       f.push_back(x.get<double>());
     }
     return f;
   }
-  if (o.contains("sweep_hz") && o["sweep_hz"].is_string()) return parse_frequency_sweep(o["sweep_hz"], where + "/sweep_hz");
+  if (o.contains("sweep_hz") && o["sweep_hz"].is_string())
+    return parse_frequency_sweep(o["sweep_hz"], where + "/sweep_hz");
   throw InputError(where + ": give \"freq_hz\": [F1, ...] or \"sweep_hz\": \"START:STOP:COUNT[:log]\"");
 }
 
@@ -139,10 +148,13 @@ std::vector<std::string> input_files(const json& c, const std::string& base_dir,
 
 }  // namespace
 
-json compute_case(const json& c, const std::string& base_dir, const Registry& registry, const std::string& where) {
+json compute_case(const json& c, const std::string& base_dir, const Registry& registry,
+                  const std::string& where) {
   if (!c.is_object() || !c.contains("analysis") || !c["analysis"].is_string() || !c.contains("input") ||
       !c["input"].is_string())
-    throw InputError(where + ": a case needs \"analysis\" (impedance | modes | stiffness | response) and \"input\" (a file)");
+    throw InputError(
+        where +
+        ": a case needs \"analysis\" (impedance | modes | stiffness | response) and \"input\" (a file)");
   const std::string analysis = c["analysis"];
   const std::string input = (fs::path(base_dir) / c["input"].get<std::string>()).string();
   const json o = c.value("options", json::object());
@@ -187,13 +199,17 @@ json compute_case(const json& c, const std::string& base_dir, const Registry& re
         json list = json::array();
         for (const Mode& m : compute_modes(sys.build(registry, bo), mo))
           if (m.frequency_hz <= fmax)
-            list.push_back({{"frequency_hz", m.frequency_hz}, {"damping_ratio", m.damping_ratio}, {"dominant_dof", m.dominant_dof}});
+            list.push_back({{"frequency_hz", m.frequency_hz},
+                            {"damping_ratio", m.damping_ratio},
+                            {"dominant_dof", m.dominant_dof}});
         out = {{"modes", list}};
       } else if (analysis == "stiffness") {
         const std::vector<double> freqs = frequency_option(o, ow);
         json list = json::array();
         for (const auto& r : added_mode_stiffness(sys.build(registry), freqs)) {
-          json e = {{"body", {{"stiffness", matrix_json(r.body_stiffness)}, {"damping", matrix_json(r.body_damping)}}}};
+          json e = {
+              {"body",
+               {{"stiffness", matrix_json(r.body_stiffness)}, {"damping", matrix_json(r.body_damping)}}}};
           if (r.has_wheel_stations)
             e["wheel_station"] = {{"stiffness", matrix_json(r.wheel_station_stiffness)},
                                   {"damping", matrix_json(r.wheel_station_damping)}};
@@ -203,15 +219,16 @@ json compute_case(const json& c, const std::string& base_dir, const Registry& re
       } else {
         const SystemModel m = sys.build(registry);
         const double speed = o.value("speed_kmh", m.operating_point.speed_kmh);
-        const RoadInputs road(m.vehicle, RoadSpectrum::parse(o.value("road", std::string("gravel"))), speed / 3.6,
-                              parse_coherence(o.value("coherence", std::string("isotropic"))));
+        const RoadInputs road(m.vehicle, RoadSpectrum::parse(o.value("road", std::string("gravel"))),
+                              speed / 3.6, parse_coherence(o.value("coherence", std::string("isotropic"))));
         const RandomResponse r = random_response(m, road);
         json rms = json::object();
         for (const auto& kv : r.rms) rms[kv.first] = kv.second;
         out = {{"rms", rms}};
       }
     } else {
-      throw InputError(where + "/analysis: '" + analysis + "' must be impedance, modes, stiffness or response");
+      throw InputError(where + "/analysis: '" + analysis +
+                       "' must be impedance, modes, stiffness or response");
     }
   } catch (const SingularError& e) {
     throw InputError(where + ": " + e.what());
@@ -229,7 +246,8 @@ Tolerance tolerance_for(const std::string& quantity, const Tolerance& base, cons
   return best.empty() ? base : Tolerance::read(per[best], base, "tolerance_by_quantity/" + best);
 }
 
-void note(std::map<std::string, QuantityResult>& acc, const std::string& q, double r, double rel, const std::string& where) {
+void note(std::map<std::string, QuantityResult>& acc, const std::string& q, double r, double rel,
+          const std::string& where) {
   QuantityResult& x = acc[q];
   x.quantity = q;
   if (r > x.worst_ratio || (std::isinf(r) && !std::isinf(x.worst_ratio))) {
@@ -247,7 +265,9 @@ std::string fmt(double f) { return format_number(f); }
 std::vector<QuantityResult> compare_case(const std::string& analysis, const json& exp, const json& act,
                                          const Tolerance& tol, const json& per) {
   std::map<std::string, QuantityResult> acc;
-  auto shape_fail = [&](const std::string& q, const std::string& why) { note(acc, q, INFINITY, INFINITY, why); };
+  auto shape_fail = [&](const std::string& q, const std::string& why) {
+    note(acc, q, INFINITY, INFINITY, why);
+  };
   auto relerr = [](double a, double b) { return b != 0 ? std::abs(a - b) / std::abs(b) : std::abs(a - b); };
   if (analysis == "impedance") {
     const auto& ef = exp.at("frequencies_hz");
@@ -260,33 +280,42 @@ std::vector<QuantityResult> compare_case(const std::string& analysis, const json
         for (std::size_t j = 0; j < ports.size(); ++j) {
           const auto a = jc(act["impedance"][k][i][j]), b = jc(exp["impedance"][k][i][j]);
           note(acc, "impedance", deviation_ratio(a, b, t), std::abs(a - b) / std::abs(b),
-               "f = " + fmt(ef[k].get<double>()) + " Hz, Z(" + ports[i].get<std::string>() + "," + ports[j].get<std::string>() + ")");
+               "f = " + fmt(ef[k].get<double>()) + " Hz, Z(" + ports[i].get<std::string>() + "," +
+                   ports[j].get<std::string>() + ")");
         }
     if (exp.contains("peaks_hz")) {
       const Tolerance tp = tolerance_for("peaks_hz", tol, per);
       const auto& ep = exp["peaks_hz"];
       const json ap = act.value("peaks_hz", json::array());
-      if (ep.size() != ap.size()) shape_fail("peaks_hz", std::to_string(ap.size()) + " peaks, expected " + std::to_string(ep.size()));
+      if (ep.size() != ap.size())
+        shape_fail("peaks_hz", std::to_string(ap.size()) + " peaks, expected " + std::to_string(ep.size()));
       for (std::size_t k = 0; k < std::min(ep.size(), ap.size()); ++k)
-        note(acc, "peaks_hz", frequency_ratio(ap[k], ep[k], tp), relerr(ap[k], ep[k]), "peak " + std::to_string(k + 1) + " at " + fmt(ep[k].get<double>()) + " Hz");
+        note(acc, "peaks_hz", frequency_ratio(ap[k], ep[k], tp), relerr(ap[k], ep[k]),
+             "peak " + std::to_string(k + 1) + " at " + fmt(ep[k].get<double>()) + " Hz");
     }
   } else if (analysis == "modes") {
     const auto& em = exp.at("modes");
     const auto& am = act.at("modes");
-    if (em.size() != am.size()) shape_fail("modes", std::to_string(am.size()) + " modes, expected " + std::to_string(em.size()));
+    if (em.size() != am.size())
+      shape_fail("modes", std::to_string(am.size()) + " modes, expected " + std::to_string(em.size()));
     const Tolerance t = tolerance_for("modes", tol, per);
     for (std::size_t k = 0; k < std::min(em.size(), am.size()); ++k) {
-      const std::string w = "mode " + std::to_string(k + 1) + " (" + em[k]["dominant_dof"].get<std::string>() + ", " +
+      const std::string w = "mode " + std::to_string(k + 1) + " (" +
+                            em[k]["dominant_dof"].get<std::string>() + ", " +
                             fmt(em[k]["frequency_hz"].get<double>()) + " Hz)";
       note(acc, "frequency_hz", frequency_ratio(am[k]["frequency_hz"], em[k]["frequency_hz"], t),
            relerr(am[k]["frequency_hz"], em[k]["frequency_hz"]), w);
       const double da = am[k]["damping_ratio"], de = em[k]["damping_ratio"];
-      const double dr = !std::isfinite(da) ? INFINITY : (std::abs(da - de) == 0 ? 0 : std::abs(da - de) / t.damping_absolute);
+      const double dr = !std::isfinite(da)
+                            ? INFINITY
+                            : (std::abs(da - de) == 0 ? 0 : std::abs(da - de) / t.damping_absolute);
       note(acc, "damping_ratio", dr, std::abs(da - de), w);
-      note(acc, "dominant_dof", am[k]["dominant_dof"] == em[k]["dominant_dof"] ? 0.0 : INFINITY, 0, w + ": now " + am[k]["dominant_dof"].get<std::string>());
+      note(acc, "dominant_dof", am[k]["dominant_dof"] == em[k]["dominant_dof"] ? 0.0 : INFINITY, 0,
+           w + ": now " + am[k]["dominant_dof"].get<std::string>());
     }
   } else if (analysis == "stiffness") {
-    if (exp.at("frequencies_hz") != act.at("frequencies_hz")) shape_fail("frequencies_hz", "the frequency list differs");
+    if (exp.at("frequencies_hz") != act.at("frequencies_hz"))
+      shape_fail("frequencies_hz", "the frequency list differs");
     const auto& er = exp.at("results");
     const auto& ar = act.at("results");
     for (std::size_t k = 0; k < std::min(er.size(), ar.size()); ++k)
@@ -306,7 +335,8 @@ std::vector<QuantityResult> compare_case(const std::string& analysis, const json
             for (std::size_t j = 0; j < e[i].size(); ++j)
               note(acc, q, deviation_ratio(a[i][j].get<double>(), e[i][j].get<double>(), t),
                    relerr(a[i][j], e[i][j]),
-                   "f = " + fmt(exp["frequencies_hz"][k].get<double>()) + " Hz, (" + std::to_string(i) + "," + std::to_string(j) + ")");
+                   "f = " + fmt(exp["frequencies_hz"][k].get<double>()) + " Hz, (" + std::to_string(i) + "," +
+                       std::to_string(j) + ")");
         }
   } else if (analysis == "response") {
     const auto& e = exp.at("rms");
@@ -320,7 +350,8 @@ std::vector<QuantityResult> compare_case(const std::string& analysis, const json
       // Families (rms.sws.fl, rms.sws.fr, ...) are reported as one quantity.
       const auto dot = it.key().find('.');
       const std::string family = dot == std::string::npos ? q : "rms." + it.key().substr(0, dot);
-      note(acc, family, deviation_ratio(a[it.key()].get<double>(), it->get<double>(), tolerance_for(q, tol, per)),
+      note(acc, family,
+           deviation_ratio(a[it.key()].get<double>(), it->get<double>(), tolerance_for(q, tol, per)),
            relerr(a[it.key()], *it), dot == std::string::npos ? "" : it.key().substr(dot + 1));
     }
   }
@@ -334,7 +365,9 @@ namespace {
 std::vector<CaseResult> process(const std::string& path, const Registry& registry, bool update) {
   json doc = read_json_file(path);
   if (!doc.is_object() || !doc.contains("cases") || !doc["cases"].is_array() || doc["cases"].empty())
-    throw InputError(path + ": a golden file needs \"cases\": [{name, analysis, input, options, tolerance, expected, inputs_sha256}]");
+    throw InputError(path +
+                     ": a golden file needs \"cases\": [{name, analysis, input, options, tolerance, "
+                     "expected, inputs_sha256}]");
   for (auto it = doc.begin(); it != doc.end(); ++it)
     if (it.key() != "description" && it.key() != "cases" && it.key() != "$schema")
       throw InputError(path + ": /" + it.key() + ": unknown key; allowed: description, cases");
@@ -348,10 +381,12 @@ std::vector<CaseResult> process(const std::string& path, const Registry& registr
     r.name = c.value("name", "#" + std::to_string(i));
     r.analysis = c.value("analysis", "");
     for (auto it = c.begin(); c.is_object() && it != c.end(); ++it) {
-      static const std::vector<std::string> keys{"name", "analysis", "input", "options", "tolerance",
-                                                 "tolerance_by_quantity", "why", "expected", "inputs_sha256"};
+      static const std::vector<std::string> keys{"name",    "analysis",  "input",
+                                                 "options", "tolerance", "tolerance_by_quantity",
+                                                 "why",     "expected",  "inputs_sha256"};
       if (std::find(keys.begin(), keys.end(), it.key()) == keys.end())
-        throw InputError(where + "/" + it.key() + ": unknown key" + did_you_mean(it.key(), keys) + "; allowed: " + join(keys));
+        throw InputError(where + "/" + it.key() + ": unknown key" + did_you_mean(it.key(), keys) +
+                         "; allowed: " + join(keys));
     }
     try {
       const Tolerance tol = Tolerance::read(c.value("tolerance", json()), Tolerance{}, where + "/tolerance");

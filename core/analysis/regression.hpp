@@ -26,9 +26,9 @@ namespace hydronet {
 struct Tolerance {
   double relative = 1e-9;
   double absolute = 0.0;
-  double zero_floor = 0.0;          // in the quantity's units
-  double frequency_relative = 1e-6; // mode frequencies, resonance peaks
-  double damping_absolute = 1e-6;   // damping ratios
+  double zero_floor = 0.0;           // in the quantity's units
+  double frequency_relative = 1e-6;  // mode frequencies, resonance peaks
+  double damping_absolute = 1e-6;    // damping ratios
   // Reads {"relative", "absolute", "zero_floor", "frequency_relative",
   // "damping_absolute"} over a base; throws InputError naming `where`.
   static Tolerance read(const nlohmann::json& j, const Tolerance& base, const std::string& where);

@@ -15,7 +15,9 @@ RoadSpectrum RoadSpectrum::parse(const std::string& spec) {
     r.coefficient_ = 4.4e-6;
     r.waviness_ = 2.1;
     r.n_ref_ = 1.0;
-    r.description_ = "gravel road: Wong's 'highway with gravel' fit S(n) = 4.4e-6 n^-2.1 m^3 (the paper's measured PSD is not public)";
+    r.description_ =
+        "gravel road: Wong's 'highway with gravel' fit S(n) = 4.4e-6 n^-2.1 m^3 (the paper's measured PSD is "
+        "not public)";
     return r;
   }
   if (spec.rfind("iso8608:", 0) == 0 && spec.size() == 9 && spec[8] >= 'A' && spec[8] <= 'H') {
@@ -26,7 +28,8 @@ RoadSpectrum RoadSpectrum::parse(const std::string& spec) {
     r.n_ref_ = 0.1;
     r.n_min_ = 0.011;
     r.n_max_ = 2.83;
-    r.description_ = std::string("ISO 8608 class ") + spec[8] + ": G_d(0.1) = " + format_number(r.coefficient_) +
+    r.description_ = std::string("ISO 8608 class ") + spec[8] +
+                     ": G_d(0.1) = " + format_number(r.coefficient_) +
                      " m^3 (geometric mean), w = 2, 0.011-2.83 cycle/m";
     return r;
   }
@@ -68,7 +71,8 @@ double RoadSpectrum::spatial_psd(double n) const {
   }
   if (n < table_n_.front() || n > table_n_.back()) return 0.0;
   const auto it = std::upper_bound(table_n_.begin(), table_n_.end(), n);
-  const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(it - table_n_.begin()), table_n_.size() - 1);
+  const std::size_t i =
+      std::min<std::size_t>(static_cast<std::size_t>(it - table_n_.begin()), table_n_.size() - 1);
   const double n0 = table_n_[i - 1], n1 = table_n_[i], g0 = table_g_[i - 1], g1 = table_g_[i];
   if (g0 <= 0 || g1 <= 0) return g0 + (g1 - g0) * (n - n0) / (n1 - n0);
   return g0 * std::pow(g1 / g0, std::log(n / n0) / std::log(n1 / n0));
@@ -83,9 +87,12 @@ Coherence parse_coherence(const std::string& t) {
 
 const char* coherence_name(Coherence c) {
   switch (c) {
-    case Coherence::Isotropic: return "isotropic";
-    case Coherence::Full: return "full";
-    case Coherence::None: return "none";
+    case Coherence::Isotropic:
+      return "isotropic";
+    case Coherence::Full:
+      return "full";
+    case Coherence::None:
+      return "none";
   }
   return "";
 }
@@ -126,9 +133,12 @@ RoadInputs::RoadInputs(const VehicleModel& v, RoadSpectrum spectrum, double spee
 double RoadInputs::track_coherence(double f_hz) const {
   if (num_tracks_ == 1) return 1.0;
   switch (coherence_) {
-    case Coherence::Full: return 1.0;
-    case Coherence::None: return 0.0;
-    case Coherence::Isotropic: break;
+    case Coherence::Full:
+      return 1.0;
+    case Coherence::None:
+      return 0.0;
+    case Coherence::Isotropic:
+      break;
   }
   return isotropic_coherence(f_hz / speed_, track_, spectrum_.waviness());
 }

@@ -39,7 +39,9 @@ class RoadSpectrum {
   // "gravel", "iso8608:C", "table:FILE". Throws InputError.
   static RoadSpectrum parse(const std::string& spec);
   double spatial_psd(double n_cycle_per_m) const;  // G_d(n) [m^3]
-  double temporal_psd(double f_hz, double speed_m_s) const { return spatial_psd(f_hz / speed_m_s) / speed_m_s; }
+  double temporal_psd(double f_hz, double speed_m_s) const {
+    return spatial_psd(f_hz / speed_m_s) / speed_m_s;
+  }
   double waviness() const { return waviness_; }
   const std::string& name() const { return name_; }
   const std::string& description() const { return description_; }
@@ -79,7 +81,7 @@ class RoadInputs {
   double speed_;
   Coherence coherence_;
   std::vector<double> delay_, y_;
-  double track_ = 0;  // left/right track separation B [m]
+  double track_ = 0;           // left/right track separation B [m]
   std::vector<int> track_of_;  // road input -> track (0 .. num_tracks_-1)
   int num_tracks_ = 1;
 };

@@ -10,14 +10,14 @@
 #include <limits>
 #include <mutex>
 #include <set>
-#include <system_error>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
-#include <hydronet/network/ac_solver.hpp>
-#include <hydronet/base/diagnostics.hpp>
 #include <hydronet/analysis/road.hpp>
+#include <hydronet/base/diagnostics.hpp>
 #include <hydronet/base/sha256.hpp>
+#include <hydronet/network/ac_solver.hpp>
 
 namespace hydronet {
 
@@ -81,10 +81,12 @@ SweepVariable parse_sweep_variable(const std::string& text) {
     }
   }
   for (std::size_t i = 0; i < v.values.size(); ++i) {
-    if (!std::isfinite(v.values[i])) throw InputError(where + "value " + std::to_string(i + 1) + " is not finite");
+    if (!std::isfinite(v.values[i]))
+      throw InputError(where + "value " + std::to_string(i + 1) + " is not finite");
     for (std::size_t k = 0; k < i; ++k)
       if (v.values[k] == v.values[i])
-        throw InputError(where + "the value " + format_number(v.values[i]) + " occurs twice (its points would be computed twice)");
+        throw InputError(where + "the value " + format_number(v.values[i]) +
+                         " occurs twice (its points would be computed twice)");
   }
   return v;
 }
@@ -108,22 +110,27 @@ std::vector<double> grid_point_values(const std::vector<SweepVariable>& variable
 std::vector<double> SweepSpec::point_values(long index) const { return grid_point_values(variables, index); }
 
 void sort_by_index(std::vector<SweepPoint>& points) {
-  std::sort(points.begin(), points.end(), [](const SweepPoint& a, const SweepPoint& b) { return a.index < b.index; });
+  std::sort(points.begin(), points.end(),
+            [](const SweepPoint& a, const SweepPoint& b) { return a.index < b.index; });
 }
 
 json SweepSpec::to_json() const {
   json vars = json::array();
   for (const auto& v : variables) vars.push_back(v.spec);
-  return {{"system", system},       {"set", sets},           {"vary", vars},
-          {"metrics", metrics},     {"road", road},          {"coherence", coherence},
-          {"speed_kmh", speed_kmh}, {"band_hz", {f_min_hz, f_max_hz}}, {"tolerance", tolerance}};
+  return {{"system", system},       {"set", sets},
+          {"vary", vars},           {"metrics", metrics},
+          {"road", road},           {"coherence", coherence},
+          {"speed_kmh", speed_kmh}, {"band_hz", {f_min_hz, f_max_hz}},
+          {"tolerance", tolerance}};
 }
 
 std::vector<MetricInfo> resolve_metrics(const std::vector<MetricInfo>& available,
-                                        const std::vector<std::string>& requested, const std::string& option) {
+                                        const std::vector<std::string>& requested,
+                                        const std::string& option) {
   std::vector<std::string> req = requested;
   if (req.empty())
-    req = {"roll_angle", "suspension_roll_angle", "pitch_angle", "heave_acceleration", "a_w", "sws.*", "dlc.*"};
+    req = {"roll_angle", "suspension_roll_angle", "pitch_angle", "heave_acceleration", "a_w", "sws.*",
+           "dlc.*"};
   std::vector<MetricInfo> out;
   std::set<std::string> seen;
   auto take = [&](const MetricInfo& m) {
@@ -133,8 +140,9 @@ std::vector<MetricInfo> resolve_metrics(const std::vector<MetricInfo>& available
   for (const std::string& r : req) {
     bool found = false;
     for (const MetricInfo& m : available) {
-      const bool match = r == "all" || m.key == r ||
-                         (r.size() > 1 && r.back() == '*' && m.key.compare(0, r.size() - 1, r, 0, r.size() - 1) == 0);
+      const bool match =
+          r == "all" || m.key == r ||
+          (r.size() > 1 && r.back() == '*' && m.key.compare(0, r.size() - 1, r, 0, r.size() - 1) == 0);
       if (match) {
         take(m);
         found = true;
@@ -142,8 +150,9 @@ std::vector<MetricInfo> resolve_metrics(const std::vector<MetricInfo>& available
     }
     // The default list names what a vehicle may lack (no roll DOF, no struts).
     if (!found && !defaults)
-      throw InputError(option + " " + r + ": not a metric of this system" + did_you_mean(r, keys_of(available)) +
-                       "; metrics: " + join(keys_of(available)) + " (or 'all', or a prefix such as 'dlc.*')");
+      throw InputError(option + " " + r + ": not a metric of this system" +
+                       did_you_mean(r, keys_of(available)) + "; metrics: " + join(keys_of(available)) +
+                       " (or 'all', or a prefix such as 'dlc.*')");
   }
   if (out.empty()) throw InputError(option + ": the system has none of the requested metrics");
   return out;
@@ -162,7 +171,9 @@ Shard Shard::parse(const std::string& text) {
 // ---------------------------------------------------------------- evaluator
 
 SweepEvaluator::SweepEvaluator(SweepSpec spec, const Registry& registry)
-    : spec_(std::move(spec)), registry_(registry), base_(System::load(spec_.system)),
+    : spec_(std::move(spec)),
+      registry_(registry),
+      base_(System::load(spec_.system)),
       road_(RoadSpectrum::parse(spec_.road)),
       coherence_(parse_coherence(spec_.coherence)) {
   if (spec_.speed_kmh != 0 && !(spec_.speed_kmh > 0 && std::isfinite(spec_.speed_kmh)))
@@ -174,12 +185,14 @@ SweepEvaluator::SweepEvaluator(SweepSpec spec, const Registry& registry)
   std::set<std::string> names;
   double points = 1;
   for (const auto& v : spec_.variables) {
-    if (!names.insert(v.name).second) throw InputError("--vary " + v.spec + ": '" + v.name + "' is varied twice");
+    if (!names.insert(v.name).second)
+      throw InputError("--vary " + v.spec + ": '" + v.name + "' is varied twice");
     if (v.values.empty()) throw InputError("--vary " + v.spec + ": no values");
     points *= static_cast<double>(v.values.size());
     if (v.name == "speed_kmh") {
       for (double x : v.values)
-        if (!(x > 0)) throw InputError("--vary " + v.spec + ": speed " + format_number(x) + " km/h must be > 0");
+        if (!(x > 0))
+          throw InputError("--vary " + v.spec + ": speed " + format_number(x) + " km/h must be > 0");
       continue;
     }
     std::vector<std::string> defined;
@@ -187,8 +200,9 @@ SweepEvaluator::SweepEvaluator(SweepSpec spec, const Registry& registry)
       for (const auto& kv : nl->parameters()) defined.push_back(kv.first);
     for (const auto& kv : base_.vehicle().parameters()) defined.push_back(kv.first);
     if (std::find(defined.begin(), defined.end(), v.name) == defined.end())
-      throw InputError("--vary " + v.spec + ": " + spec_.system + " (its netlist and vehicle) defines no parameter '" +
-                       v.name + "'" + did_you_mean(v.name, defined) + "; parameters: " + join(defined) + ", or speed_kmh");
+      throw InputError("--vary " + v.spec + ": " + spec_.system +
+                       " (its netlist and vehicle) defines no parameter '" + v.name + "'" +
+                       did_you_mean(v.name, defined) + "; parameters: " + join(defined) + ", or speed_kmh");
   }
   if (points > 1e8) throw InputError("--vary: " + format_number(points) + " points is more than 1e8");
   // The metrics from the system as given (built once: a broken system fails here, not per point).
@@ -217,8 +231,10 @@ SweepPoint SweepEvaluator::evaluate(long index) const {
     double speed = spec_.speed_kmh;
     const std::vector<double> values = spec_.point_values(index);
     for (std::size_t k = 0; k < values.size(); ++k) {
-      if (spec_.variables[k].name == "speed_kmh") speed = values[k];
-      else sys.set(spec_.variables[k].name, values[k]);
+      if (spec_.variables[k].name == "speed_kmh")
+        speed = values[k];
+      else
+        sys.set(spec_.variables[k].name, values[k]);
     }
     BuildOptions bo;
     bo.skip_lumped_network = true;
@@ -234,12 +250,15 @@ SweepPoint SweepEvaluator::evaluate(long index) const {
     std::vector<std::string> missing;
     for (std::size_t i = 0; i < metrics_.size(); ++i) {
       const auto it = r.rms.find(metrics_[i].key);
-      if (it == r.rms.end()) missing.push_back(metrics_[i].key);
-      else p.metrics[i] = it->second;
+      if (it == r.rms.end())
+        missing.push_back(metrics_[i].key);
+      else
+        p.metrics[i] = it->second;
     }
     p.grid_points = r.grid_points;
     p.converged = r.converged;
-    if (!missing.empty()) p.error = "no value for " + join(missing) + " at this point (e.g. a tyre with no static load)";
+    if (!missing.empty())
+      p.error = "no value for " + join(missing) + " at this point (e.g. a tyre with no static load)";
   } catch (const std::exception& e) {
     // InputError and SingularError carry the file and rule; keep the message whole.
     p.error = e.what();
@@ -311,17 +330,22 @@ SweepPoint sweep_point_from_json(const json& j, std::size_t nm, const std::strin
   SweepPoint p;
   p.index = j["index"].get<long>();
   if (j["metrics"].size() != nm)
-    throw bad("point " + std::to_string(p.index) + " has " + std::to_string(j["metrics"].size()) + " metrics, expected " +
-              std::to_string(nm));
+    throw bad("point " + std::to_string(p.index) + " has " + std::to_string(j["metrics"].size()) +
+              " metrics, expected " + std::to_string(nm));
   for (const auto& x : j["metrics"]) {
-    if (x.is_null()) p.metrics.push_back(kNaN);
-    else if (x.is_number()) p.metrics.push_back(x.get<double>());
-    else throw bad("point " + std::to_string(p.index) + ": metric values must be numbers or null");
+    if (x.is_null())
+      p.metrics.push_back(kNaN);
+    else if (x.is_number())
+      p.metrics.push_back(x.get<double>());
+    else
+      throw bad("point " + std::to_string(p.index) + ": metric values must be numbers or null");
   }
-  if (j.contains("grid_points") && j["grid_points"].is_number_integer()) p.grid_points = j["grid_points"].get<int>();
+  if (j.contains("grid_points") && j["grid_points"].is_number_integer())
+    p.grid_points = j["grid_points"].get<int>();
   if (j.contains("converged") && j["converged"].is_boolean()) p.converged = j["converged"].get<bool>();
   if (j.contains("error")) {
-    if (!j["error"].is_string()) throw bad("point " + std::to_string(p.index) + ": \"error\" must be a string");
+    if (!j["error"].is_string())
+      throw bad("point " + std::to_string(p.index) + ": \"error\" must be a string");
     p.error = j["error"].get<std::string>();
   }
   return p;
@@ -341,7 +365,9 @@ SweepResult SweepResult::from(const SweepEvaluator& ev, Shard shard, std::vector
   return r;
 }
 
-std::vector<double> SweepResult::point_values(long index) const { return grid_point_values(variables, index); }
+std::vector<double> SweepResult::point_values(long index) const {
+  return grid_point_values(variables, index);
+}
 
 int SweepResult::metric_column(const std::string& key) const {
   for (std::size_t i = 0; i < metrics.size(); ++i)
@@ -363,9 +389,16 @@ json SweepResult::to_json() const {
     j["values"] = point_values(p.index);
     pts.push_back(j);
   }
-  json out = {{"format", format}, {"system", system},   {"inputs", spec_json},   {"variables", vars},
-              {"metrics", keys},  {"units", units},     {"num_points", num_points}, {"fingerprint", fingerprint},
-              {"shard", {{"index", shard.index}, {"count", shard.count}}},      {"points", pts}};
+  json out = {{"format", format},
+              {"system", system},
+              {"inputs", spec_json},
+              {"variables", vars},
+              {"metrics", keys},
+              {"units", units},
+              {"num_points", num_points},
+              {"fingerprint", fingerprint},
+              {"shard", {{"index", shard.index}, {"count", shard.count}}},
+              {"points", pts}};
   if (selection) {
     const Selection& s = *selection;
     json limits = json::array();
@@ -374,8 +407,10 @@ json SweepResult::to_json() const {
     for (const SelectionGroup& g : s.groups) {
       json eta = json::object();
       for (const auto& kv : g.eta) eta[std::to_string(kv.first)] = kv.second;
-      json jg = {{"feasible", g.feasible}, {"best", g.best >= 0 ? json(g.best) : json(nullptr)},
-                 {"min", g.min},           {"max", g.max},
+      json jg = {{"feasible", g.feasible},
+                 {"best", g.best >= 0 ? json(g.best) : json(nullptr)},
+                 {"min", g.min},
+                 {"max", g.max},
                  {"eta", eta}};
       if (g.has_value) jg["value"] = g.value;
       groups.push_back(jg);
@@ -389,7 +424,9 @@ json SweepResult::to_json() const {
 }
 
 SweepResult SweepResult::from_json(const json& doc, const std::string& file) {
-  auto bad = [&](const std::string& ptr, const std::string& why) { return InputError(file + ": " + ptr + ": " + why); };
+  auto bad = [&](const std::string& ptr, const std::string& why) {
+    return InputError(file + ": " + ptr + ": " + why);
+  };
   if (!doc.is_object()) throw InputError(file + ": a sweep result must be a JSON object");
   if (!doc.contains("format") || doc["format"] != "hydronet-sweep/1")
     throw bad("/format", "not a hydronet sweep result (expected \"hydronet-sweep/1\")");
@@ -421,7 +458,8 @@ SweepResult SweepResult::from_json(const json& doc, const std::string& file) {
   for (const auto& m : doc["metrics"]) {
     if (!m.is_string()) throw bad("/metrics", "metric names must be strings");
     const std::string key = m.get<std::string>();
-    r.metrics.push_back({key, units.contains(key) && units[key].is_string() ? units[key].get<std::string>() : ""});
+    r.metrics.push_back(
+        {key, units.contains(key) && units[key].is_string() ? units[key].get<std::string>() : ""});
   }
   r.num_points = 1;
   for (const auto& v : r.variables) r.num_points *= static_cast<long>(v.values.size());
@@ -429,16 +467,21 @@ SweepResult SweepResult::from_json(const json& doc, const std::string& file) {
     throw bad("/num_points", "does not match the variables (" + std::to_string(r.num_points) + ")");
   if (doc.contains("shard")) {
     const json& sh = doc["shard"];
-    if (!sh.is_object() || !sh.value("index", json()).is_number_integer() || !sh.value("count", json()).is_number_integer())
+    if (!sh.is_object() || !sh.value("index", json()).is_number_integer() ||
+        !sh.value("count", json()).is_number_integer())
       throw bad("/shard", "expected {\"index\": I, \"count\": N}");
     r.shard = {sh["index"].get<int>(), sh["count"].get<int>()};
-    if (r.shard.count < 1 || r.shard.index < 0 || r.shard.index >= r.shard.count) throw bad("/shard", "need 0 <= index < count");
+    if (r.shard.count < 1 || r.shard.index < 0 || r.shard.index >= r.shard.count)
+      throw bad("/shard", "need 0 <= index < count");
   }
   std::set<long> seen;
   for (std::size_t k = 0; k < doc["points"].size(); ++k) {
-    SweepPoint p = sweep_point_from_json(doc["points"][k], r.metrics.size(), file + ": /points/" + std::to_string(k));
-    if (p.index < 0 || p.index >= r.num_points) throw bad("/points/" + std::to_string(k), "index out of range");
-    if (!r.shard.contains(p.index)) throw bad("/points/" + std::to_string(k), "point not in this file's shard");
+    SweepPoint p =
+        sweep_point_from_json(doc["points"][k], r.metrics.size(), file + ": /points/" + std::to_string(k));
+    if (p.index < 0 || p.index >= r.num_points)
+      throw bad("/points/" + std::to_string(k), "index out of range");
+    if (!r.shard.contains(p.index))
+      throw bad("/points/" + std::to_string(k), "point not in this file's shard");
     if (!seen.insert(p.index).second) throw bad("/points/" + std::to_string(k), "point listed twice");
     r.points.push_back(std::move(p));
   }
@@ -477,9 +520,12 @@ std::string SweepResult::to_csv() const {
 SweepLimit SweepLimit::parse(const std::string& text) {
   SweepLimit l;
   for (const char* op : {">=", ">", "<"})
-    if (text.find(op) != std::string::npos && !(std::string(op) == "<" && text.find("<=") != std::string::npos))
-      throw InputError("--limit " + text + ": only upper limits METRIC<=VALUE are supported (every index is "
-                       "smaller-is-better), not '" + op + "'");
+    if (text.find(op) != std::string::npos &&
+        !(std::string(op) == "<" && text.find("<=") != std::string::npos))
+      throw InputError("--limit " + text +
+                       ": only upper limits METRIC<=VALUE are supported (every index is "
+                       "smaller-is-better), not '" +
+                       op + "'");
   auto pos = text.find("<=");
   std::size_t skip = 2;
   if (pos == std::string::npos) {
@@ -487,7 +533,8 @@ SweepLimit SweepLimit::parse(const std::string& text) {
     skip = 1;
   }
   if (pos == std::string::npos || pos == 0)
-    throw InputError("--limit " + text + ": expected METRIC<=VALUE (an upper limit; every index is smaller-is-better)");
+    throw InputError("--limit " + text +
+                     ": expected METRIC<=VALUE (an upper limit; every index is smaller-is-better)");
   l.metric = text.substr(0, pos);
   const auto v = parse_number(text.substr(pos + skip));
   if (!v) throw InputError("--limit " + text + ": '" + text.substr(pos + skip) + "' is not a number");
@@ -522,8 +569,8 @@ Selection select_points(const SweepResult& r, const SelectionSpec& spec) {
       if (r.variables[k].name == spec.group_by) gvar = static_cast<int>(k);
     }
     if (gvar < 0)
-      throw InputError("--group-by " + spec.group_by + ": not a variable of the sweep" + did_you_mean(spec.group_by, names) +
-                       "; variables: " + join(names));
+      throw InputError("--group-by " + spec.group_by + ": not a variable of the sweep" +
+                       did_you_mean(spec.group_by, names) + "; variables: " + join(names));
   }
   // Group of a point: the digit of the group variable in the point index.
   long stride = 1;
@@ -544,7 +591,8 @@ Selection select_points(const SweepResult& r, const SelectionSpec& spec) {
     for (const auto& [c, upper] : limits) ok = ok && p.metrics[c] <= upper;
     for (int c : cols) ok = ok && std::isfinite(p.metrics[c]);
     if (!ok) continue;
-    const std::size_t g = gvar >= 0 ? static_cast<std::size_t>((p.index / stride) % static_cast<long>(ngroups)) : 0;
+    const std::size_t g =
+        gvar >= 0 ? static_cast<std::size_t>((p.index / stride) % static_cast<long>(ngroups)) : 0;
     members[g].push_back(&p);
   }
   for (std::size_t g = 0; g < ngroups; ++g) {
@@ -588,7 +636,8 @@ void check_selection(const SweepEvaluator& ev, const SelectionSpec& spec) {
 
 // ---------------------------------------------------------------- merging shards
 
-SweepResult merge_sweep_results(const std::vector<SweepResult>& shards, const std::vector<std::string>& files) {
+SweepResult merge_sweep_results(const std::vector<SweepResult>& shards,
+                                const std::vector<std::string>& files) {
   if (shards.empty()) throw InputError("merge: no sweep files given");
   const SweepResult& a = shards.front();
   std::vector<int> seen_shard(static_cast<std::size_t>(a.shard.count), -1);
@@ -598,10 +647,12 @@ SweepResult merge_sweep_results(const std::vector<SweepResult>& shards, const st
       throw InputError(files[k] + ": not a shard of the same sweep as " + files[0] +
                        " (the fingerprints differ: other inputs, options or file contents)");
     if (s.shard.count != a.shard.count)
-      throw InputError(files[k] + ": shard " + std::to_string(s.shard.index) + "/" + std::to_string(s.shard.count) +
-                       " does not match " + files[0] + " (/" + std::to_string(a.shard.count) + ")");
+      throw InputError(files[k] + ": shard " + std::to_string(s.shard.index) + "/" +
+                       std::to_string(s.shard.count) + " does not match " + files[0] + " (/" +
+                       std::to_string(a.shard.count) + ")");
     int& slot = seen_shard[static_cast<std::size_t>(s.shard.index)];
-    if (slot >= 0) throw InputError(files[k] + ": shard " + std::to_string(s.shard.index) + " is also in " + files[slot]);
+    if (slot >= 0)
+      throw InputError(files[k] + ": shard " + std::to_string(s.shard.index) + " is also in " + files[slot]);
     slot = static_cast<int>(k);
   }
   std::vector<std::string> missing;
@@ -616,13 +667,15 @@ SweepResult merge_sweep_results(const std::vector<SweepResult>& shards, const st
   sort_by_index(out.points);
   if (static_cast<long>(out.points.size()) != out.num_points)
     throw InputError("merge: the shards hold " + std::to_string(out.points.size()) + " of " +
-                     std::to_string(out.num_points) + " points (an unfinished shard? finish it with --resume)");
+                     std::to_string(out.num_points) +
+                     " points (an unfinished shard? finish it with --resume)");
   return out;
 }
 
 // ---------------------------------------------------------------- checkpoints
 
-SweepCheckpoint::SweepCheckpoint(const std::string& path, const std::string& fingerprint, Shard shard) : path_(path) {
+SweepCheckpoint::SweepCheckpoint(const std::string& path, const std::string& fingerprint, Shard shard)
+    : path_(path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const bool fresh = !fs::exists(path, ec) || fs::file_size(path, ec) == 0;
@@ -656,8 +709,8 @@ void SweepCheckpoint::append(const SweepPoint& p) {
     throw InputError(path_ + ": cannot write the checkpoint (disk full?)");
 }
 
-std::vector<SweepPoint> SweepCheckpoint::read(const std::string& path, const std::string& fingerprint, Shard shard,
-                                              std::size_t num_metrics, long num_points) {
+std::vector<SweepPoint> SweepCheckpoint::read(const std::string& path, const std::string& fingerprint,
+                                              Shard shard, std::size_t num_metrics, long num_points) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": the checkpoint is a directory");
   std::ifstream in(path, std::ios::binary);
@@ -678,15 +731,18 @@ std::vector<SweepPoint> SweepCheckpoint::read(const std::string& path, const std
     throw InputError(path + ":1: not a hydronet sweep checkpoint");
   }
   const auto string_at = [&](const char* key) {
-    return head.is_object() && head.contains(key) && head[key].is_string() ? head[key].get<std::string>() : "";
+    return head.is_object() && head.contains(key) && head[key].is_string() ? head[key].get<std::string>()
+                                                                           : "";
   };
   const auto int_at = [](const json& o, const char* key) {
     return o.is_object() && o.contains(key) && o[key].is_number_integer() ? o[key].get<long>() : -1L;
   };
-  if (string_at("checkpoint") != "hydronet-sweep/1") throw InputError(path + ":1: not a hydronet sweep checkpoint");
+  if (string_at("checkpoint") != "hydronet-sweep/1")
+    throw InputError(path + ":1: not a hydronet sweep checkpoint");
   if (string_at("fingerprint") != fingerprint)
-    throw InputError(path + ": the checkpoint belongs to a different sweep (the inputs, options or input files "
-                            "changed); delete it to start again");
+    throw InputError(path +
+                     ": the checkpoint belongs to a different sweep (the inputs, options or input files "
+                     "changed); delete it to start again");
   const json sh = head.contains("shard") ? head["shard"] : json();
   if (int_at(sh, "index") != shard.index || int_at(sh, "count") != shard.count)
     throw InputError(path + ": the checkpoint is for shard " + std::to_string(int_at(sh, "index")) + "/" +
@@ -706,7 +762,8 @@ std::vector<SweepPoint> SweepCheckpoint::read(const std::string& path, const std
     if (p.index < 0 || (num_points >= 0 && p.index >= num_points))
       throw InputError(where + ": point " + std::to_string(p.index) + " is not a point of this sweep (0 .. " +
                        std::to_string(num_points - 1) + "); a damaged checkpoint: delete it to start again");
-    if (!shard.contains(p.index)) throw InputError(where + ": point " + std::to_string(p.index) + " is not in this shard");
+    if (!shard.contains(p.index))
+      throw InputError(where + ": point " + std::to_string(p.index) + " is not in this shard");
     if (seen.insert(p.index).second) out.push_back(std::move(p));
   }
   return out;

@@ -43,13 +43,13 @@ SweepVariable parse_sweep_variable(const std::string& text);
 std::vector<double> grid_point_values(const std::vector<SweepVariable>& variables, long index);
 
 struct SweepSpec {
-  std::string system;                       // system (or vehicle) file
-  std::vector<std::string> sets;            // NAME=VALUE, applied before the variables
+  std::string system;             // system (or vehicle) file
+  std::vector<std::string> sets;  // NAME=VALUE, applied before the variables
   std::vector<SweepVariable> variables;
-  std::vector<std::string> metrics;         // requested; empty: Table 1 (see resolve_metrics)
+  std::vector<std::string> metrics;  // requested; empty: Table 1 (see resolve_metrics)
   std::string road = "gravel";
   std::string coherence = "isotropic";
-  double speed_kmh = 0;                     // 0: the system's operating point (resolved by SweepEvaluator)
+  double speed_kmh = 0;  // 0: the system's operating point (resolved by SweepEvaluator)
   double f_min_hz = 0.5, f_max_hz = 80.0, tolerance = 1e-3;
   long num_points() const;
   std::vector<double> point_values(long index) const;  // one per variable
@@ -65,7 +65,7 @@ std::vector<MetricInfo> resolve_metrics(const std::vector<MetricInfo>& available
                                         const std::string& option = "--metrics");
 
 struct SweepPoint {
-  long index = -1;  // grid point
+  long index = -1;              // grid point
   std::vector<double> metrics;  // NaN where failed
   std::string error;            // empty on success
   int grid_points = 0;
@@ -107,10 +107,10 @@ class SweepEvaluator {
 };
 
 struct SweepRunOptions {
-  int jobs = 1;                                       // 1 .. kMaxSweepJobs
-  long budget = -1;                                   // at most this many points (-1: all)
-  const std::atomic<bool>* cancel = nullptr;          // stop taking new points when set
-  std::function<void(const SweepPoint&)> on_point;    // after each point, serialised, completion order
+  int jobs = 1;                                     // 1 .. kMaxSweepJobs
+  long budget = -1;                                 // at most this many points (-1: all)
+  const std::atomic<bool>* cancel = nullptr;        // stop taking new points when set
+  std::function<void(const SweepPoint&)> on_point;  // after each point, serialised, completion order
 };
 
 constexpr int kMaxSweepJobs = 256;
@@ -136,11 +136,11 @@ struct SelectionSpec {
 
 struct SelectionGroup {
   bool has_value = false;
-  double value = 0;            // of the group_by variable
-  std::vector<long> feasible;  // point indices meeting every limit (and evaluated)
-  long best = -1;              // feasible point with the largest mean eta (-1: none feasible)
-  std::vector<double> min, max;                 // per selection metric over the feasible set
-  std::map<long, std::vector<double>> eta;      // per feasible point
+  double value = 0;                         // of the group_by variable
+  std::vector<long> feasible;               // point indices meeting every limit (and evaluated)
+  long best = -1;                           // feasible point with the largest mean eta (-1: none feasible)
+  std::vector<double> min, max;             // per selection metric over the feasible set
+  std::map<long, std::vector<double>> eta;  // per feasible point
 };
 
 struct Selection {
@@ -152,7 +152,7 @@ struct Selection {
 // ---- Results ----
 struct SweepResult {
   std::string format = "hydronet-sweep/1";
-  nlohmann::json spec_json;              // SweepSpec::to_json()
+  nlohmann::json spec_json;  // SweepSpec::to_json()
   std::string system;
   std::vector<SweepVariable> variables;
   std::vector<MetricInfo> metrics;
@@ -177,7 +177,8 @@ Selection select_points(const SweepResult& result, const SelectionSpec& spec);
 void check_selection(const SweepEvaluator& evaluator, const SelectionSpec& spec);
 
 // One result from the shards of one sweep: same fingerprint, every point once.
-SweepResult merge_sweep_results(const std::vector<SweepResult>& shards, const std::vector<std::string>& files);
+SweepResult merge_sweep_results(const std::vector<SweepResult>& shards,
+                                const std::vector<std::string>& files);
 
 // ---- Checkpoints (--resume) ----
 // JSON lines: a header {"checkpoint": "hydronet-sweep/1", "fingerprint", "shard"}

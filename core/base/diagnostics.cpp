@@ -1,9 +1,9 @@
 #include <hydronet/base/diagnostics.hpp>
 
-#include <cmath>
-#include <cstdio>
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -18,8 +18,7 @@ std::string Diagnostic::str() const {
   return out;
 }
 
-void Diagnostics::error(std::string file, std::string pointer, std::string component,
-                        std::string message) {
+void Diagnostics::error(std::string file, std::string pointer, std::string component, std::string message) {
   items_.push_back({std::move(file), std::move(pointer), std::move(component), std::move(message)});
 }
 

@@ -7,8 +7,8 @@
 // (any other exception, exit code 1).
 #pragma once
 
-#include <stdexcept>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 

@@ -39,18 +39,24 @@ class Parser {
   double expr() {
     double v = term();
     while (out_.error.empty()) {
-      if (eat('+')) v += term();
-      else if (eat('-')) v -= term();
-      else break;
+      if (eat('+'))
+        v += term();
+      else if (eat('-'))
+        v -= term();
+      else
+        break;
     }
     return v;
   }
   double term() {
     double v = unary();
     while (out_.error.empty()) {
-      if (eat('*')) v *= unary();
-      else if (eat('/')) v /= unary();
-      else break;
+      if (eat('*'))
+        v *= unary();
+      else if (eat('/'))
+        v /= unary();
+      else
+        break;
     }
     return v;
   }
@@ -58,8 +64,10 @@ class Parser {
     // Signs nest too ("- - - $a"): iterate, keeping the parity.
     bool negative = false;
     while (true) {
-      if (eat('-')) negative = !negative;
-      else if (!eat('+')) break;
+      if (eat('-'))
+        negative = !negative;
+      else if (!eat('+'))
+        break;
     }
     const double v = primary();
     return negative ? -v : v;
@@ -124,7 +132,8 @@ ExpressionValue evaluate_expression(const std::string& text, const ParameterTabl
   Parser p(text, table, out);
   out.value = p.parse();
   out.ok = out.error.empty() && out.undefined.empty() && std::isfinite(out.value);
-  if (out.error.empty() && out.undefined.empty() && !std::isfinite(out.value)) out.error = "the value is not finite";
+  if (out.error.empty() && out.undefined.empty() && !std::isfinite(out.value))
+    out.error = "the value is not finite";
   return out;
 }
 

@@ -16,7 +16,8 @@ bool to_number(const std::string& s, double& v) {
 
 void check_positive(double f, const std::string& option, const std::string& item) {
   if (!(f > 0.0))
-    throw InputError(option + ": frequency " + item + " violates frequency > 0 Hz (s = 0 is "
+    throw InputError(option + ": frequency " + item +
+                     " violates frequency > 0 Hz (s = 0 is "
                      "singular for any compliance; negative frequencies are not defined)");
 }
 }  // namespace
@@ -35,8 +36,7 @@ std::vector<double> parse_frequency_list(const std::string& text, const std::str
 
 std::vector<double> linear_grid(double start, double stop, int count) {
   std::vector<double> f(count);
-  for (int k = 0; k < count; ++k)
-    f[k] = count == 1 ? start : start + (stop - start) * k / (count - 1.0);
+  for (int k = 0; k < count; ++k) f[k] = count == 1 ? start : start + (stop - start) * k / (count - 1.0);
   return f;
 }
 

@@ -12,9 +12,12 @@ namespace hydronet {
 std::string json_pointer_escape(const std::string& key) {
   std::string out;
   for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
   }
   return out;
 }
@@ -85,8 +88,7 @@ struct ErrorPosition : nlohmann::json_sax<nlohmann::json> {
   bool end_object() override { return true; }
   bool start_array(std::size_t) override { return true; }
   bool end_array() override { return true; }
-  bool parse_error(std::size_t pos, const std::string& token,
-                   const nlohmann::detail::exception&) override {
+  bool parse_error(std::size_t pos, const std::string& token, const nlohmann::detail::exception&) override {
     position = pos >= token.size() ? pos - token.size() + 1 : pos;
     return false;
   }
@@ -165,8 +167,7 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file_
 
 nlohmann::json read_json_file(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path + ": is a directory, not a JSON file");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a JSON file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   std::ostringstream ss;

@@ -128,8 +128,8 @@ std::string describe_json(const nlohmann::json& v) {
 }
 }  // namespace
 
-ParamValues read_params(const std::vector<ParamSpec>& specs, const nlohmann::json& obj,
-                        const Where& where, const ParameterTable& table, Diagnostics& diags) {
+ParamValues read_params(const std::vector<ParamSpec>& specs, const nlohmann::json& obj, const Where& where,
+                        const ParameterTable& table, Diagnostics& diags) {
   ParamValues out;
   std::vector<std::string> names;
   for (const auto& s : specs) names.push_back(s.name);
@@ -166,8 +166,8 @@ ParamValues read_params(const std::vector<ParamSpec>& specs, const nlohmann::jso
       if (spec.required) {
         diags.error(where.file, where.pointer, where.component,
                     "missing required parameter '" + spec.name + "'" +
-                        (spec.unit.empty() || spec.unit == "1" ? "" : " [" + spec.unit + "]") +
-                        ": " + spec.doc);
+                        (spec.unit.empty() || spec.unit == "1" ? "" : " [" + spec.unit + "]") + ": " +
+                        spec.doc);
       }
       out.set(spec.name, v);
       continue;
@@ -184,8 +184,7 @@ ParamValues read_params(const std::vector<ParamSpec>& specs, const nlohmann::jso
         for (const auto& c : spec.choices) ok = ok || c == s;
         if (!ok) {
           diags.error(where.file, v.pointer, where.component,
-                      spec.name + " = \"" + s + "\" violates " + spec.rule() +
-                          did_you_mean(s, spec.choices));
+                      spec.name + " = \"" + s + "\" violates " + spec.rule() + did_you_mean(s, spec.choices));
           fallback();
         } else {
           v.given = true;
@@ -209,10 +208,11 @@ ParamValues read_params(const std::vector<ParamSpec>& specs, const nlohmann::jso
       std::vector<std::string> defined;
       for (const auto& kv : table) defined.push_back(kv.first);
       for (const auto& ref : e.undefined)
-        diags.error(where.file, v.pointer, where.component,
-                    spec.name + " = \"" + text + "\" refers to undefined parameter '" + ref + "'" +
-                        did_you_mean(ref, defined) +
-                        (defined.empty() ? "; the netlist defines no parameters" : "; defined: " + join(defined)));
+        diags.error(
+            where.file, v.pointer, where.component,
+            spec.name + " = \"" + text + "\" refers to undefined parameter '" + ref + "'" +
+                did_you_mean(ref, defined) +
+                (defined.empty() ? "; the netlist defines no parameters" : "; defined: " + join(defined)));
       if (!e.error.empty())
         diags.error(where.file, v.pointer, where.component,
                     spec.name + " = \"" + text + "\" is not a valid expression: " + e.error +

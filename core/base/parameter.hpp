@@ -72,10 +72,10 @@ using ParameterTable = std::map<std::string, NamedParameter>;
 
 // One resolved parameter of a component instance.
 struct ParamValue {
-  bool given = false;   // written in the netlist (or via $NAME), not defaulted
-  double real = 0.0;    // Real and Integer kinds
-  std::string text;     // Choice kind
-  std::string pointer;  // where it was written (for cross-parameter messages)
+  bool given = false;     // written in the netlist (or via $NAME), not defaulted
+  double real = 0.0;      // Real and Integer kinds
+  std::string text;       // Choice kind
+  std::string pointer;    // where it was written (for cross-parameter messages)
   std::string reference;  // "$NAME" when given through a named parameter
 };
 
@@ -104,7 +104,7 @@ struct Where {
   std::string pointer;
   std::string component;
 };
-ParamValues read_params(const std::vector<ParamSpec>& specs, const nlohmann::json& obj,
-                        const Where& where, const ParameterTable& table, Diagnostics& diags);
+ParamValues read_params(const std::vector<ParamSpec>& specs, const nlohmann::json& obj, const Where& where,
+                        const ParameterTable& table, Diagnostics& diags);
 
 }  // namespace hydronet

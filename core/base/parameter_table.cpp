@@ -32,8 +32,9 @@ void read_parameter_table(const json& ps, const std::string& file, bool override
   for (auto it = ps.begin(); it != ps.end(); ++it) {
     const std::string ptr = pointer + "/" + json_pointer_escape(it.key());
     if (!is_identifier(it.key())) {
-      d.error(file, ptr, "", "parameter name '" + it.key() +
-                                 "' must be an identifier (letters, digits, _; not starting with a digit)");
+      d.error(file, ptr, "",
+              "parameter name '" + it.key() +
+                  "' must be an identifier (letters, digits, _; not starting with a digit)");
       continue;
     }
     NamedParameter np;
@@ -49,12 +50,15 @@ void read_parameter_table(const json& ps, const std::string& file, bool override
           d.error(file, ptr + "/" + json_pointer_escape(k.key()), "",
                   "unknown key '" + k.key() + "' in a parameter definition; allowed: value, doc");
       if (v.contains("doc")) {
-        if (v["doc"].is_string()) np.doc = v["doc"].get<std::string>();
-        else d.error(file, ptr + "/doc", "", "doc must be a string");
+        if (v["doc"].is_string())
+          np.doc = v["doc"].get<std::string>();
+        else
+          d.error(file, ptr + "/doc", "", "doc must be a string");
       }
     } else {
-      d.error(file, ptr, "", "parameter " + it.key() + " = " + show(v) +
-                                 " must be a number or {\"value\": number, \"doc\": text}");
+      d.error(file, ptr, "",
+              "parameter " + it.key() + " = " + show(v) +
+                  " must be a number or {\"value\": number, \"doc\": text}");
       continue;
     }
     if (!std::isfinite(np.value)) {
@@ -63,8 +67,9 @@ void read_parameter_table(const json& ps, const std::string& file, bool override
     }
     auto existing = table.find(it.key());
     if (existing != table.end() && !override_existing) {
-      d.error(file, ptr, "", "parameter " + it.key() + " is already defined in " + existing->second.file + ": " +
-                                 existing->second.pointer + "; define it once, or override it in the main file");
+      d.error(file, ptr, "",
+              "parameter " + it.key() + " is already defined in " + existing->second.file + ": " +
+                  existing->second.pointer + "; define it once, or override it in the main file");
       continue;
     }
     table[it.key()] = np;

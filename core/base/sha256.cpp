@@ -37,8 +37,7 @@ std::string sha256_hex(const std::string& bytes) {
   for (std::size_t block = 0; block < msg.size(); block += 64) {
     for (int t = 0; t < 16; ++t) {
       w[t] = 0;
-      for (int b = 0; b < 4; ++b)
-        w[t] = (w[t] << 8) | static_cast<std::uint8_t>(msg[block + 4 * t + b]);
+      for (int b = 0; b < 4; ++b) w[t] = (w[t] << 8) | static_cast<std::uint8_t>(msg[block + 4 * t + b]);
     }
     for (int t = 16; t < 64; ++t) {
       const std::uint32_t s0 = rotr(w[t - 15], 7) ^ rotr(w[t - 15], 18) ^ (w[t - 15] >> 3);

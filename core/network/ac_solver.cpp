@@ -7,8 +7,10 @@ namespace hydronet {
 
 AcSolver::AcSolver(const Network& network, SolverKind kind)
     : network_(network), values_(network.pattern().nnz()) {
-  if (kind == SolverKind::Klu) solver_ = std::make_unique<KluSolver>();
-  else solver_ = std::make_unique<DenseSolver>();
+  if (kind == SolverKind::Klu)
+    solver_ = std::make_unique<KluSolver>();
+  else
+    solver_ = std::make_unique<DenseSolver>();
   solver_->analyze(network.pattern());
 }
 
@@ -35,8 +37,7 @@ int AcSolver::full_factorizations() const {
   return klu ? klu->full_factorizations() : 0;
 }
 
-std::vector<int> resolve_hydraulic_nodes(const Network& network,
-                                         const std::vector<std::string>& names,
+std::vector<int> resolve_hydraulic_nodes(const Network& network, const std::vector<std::string>& names,
                                          const std::string& what) {
   Diagnostics d;
   std::vector<int> out;
@@ -45,11 +46,11 @@ std::vector<int> resolve_hydraulic_nodes(const Network& network,
   for (const auto& name : names) {
     const int idx = network.node_index(name);
     if (name == kTankNode) {
-      d.error("", "", "", what + ": '" + name +
-                              "' is the pressure reference; a port must be another node");
+      d.error("", "", "", what + ": '" + name + "' is the pressure reference; a port must be another node");
     } else if (idx < 0) {
-      d.error("", "", "", what + ": no node named '" + name + "'" + did_you_mean(name, known) +
-                              "; nodes: " + join(known));
+      d.error(
+          "", "", "",
+          what + ": no node named '" + name + "'" + did_you_mean(name, known) + "; nodes: " + join(known));
     } else if (network.unknowns()[idx].domain != Domain::Hydraulic) {
       d.error("", "", "", what + ": node '" + name + "' is mechanical, not hydraulic");
     } else if (!seen.insert(name).second) {
@@ -62,9 +63,9 @@ std::vector<int> resolve_hydraulic_nodes(const Network& network,
   return out;
 }
 
-PortImpedance::PortImpedance(const Network& network, const std::vector<std::string>& ports,
-                             SolverKind kind)
-    : ac_(network, kind), ports_(resolve_hydraulic_nodes(network, ports)),
+PortImpedance::PortImpedance(const Network& network, const std::vector<std::string>& ports, SolverKind kind)
+    : ac_(network, kind),
+      ports_(resolve_hydraulic_nodes(network, ports)),
       rhs_(static_cast<std::size_t>(network.size()) * ports_.size()) {}
 
 void PortImpedance::compute(cplx s, Eigen::MatrixXcd& z) {
@@ -81,8 +82,10 @@ void PortImpedance::compute(cplx s, Eigen::MatrixXcd& z) {
 
 TransferRatio::TransferRatio(const Network& network, const std::string& from,
                              const std::vector<std::string>& to, SolverKind kind)
-    : ac_(network, kind), from_(resolve_hydraulic_nodes(network, {from}, "--from").front()),
-      to_(resolve_hydraulic_nodes(network, to, "--to")), rhs_(network.size()) {}
+    : ac_(network, kind),
+      from_(resolve_hydraulic_nodes(network, {from}, "--from").front()),
+      to_(resolve_hydraulic_nodes(network, to, "--to")),
+      rhs_(network.size()) {}
 
 void TransferRatio::compute(cplx s, Eigen::VectorXcd& h) {
   if (h.size() != static_cast<Eigen::Index>(to_.size())) h.resize(to_.size());

@@ -68,8 +68,7 @@ class TransferRatio {
   std::vector<cplx> rhs_;
 };
 
-std::vector<int> resolve_hydraulic_nodes(const Network& network,
-                                         const std::vector<std::string>& names,
+std::vector<int> resolve_hydraulic_nodes(const Network& network, const std::vector<std::string>& names,
                                          const std::string& what = "--ports");
 
 class PortImpedance {

@@ -72,13 +72,17 @@ class GCStamp {
       : gvals_(g_values), cvals_real_(c_values), map_(map) {}
   void g(int slot, double v) {
     if (slot < 0) return;
-    if (cvals_) cvals_[map_[slot]] += v;
-    else gvals_[map_[slot]] += v;
+    if (cvals_)
+      cvals_[map_[slot]] += v;
+    else
+      gvals_[map_[slot]] += v;
   }
   void c(int slot, double v) {
     if (slot < 0) return;
-    if (cvals_) cvals_[map_[slot]] += s_ * v;
-    else cvals_real_[map_[slot]] += v;
+    if (cvals_)
+      cvals_[map_[slot]] += s_ * v;
+    else
+      cvals_real_[map_[slot]] += v;
   }
 
  private:
@@ -104,8 +108,8 @@ class SourceStamp {
 // How a component connects its ports, for the structural check that every
 // node has a path to the reference (a floating sub-network is singular).
 struct Topology {
-  bool joins_ports = true;          // its ports are connected through it
-  bool shunts_to_reference = false; // it has a compliance/path to the reference
+  bool joins_ports = true;           // its ports are connected through it
+  bool shunts_to_reference = false;  // it has a compliance/path to the reference
 };
 
 class Component {

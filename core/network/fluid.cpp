@@ -13,8 +13,7 @@ const std::vector<ParamSpec>& Fluid::specs() {
       ParamSpec::real("density", "kg m^-3", "Fluid density rho").greater_than(0),
       ParamSpec::real("kinematic_viscosity", "m^2 s^-1", "Kinematic viscosity nu").at_least(0),
       ParamSpec::real("bulk_modulus", "Pa", "Bulk modulus of the air-free liquid").greater_than(0),
-      ParamSpec::real("entrained_air_fraction", "1",
-                      "Volume fraction of entrained air at operating_pressure")
+      ParamSpec::real("entrained_air_fraction", "1", "Volume fraction of entrained air at operating_pressure")
           .with_default(0.0)
           .at_least(0)
           .less_than(1),

@@ -13,12 +13,12 @@
 namespace hydronet {
 
 struct Fluid {
-  double density = 870.0;                 // rho [kg m^-3]
-  double kinematic_viscosity = 3.2e-5;    // nu [m^2 s^-1]
-  double bulk_modulus = 1.5e9;            // beta_oil [Pa], air-free liquid
-  double entrained_air_fraction = 0.0;    // x [1], volume fraction at operating_pressure
-  double air_polytropic_index = 1.4;      // n [1]
-  double operating_pressure = 0.0;        // p_abs [Pa], absolute; needed only when x > 0
+  double density = 870.0;               // rho [kg m^-3]
+  double kinematic_viscosity = 3.2e-5;  // nu [m^2 s^-1]
+  double bulk_modulus = 1.5e9;          // beta_oil [Pa], air-free liquid
+  double entrained_air_fraction = 0.0;  // x [1], volume fraction at operating_pressure
+  double air_polytropic_index = 1.4;    // n [1]
+  double operating_pressure = 0.0;      // p_abs [Pa], absolute; needed only when x > 0
 
   double dynamic_viscosity() const { return density * kinematic_viscosity; }  // mu [Pa s]
   double effective_bulk_modulus() const;                                      // beta_e [Pa]

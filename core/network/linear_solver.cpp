@@ -25,9 +25,7 @@ struct KluSolver::Impl {
   }
 };
 
-KluSolver::KluSolver() : impl_(std::make_unique<Impl>()) {
-  klu_defaults(&impl_->common);
-}
+KluSolver::KluSolver() : impl_(std::make_unique<Impl>()) { klu_defaults(&impl_->common); }
 KluSolver::~KluSolver() = default;
 
 void KluSolver::analyze(const SparsePattern& pattern) {
@@ -40,8 +38,7 @@ void KluSolver::analyze(const SparsePattern& pattern) {
   if (m.n == 0) return;
   m.symbolic = klu_analyze(m.n, m.col_ptr.data(), m.row_idx.data(), &m.common);
   if (!m.symbolic)
-    throw std::runtime_error("KLU symbolic analysis failed (status " +
-                             std::to_string(m.common.status) + ")");
+    throw std::runtime_error("KLU symbolic analysis failed (status " + std::to_string(m.common.status) + ")");
 }
 
 FactorStatus KluSolver::factor(const cplx* values) {
@@ -59,8 +56,7 @@ FactorStatus KluSolver::factor(const cplx* values) {
     return st;
   };
   if (m.numeric) {
-    const int ok = klu_z_refactor(m.col_ptr.data(), m.row_idx.data(), ax, m.symbolic, m.numeric,
-                                  &m.common);
+    const int ok = klu_z_refactor(m.col_ptr.data(), m.row_idx.data(), ax, m.symbolic, m.numeric, &m.common);
     if (ok && m.common.status == KLU_OK && klu_z_rcond(m.symbolic, m.numeric, &m.common) &&
         m.common.rcond >= 1e-3 * m.rcond_at_factor)
       return st;

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
-#include <deque>
 #include <cmath>
 #include <cstdlib>
+#include <deque>
 #include <filesystem>
 #include <map>
 
@@ -41,7 +41,8 @@ bool is_path_name(const std::string& s) {
   std::size_t start = 0;
   while (true) {
     const std::size_t slash = s.find('/', start);
-    if (!is_name(s.substr(start, slash == std::string::npos ? std::string::npos : slash - start))) return false;
+    if (!is_name(s.substr(start, slash == std::string::npos ? std::string::npos : slash - start)))
+      return false;
     if (slash == std::string::npos) return true;
     start = slash + 1;
   }
@@ -89,8 +90,7 @@ Netlist Netlist::load(const std::string& path) {
   return nl;
 }
 
-Netlist Netlist::parse(const std::string& text, const std::string& file_label,
-                       const std::string& base_dir) {
+Netlist Netlist::parse(const std::string& text, const std::string& file_label, const std::string& base_dir) {
   const json doc = parse_json_text(text, file_label);
   Netlist nl;
   nl.file_ = file_label;
@@ -107,10 +107,10 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
     d.error(file, "", "", "a netlist must be a JSON object, got " + show(doc));
     return;
   }
-  const std::vector<std::string> main_keys = {"$schema", "description", "include", "fluid",
+  const std::vector<std::string> main_keys = {"$schema",    "description", "include",   "fluid",
                                               "parameters", "subcircuits", "components"};
-  const std::vector<std::string> include_keys = {"$schema", "description", "include", "fluid",
-                                                 "parameters", "subcircuits"};
+  const std::vector<std::string> include_keys = {"$schema", "description", "include",
+                                                 "fluid",   "parameters",  "subcircuits"};
   check_keys(doc, is_main ? main_keys : include_keys, file, "", "",
              is_main ? "a netlist" : "an included file (it may hold fluid, parameters, subcircuits, include)",
              d);
@@ -139,9 +139,10 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
         bool cycle = false;
         for (const auto& s : stack) cycle = cycle || s == key;
         if (cycle) {
-          d.error(file, ptr, "", "include cycle: '" + p.string() +
-                                     "' is already being read (it includes itself, directly or "
-                                     "through the files it includes)");
+          d.error(file, ptr, "",
+                  "include cycle: '" + p.string() +
+                      "' is already being read (it includes itself, directly or "
+                      "through the files it includes)");
           continue;
         }
         json sub;
@@ -175,7 +176,8 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
   if (doc.contains("subcircuits")) {
     const json& subs = doc["subcircuits"];
     if (!subs.is_object()) {
-      d.error(file, "/subcircuits", "", "subcircuits must be an object {NAME: {ports, parameters, components}}");
+      d.error(file, "/subcircuits", "",
+              "subcircuits must be an object {NAME: {ports, parameters, components}}");
     } else {
       for (auto it = subs.begin(); it != subs.end(); ++it) {
         const std::string ptr = "/subcircuits/" + json_pointer_escape(it.key());
@@ -184,8 +186,9 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
           continue;
         }
         if (subcircuits_.count(it.key())) {
-          d.error(file, ptr, "", "sub-circuit '" + it.key() + "' is already defined in " +
-                                     subcircuits_[it.key()].file + ": " + subcircuits_[it.key()].pointer);
+          d.error(file, ptr, "",
+                  "sub-circuit '" + it.key() + "' is already defined in " + subcircuits_[it.key()].file +
+                      ": " + subcircuits_[it.key()].pointer);
           continue;
         }
         read_subcircuit(it.key(), it.value(), file, ptr, d);
@@ -195,8 +198,8 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
 
   if (doc.contains("fluid")) {
     if (has_fluid_) {
-      d.error(file, "/fluid", "", "fluid is already defined in " + fluid_file_ +
-                                      "; define it in one file only");
+      d.error(file, "/fluid", "",
+              "fluid is already defined in " + fluid_file_ + "; define it in one file only");
     } else if (!doc["fluid"].is_object()) {
       d.error(file, "/fluid", "", "fluid must be an object, got " + show(doc["fluid"]));
     } else {
@@ -219,8 +222,9 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
         components_.push_back({cs[i], file, "/components/" + std::to_string(i)});
     }
     if (!has_fluid_)
-      d.error(file, "", "", "missing key 'fluid' (density, kinematic_viscosity, bulk_modulus), "
-                            "here or in an included file");
+      d.error(file, "", "",
+              "missing key 'fluid' (density, kinematic_viscosity, bulk_modulus), "
+              "here or in an included file");
   }
 }
 
@@ -238,7 +242,8 @@ void Netlist::read_subcircuit(const std::string& name, const json& def, const st
   sc.pointer = ptr;
   if (def.contains("doc") && def["doc"].is_string()) sc.doc = def["doc"].get<std::string>();
   if (!def.contains("ports") || !def["ports"].is_array() || def["ports"].empty()) {
-    d.error(file, ptr, "sub-circuit '" + name + "'", "needs \"ports\": [NODE, ...], the nodes it shares with the outside");
+    d.error(file, ptr, "sub-circuit '" + name + "'",
+            "needs \"ports\": [NODE, ...], the nodes it shares with the outside");
   } else {
     for (std::size_t i = 0; i < def["ports"].size(); ++i) {
       const json& p = def["ports"][i];
@@ -261,10 +266,10 @@ void Netlist::read_subcircuit(const std::string& name, const json& def, const st
 }
 
 struct Expanded {
-  json c;                         // component with generated name and nodes
+  json c;  // component with generated name and nodes
   std::string file, pointer;
-  const ParameterTable* table;    // scope for "$NAME"
-  bool generated;                 // inside a sub-circuit instance
+  const ParameterTable* table;  // scope for "$NAME"
+  bool generated;               // inside a sub-circuit instance
 };
 
 // Flattens sub-circuit instances: an instance "I" of sub-circuit S gives
@@ -292,7 +297,8 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
   };
   for (const auto& e : entries) {
     const json& c = e.json;
-    const std::string type = c.is_object() && c.contains("type") && c["type"].is_string() ? c["type"].get<std::string>() : "";
+    const std::string type =
+        c.is_object() && c.contains("type") && c["type"].is_string() ? c["type"].get<std::string>() : "";
     auto sc_it = subcircuits_.find(type);
     if (sc_it == subcircuits_.end() || registry.find(type)) {
       if (c.is_object() && c.contains("name") && c["name"].is_string()) {
@@ -320,7 +326,8 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
     const SubcircuitDef& sc = sc_it->second;
     const std::string name = c.contains("name") && c["name"].is_string() ? c["name"].get<std::string>() : "";
     const std::string label = "sub-circuit " + type + " '" + prefix + name + "'";
-    check_keys(c, {"name", "type", "ports", "params", "doc"}, e.file, e.pointer, label, "a sub-circuit instance", d);
+    check_keys(c, {"name", "type", "ports", "params", "doc"}, e.file, e.pointer, label,
+               "a sub-circuit instance", d);
     if (!is_name(name)) {
       d.error(e.file, e.pointer + "/name", label, "an instance needs a name without spaces, '$' or '/'");
       continue;
@@ -332,7 +339,8 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
     }
     instance_names.emplace(name, e.pointer);
     if (std::find(stack.begin(), stack.end(), type) != stack.end() || stack.size() > 16) {
-      d.error(e.file, e.pointer + "/type", label, "sub-circuit '" + type + "' instantiates itself (" + join(stack, " -> ") + " -> " + type + ")");
+      d.error(e.file, e.pointer + "/type", label,
+              "sub-circuit '" + type + "' instantiates itself (" + join(stack, " -> ") + " -> " + type + ")");
       continue;
     }
     std::map<std::string, std::string> inner_ports;
@@ -342,14 +350,16 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
     for (auto it = ports.begin(); it != ports.end(); ++it)
       if (std::find(sc.ports.begin(), sc.ports.end(), it.key()) == sc.ports.end())
         d.error(e.file, e.pointer + "/ports/" + json_pointer_escape(it.key()), label,
-                "unknown port '" + it.key() + "'" + did_you_mean(it.key(), sc.ports) + "; " + type + " has ports " + join(sc.ports));
+                "unknown port '" + it.key() + "'" + did_you_mean(it.key(), sc.ports) + "; " + type +
+                    " has ports " + join(sc.ports));
     bool ok = true;
     for (const auto& p : sc.ports) {
       if (!ports.contains(p)) {
         if (c.contains("ports")) d.error(e.file, e.pointer + "/ports", label, "missing port '" + p + "'");
         ok = false;
       } else if (!ports[p].is_string() || !is_name(ports[p].get<std::string>())) {
-        d.error(e.file, e.pointer + "/ports/" + json_pointer_escape(p), label, "port " + p + " must name a node");
+        d.error(e.file, e.pointer + "/ports/" + json_pointer_escape(p), label,
+                "port " + p + " must name a node");
         ok = false;
       } else {
         inner_ports[p] = rename(ports[p].get<std::string>());
@@ -369,8 +379,10 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
         for (auto it = c["params"].begin(); it != c["params"].end(); ++it) {
           const std::string pp = e.pointer + "/params/" + json_pointer_escape(it.key());
           if (!sc.parameters.count(it.key())) {
-            d.error(e.file, pp, label, "unknown parameter '" + it.key() + "'" + did_you_mean(it.key(), declared) +
-                                           (declared.empty() ? "; " + type + " declares none" : "; " + type + " declares " + join(declared)));
+            d.error(e.file, pp, label,
+                    "unknown parameter '" + it.key() + "'" + did_you_mean(it.key(), declared) +
+                        (declared.empty() ? "; " + type + " declares none"
+                                          : "; " + type + " declares " + join(declared)));
             ok = false;
             continue;
           }
@@ -437,8 +449,7 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
       return entry.generated ? is_path_name(n) : is_name(n);
     };
     if (!c.is_object()) {
-      d.error(file, ptr, "", "a component must be an object {name, type, ports, params}, got " +
-                                 show(c));
+      d.error(file, ptr, "", "a component must be an object {name, type, ports, params}, got " + show(c));
       continue;
     }
     const std::size_t errors_before = d.size();
@@ -447,8 +458,8 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
     if (!c.contains("name")) {
       d.error(file, ptr, "", "missing key 'name'");
     } else if (!c["name"].is_string() || !valid_name(c["name"].get<std::string>())) {
-      d.error(file, ptr + "/name", "", "name = " + show(c["name"]) +
-                                           " must be a non-empty string without spaces, '$' or '/'");
+      d.error(file, ptr + "/name", "",
+              "name = " + show(c["name"]) + " must be a non-empty string without spaces, '$' or '/'");
     } else {
       name = c["name"].get<std::string>();
       const auto first = names.emplace(name, ptr);
@@ -496,8 +507,8 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
         for (const auto& p : port_names) known = known || p == it.key();
         if (!known)
           d.error(file, ptr + "/ports/" + json_pointer_escape(it.key()), label,
-                  "unknown port '" + it.key() + "'" + did_you_mean(it.key(), port_names) + "; " +
-                      type_name + " has ports " + join(port_names));
+                  "unknown port '" + it.key() + "'" + did_you_mean(it.key(), port_names) + "; " + type_name +
+                      " has ports " + join(port_names));
       }
       for (std::size_t i = 0; i < type->ports.size(); ++i) {
         const std::string& pn = type->ports[i].name;

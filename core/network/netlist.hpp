@@ -15,9 +15,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <hydronet/base/parameter.hpp>
 #include <hydronet/network/fluid.hpp>
 #include <hydronet/network/network.hpp>
-#include <hydronet/base/parameter.hpp>
 #include <hydronet/network/registry.hpp>
 
 namespace hydronet {
@@ -73,9 +73,8 @@ class Netlist {
               const std::map<std::string, std::string>& port_map, const ParameterTable* table,
               std::vector<std::string>& stack, std::deque<ParameterTable>& tables, std::vector<Expanded>& out,
               Diagnostics& diags, const Registry& registry) const;
-  void read_document(const nlohmann::json& doc, const std::string& file,
-                     const std::string& base_dir, bool is_main, std::vector<std::string>& stack,
-                     Diagnostics& diags);
+  void read_document(const nlohmann::json& doc, const std::string& file, const std::string& base_dir,
+                     bool is_main, std::vector<std::string>& stack, Diagnostics& diags);
 
   std::string file_;
   std::vector<std::string> files_;

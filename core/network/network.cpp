@@ -41,8 +41,7 @@ void Network::assemble_sources(cplx* rhs) const {
 }
 
 bool Network::has_sources() const {
-  return std::any_of(components_.begin(), components_.end(),
-                     [](const auto& c) { return c->is_source(); });
+  return std::any_of(components_.begin(), components_.end(), [](const auto& c) { return c->is_source(); });
 }
 
 bool Network::assemble_gc(double* g, double* c, std::string* culprit) const {
@@ -87,9 +86,8 @@ class BuilderContext : public SetupContext {
   }
   int port(std::size_t i) const override { return ports_->at(i); }
   int add_unknown(const std::string& suffix, UnknownKind kind) override {
-    const Domain d = (kind == UnknownKind::Displacement || kind == UnknownKind::Force)
-                         ? Domain::Mechanical
-                         : Domain::Hydraulic;
+    const Domain d = (kind == UnknownKind::Displacement || kind == UnknownKind::Force) ? Domain::Mechanical
+                                                                                       : Domain::Hydraulic;
     unknowns_.push_back({component_->name() + "." + suffix, kind, d, false});
     return static_cast<int>(unknowns_.size()) - 1;
   }
@@ -128,8 +126,8 @@ Network NetworkBuilder::finish(const std::string& file) {
         const int idx = static_cast<int>(net.unknowns_.size());
         net.node_index_[node] = idx;
         const bool mech = p.port_domains[i] == Domain::Mechanical;
-        net.unknowns_.push_back({node, mech ? UnknownKind::Displacement : UnknownKind::Pressure,
-                                 p.port_domains[i], true});
+        net.unknowns_.push_back(
+            {node, mech ? UnknownKind::Displacement : UnknownKind::Pressure, p.port_domains[i], true});
         first_user[node] = p.component->label();
       } else if (net.unknowns_[it->second].domain != p.port_domains[i]) {
         diags.error(file, "", p.component->label(),

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include <hydronet/network/component.hpp>
 #include <hydronet/base/diagnostics.hpp>
+#include <hydronet/network/component.hpp>
 
 namespace hydronet {
 
@@ -21,7 +21,7 @@ struct UnknownInfo {
   std::string name;  // node name, or "<component>.<suffix>" for internal unknowns
   UnknownKind kind;
   Domain domain;
-  bool is_node;      // a named node (a junction of ports)
+  bool is_node;  // a named node (a junction of ports)
 };
 
 // Compressed sparse column pattern of the n x n system matrix.

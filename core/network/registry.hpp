@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include <hydronet/base/parameter.hpp>
 #include <hydronet/network/component.hpp>
 #include <hydronet/network/fluid.hpp>
-#include <hydronet/base/parameter.hpp>
 
 namespace hydronet {
 
@@ -44,8 +44,12 @@ class ComponentContext {
  public:
   ComponentContext(std::string name, const ParamValues& params, const Fluid& fluid,
                    const BuildOptions& options, Where where, Diagnostics& diags)
-      : name_(std::move(name)), params_(params), fluid_(fluid), options_(options),
-        where_(std::move(where)), diags_(diags) {}
+      : name_(std::move(name)),
+        params_(params),
+        fluid_(fluid),
+        options_(options),
+        where_(std::move(where)),
+        diags_(diags) {}
   const std::string& name() const { return name_; }
   const ParamValues& params() const { return params_; }
   const Fluid& fluid() const { return fluid_; }
@@ -68,9 +72,9 @@ class ComponentContext {
 using ComponentFactory = std::function<std::unique_ptr<Component>(ComponentContext&)>;
 
 struct ComponentType {
-  std::string name;      // "Pipe"
-  std::string summary;   // one line
-  std::string equations; // model, sign convention, reference (Markdown)
+  std::string name;       // "Pipe"
+  std::string summary;    // one line
+  std::string equations;  // model, sign convention, reference (Markdown)
   std::vector<PortSpec> ports;
   std::vector<ParamSpec> params;
   ComponentFactory create;  // returns nullptr after reporting through ctx.error

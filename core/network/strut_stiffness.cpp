@@ -13,7 +13,8 @@ std::vector<std::string> mechanical_nodes(const Network& network) {
   return out;
 }
 
-StrutStiffness::StrutStiffness(const Network& network, const std::vector<std::string>& struts, SolverKind kind)
+StrutStiffness::StrutStiffness(const Network& network, const std::vector<std::string>& struts,
+                               SolverKind kind)
     : network_(network) {
   Diagnostics d;
   const std::vector<std::string> mech = mechanical_nodes(network);
@@ -21,8 +22,9 @@ StrutStiffness::StrutStiffness(const Network& network, const std::vector<std::st
   for (const auto& name : struts) {
     const int idx = network.node_index(name);
     if (idx < 0) {
-      d.error("", "", "", "strut '" + name + "': no such node" + did_you_mean(name, mech) +
-                              "; mechanical nodes: " + join(mech));
+      d.error("", "", "",
+              "strut '" + name + "': no such node" + did_you_mean(name, mech) +
+                  "; mechanical nodes: " + join(mech));
     } else if (network.unknowns()[idx].domain != Domain::Mechanical) {
       d.error("", "", "", "strut '" + name + "' is a hydraulic node, not a mechanical port");
     } else if (!seen.insert(name).second) {
@@ -50,8 +52,10 @@ StrutStiffness::StrutStiffness(const Network& network, const std::vector<std::st
   values_.resize(p.nnz());
   saved_.resize(p.nnz());
   rhs_.resize(static_cast<std::size_t>(p.n) * struts_.size());
-  if (kind == SolverKind::Klu) solver_ = std::make_unique<KluSolver>();
-  else solver_ = std::make_unique<DenseSolver>();
+  if (kind == SolverKind::Klu)
+    solver_ = std::make_unique<KluSolver>();
+  else
+    solver_ = std::make_unique<DenseSolver>();
   solver_->analyze(p);
 }
 
@@ -69,9 +73,9 @@ void StrutStiffness::compute(cplx s, Eigen::MatrixXcd& k) {
   if (!st.ok) {
     std::string where;
     if (st.singular_unknown >= 0) where = " at '" + network_.unknowns()[st.singular_unknown].name + "'";
-    throw SingularError("with its struts held, the network is singular at f = " +
-                        format_number(std::abs(s) / (2.0 * M_PI)) + " Hz" + where +
-                        ": a part of it has no defined pressure or flow");
+    throw SingularError(
+        "with its struts held, the network is singular at f = " + format_number(std::abs(s) / (2.0 * M_PI)) +
+        " Hz" + where + ": a part of it has no defined pressure or flow");
   }
   std::fill(rhs_.begin(), rhs_.end(), cplx(0.0));
   for (int j = 0; j < ns; ++j) rhs_[static_cast<std::size_t>(j) * n + struts_[j]] = 1.0;

@@ -37,9 +37,9 @@ class StrutStiffness {
   const Network& network_;
   std::unique_ptr<LinearSolver> solver_;
   std::vector<int> struts_;
-  std::vector<int> row_of_strut_;       // unknown -> strut index or -1
-  std::vector<int> strut_positions_;    // pattern positions in strut rows
-  std::vector<int> diag_position_;      // per strut
+  std::vector<int> row_of_strut_;     // unknown -> strut index or -1
+  std::vector<int> strut_positions_;  // pattern positions in strut rows
+  std::vector<int> diag_position_;    // per strut
   std::vector<cplx> values_, saved_, rhs_;
 };
 

@@ -44,8 +44,9 @@ void check_finite(const Eigen::MatrixXcd& x, cplx s) {
   // Partial-pivoting LU does not report singularity; a DOF nothing restrains
   // shows up as non-finite values.
   if (!x.allFinite())
-    throw SingularError("the vehicle's dynamic stiffness is singular at f = " + format_number(std::abs(s) / (2 * M_PI)) +
-                        " Hz (a DOF that no spring, damper, mass or strut acts on?)");
+    throw SingularError(
+        "the vehicle's dynamic stiffness is singular at f = " + format_number(std::abs(s) / (2 * M_PI)) +
+        " Hz (a DOF that no spring, damper, mass or strut acts on?)");
 }
 }  // namespace
 
@@ -102,15 +103,16 @@ MonolithicResponse::MonolithicResponse(const SystemModel& system, SolverKind kin
           entries.emplace_back(f, i);  // -G_a x in the constraint row
           entry_const.push_back(-g[i]);
         }
-      entries.emplace_back(node, f);   // -f in the strut node's row
+      entries.emplace_back(node, f);  // -f in the strut node's row
       entry_const.push_back(-1.0);
-      entries.emplace_back(f, node);   // +delta in the constraint row
+      entries.emplace_back(f, node);  // +delta in the constraint row
       entry_const.push_back(1.0);
     }
   }
   // CSC (entries are unique by construction).
   std::vector<std::vector<std::pair<int, int>>> cols(nt);
-  for (std::size_t e = 0; e < entries.size(); ++e) cols[entries[e].second].emplace_back(entries[e].first, static_cast<int>(e));
+  for (std::size_t e = 0; e < entries.size(); ++e)
+    cols[entries[e].second].emplace_back(entries[e].first, static_cast<int>(e));
   pattern_.n = nt;
   pattern_.col_ptr.assign(nt + 1, 0);
   std::vector<int> pos_of_entry(entries.size());
@@ -129,8 +131,10 @@ MonolithicResponse::MonolithicResponse(const SystemModel& system, SolverKind kin
   }
   for (std::size_t e = n_veh + net_to_big_.size(); e < entries.size(); ++e)
     constant_.emplace_back(pos_of_entry[e], entry_const[e]);
-  if (kind == SolverKind::Klu) solver_ = std::make_unique<KluSolver>();
-  else solver_ = std::make_unique<DenseSolver>();
+  if (kind == SolverKind::Klu)
+    solver_ = std::make_unique<KluSolver>();
+  else
+    solver_ = std::make_unique<DenseSolver>();
   solver_->analyze(pattern_);
   net_values_.resize(net ? net->pattern().nnz() : 0);
   values_.resize(pattern_.nnz());

@@ -56,10 +56,10 @@ class MonolithicResponse {
   const SystemModel& sys_;
   int n_ = 0, nh_ = 0, na_ = 0;
   SparsePattern pattern_;
-  std::vector<int> net_to_big_;                  // network value position -> big position
-  std::vector<std::array<int, 2>> veh_;          // (i, j) -> position in veh_pos_
+  std::vector<int> net_to_big_;          // network value position -> big position
+  std::vector<std::array<int, 2>> veh_;  // (i, j) -> position in veh_pos_
   std::vector<int> veh_pos_;
-  std::vector<std::pair<int, double>> constant_; // position, value (coupling terms)
+  std::vector<std::pair<int, double>> constant_;  // position, value (coupling terms)
   std::unique_ptr<LinearSolver> solver_;
   std::vector<cplx> net_values_, values_, rhs_;
 };

@@ -74,9 +74,9 @@ std::vector<Mode> compute_modes(const VehicleModel& vehicle, const Network* netw
 
   // Network blocks: G_h, C_h dense over all unknowns.
   int nh_all = 0;
-  std::vector<int> hyd;           // network unknowns kept as h
-  std::vector<int> strut_of(0);   // network unknown -> attachment index or -1
-  MatrixXd gh, ch, gmap;          // gmap: attachment k -> row g_k^T
+  std::vector<int> hyd;          // network unknowns kept as h
+  std::vector<int> strut_of(0);  // network unknown -> attachment index or -1
+  MatrixXd gh, ch, gmap;         // gmap: attachment k -> row g_k^T
   if (network) {
     nh_all = network->size();
     const SparsePattern& p = network->pattern();
@@ -102,7 +102,8 @@ std::vector<Mode> compute_modes(const VehicleModel& vehicle, const Network* netw
     for (int i = 0; i < nh_all; ++i)
       if (strut_of[i] < 0) {
         if (network->unknowns()[i].domain == Domain::Mechanical)
-          throw InputError("mechanical node '" + network->unknowns()[i].name + "' is not attached to the vehicle");
+          throw InputError("mechanical node '" + network->unknowns()[i].name +
+                           "' is not attached to the vehicle");
         hyd.push_back(i);
       }
     // Strut rows: force f_k = sum_c (G + sC)[k, c] u_c acts on the vehicle as -g_k f_k.
@@ -161,9 +162,11 @@ std::vector<Mode> compute_modes(const VehicleModel& vehicle, const Network* netw
       // A strut on the DOF couples it to the network (forces from pressures,
       // flows from its rate): no static condensation; the DAE reduction below
       // treats v_j as the multiplier of the constraint 0 = -K_j. x + forces.
-      if (!a.row(n + j).segment(2 * n, nh).isZero(0.0) || !a.col(n + j).segment(2 * n, nh).isZero(0.0)) continue;
+      if (!a.row(n + j).segment(2 * n, nh).isZero(0.0) || !a.col(n + j).segment(2 * n, nh).isZero(0.0))
+        continue;
       if (stiff(j, j) == 0.0)
-        throw InputError("massless DOF '" + vehicle.dofs[j] + "' has neither damping nor a stiffness of its own");
+        throw InputError("massless DOF '" + vehicle.dofs[j] +
+                         "' has neither damping nor a stiffness of its own");
       condensed.push_back(j);
       keep[j] = false;
       keep[n + j] = false;
@@ -293,8 +296,9 @@ std::vector<Mode> compute_modes(const VehicleModel& vehicle, const Network* netw
       Eigen::FullPivLU<MatrixXd> klu(c * einv_b);
       klu.setThreshold(1e-11);
       if (!klu.isInvertible())
-        throw InputError("the algebraic part of the coupled system is singular (a floating part, or a loop of "
-                         "ideal connections?)");
+        throw InputError(
+            "the algebraic part of the coupled system is singular (a floating part, or a loop of "
+            "ideal connections?)");
       const MatrixXd mu_map = -klu.solve(c * einv_a);
       a_dd += b * mu_map;
       recover += v2 * mu_map;
@@ -320,11 +324,13 @@ std::vector<Mode> compute_modes(const VehicleModel& vehicle, const Network* netw
     Eigen::VectorXcd za;
     if (recover.size()) za = recover.cast<std::complex<double>>() * zd;
     // Back to physical variables.
-    for (std::size_t i = 0; i < dif_var.size(); ++i) zd[static_cast<Eigen::Index>(i)] *= var_scale[dif_var[i]];
+    for (std::size_t i = 0; i < dif_var.size(); ++i)
+      zd[static_cast<Eigen::Index>(i)] *= var_scale[dif_var[i]];
     for (std::size_t i = 0; i < alg_var.size() && za.size() > 0; ++i)
       za[static_cast<Eigen::Index>(i)] *= var_scale[alg_var[i]];
     Eigen::VectorXcd x(n);
-    for (int j = 0; j < n; ++j) x[j] = pos_dif[j] >= 0 ? zd[pos_dif[j]] : (pos_alg[j] >= 0 ? za[pos_alg[j]] : 0.0);
+    for (int j = 0; j < n; ++j)
+      x[j] = pos_dif[j] >= 0 ? zd[pos_dif[j]] : (pos_alg[j] >= 0 ? za[pos_alg[j]] : 0.0);
     if (!condensed.empty()) {
       // K_cc x_c = -K_c,rest x_rest, all condensed DOFs together.
       const int nc = static_cast<int>(condensed.size());
@@ -376,7 +382,8 @@ std::vector<Mode> compute_modes(const VehicleModel& vehicle, const Network* netw
     for (int j = 0; j < n; ++j) m.shape.push_back(x[j] / ref);
     modes.push_back(m);
   }
-  std::sort(modes.begin(), modes.end(), [](const Mode& l, const Mode& r) { return l.frequency_hz < r.frequency_hz; });
+  std::sort(modes.begin(), modes.end(),
+            [](const Mode& l, const Mode& r) { return l.frequency_hz < r.frequency_hz; });
   return modes;
 }
 

@@ -82,7 +82,8 @@ std::vector<OutputDef> standard_outputs(const VehicleModel& v) {
 Eigen::RowVectorXcd evaluate_output(const OutputDef& d, std::complex<double> s, const Eigen::MatrixXcd& x) {
   const Eigen::VectorXcd c = d.c0.cast<std::complex<double>>() + s * d.c1.cast<std::complex<double>>() +
                              (s * s) * d.c2.cast<std::complex<double>>();
-  return c.transpose() * x + (d.w0.cast<std::complex<double>>() + s * d.w1.cast<std::complex<double>>()).transpose();
+  return c.transpose() * x +
+         (d.w0.cast<std::complex<double>>() + s * d.w1.cast<std::complex<double>>()).transpose();
 }
 
 }  // namespace hydronet

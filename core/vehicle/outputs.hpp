@@ -22,7 +22,7 @@ namespace hydronet {
 
 struct OutputDef {
   std::string name;
-  std::string unit;  // of the output per metre of road input
+  std::string unit;            // of the output per metre of road input
   Eigen::VectorXd c0, c1, c2;  // on X, for s^0, s^1, s^2
   Eigen::VectorXd w0, w1;      // on the road input
 };

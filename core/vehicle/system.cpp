@@ -28,8 +28,8 @@ System System::load(const std::string& path) {
     s.vehicle_ = Vehicle::load(path);
     return s;
   }
-  const std::vector<std::string> keys{"$schema", "description", "vehicle", "netlist", "attach",
-                                      "parameters", "operating_point", "modes"};
+  const std::vector<std::string> keys{"$schema", "description", "vehicle",         "netlist",
+                                      "attach",  "parameters",  "operating_point", "modes"};
   for (auto it = doc.begin(); it != doc.end(); ++it) {
     bool ok = false;
     for (const auto& k : keys) ok = ok || k == it.key();
@@ -53,12 +53,15 @@ System System::load(const std::string& path) {
       throw InputError(path + ": a system with a netlist needs \"attach\": {NETLIST_NODE: VEHICLE_STRUT}");
   }
   if (doc.contains("attach")) {
-    if (!s.netlist_) d.error(path, "/attach", "", "attach given without a netlist");
-    else if (!doc["attach"].is_object()) d.error(path, "/attach", "", "attach must be an object {NODE: STRUT}");
+    if (!s.netlist_)
+      d.error(path, "/attach", "", "attach given without a netlist");
+    else if (!doc["attach"].is_object())
+      d.error(path, "/attach", "", "attach must be an object {NODE: STRUT}");
     else
       for (auto it = doc["attach"].begin(); it != doc["attach"].end(); ++it) {
         if (!it->is_string())
-          d.error(path, "/attach/" + json_pointer_escape(it.key()), "", "the vehicle strut must be a string name");
+          d.error(path, "/attach/" + json_pointer_escape(it.key()), "",
+                  "the vehicle strut must be a string name");
         else
           s.attach_.emplace_back(it.key(), it->get<std::string>());
       }
@@ -82,15 +85,16 @@ System System::load(const std::string& path) {
   }
   if (doc.contains("modes")) {
     const json& m = doc["modes"];
-    if (!m.is_object() || (m.contains("lumped_segments") &&
-                           !(m["lumped_segments"].is_number_integer() && m["lumped_segments"].get<int>() >= 1)))
+    if (!m.is_object() || (m.contains("lumped_segments") && !(m["lumped_segments"].is_number_integer() &&
+                                                              m["lumped_segments"].get<int>() >= 1)))
       d.error(path, "/modes", "", "modes must be {\"lumped_segments\": integer >= 1}");
     else if (m.contains("lumped_segments"))
       s.lumped_segments_ = m["lumped_segments"].get<int>();
   }
   d.throw_if_any();
   if (doc.contains("parameters")) {
-    if (!doc["parameters"].is_object()) throw InputError(path + ": /parameters: must be an object of NAME: number");
+    if (!doc["parameters"].is_object())
+      throw InputError(path + ": /parameters: must be an object of NAME: number");
     for (auto it = doc["parameters"].begin(); it != doc["parameters"].end(); ++it) {
       if (!it->is_number())
         d.error(path, "/parameters/" + json_pointer_escape(it.key()), "", "the override must be a number");
@@ -129,8 +133,8 @@ void System::set(const std::string& name, double value) {
     if (netlist_)
       for (const auto& kv : netlist_->parameters()) names.push_back(kv.first);
     for (const auto& kv : vehicle_.parameters()) names.push_back(kv.first);
-    throw InputError(file_ + ": --set " + name + ": neither the netlist nor the vehicle defines '" + name + "'" +
-                     did_you_mean(name, names) + "; defined: " + join(names));
+    throw InputError(file_ + ": --set " + name + ": neither the netlist nor the vehicle defines '" + name +
+                     "'" + did_you_mean(name, names) + "; defined: " + join(names));
   }
 }
 
@@ -168,19 +172,22 @@ SystemModel System::build(const Registry& registry, const BuildOptions& options)
     a.node = node;
     a.strut = m.vehicle.strut_index(strut);
     if (std::find(mech.begin(), mech.end(), node) == mech.end())
-      d.error(file_, ptr, "", "'" + node + "' is not a mechanical node of " + netlist_->file() +
-                                  did_you_mean(node, mech) + "; mechanical nodes: " + join(mech));
+      d.error(file_, ptr, "",
+              "'" + node + "' is not a mechanical node of " + netlist_->file() + did_you_mean(node, mech) +
+                  "; mechanical nodes: " + join(mech));
     if (a.strut < 0) {
       std::vector<std::string> names;
       for (const auto& s : m.vehicle.struts) names.push_back(s.name);
-      d.error(file_, ptr, "", "'" + strut + "' is not a strut of " + m.vehicle.file + did_you_mean(strut, names) +
-                                  "; struts: " + join(names));
+      d.error(file_, ptr, "",
+              "'" + strut + "' is not a strut of " + m.vehicle.file + did_you_mean(strut, names) +
+                  "; struts: " + join(names));
     }
     attached.insert(node);
     m.attachments.push_back(a);
   }
   for (const auto& n : mech)
-    if (!attached.count(n)) d.error(file_, "/attach", "", "mechanical node '" + n + "' of the netlist is not attached");
+    if (!attached.count(n))
+      d.error(file_, "/attach", "", "mechanical node '" + n + "' of the netlist is not attached");
   d.throw_if_any();
   return m;
 }

@@ -26,8 +26,8 @@ struct OperatingPoint {
 };
 
 struct Attachment {
-  std::string node;   // mechanical node of the netlist
-  int strut = -1;     // index into VehicleModel::struts
+  std::string node;  // mechanical node of the netlist
+  int strut = -1;    // index into VehicleModel::struts
 };
 
 // A loaded system with its models built (immutable).
@@ -35,9 +35,9 @@ struct SystemModel {
   std::string file;
   std::string description;
   VehicleModel vehicle;
-  std::shared_ptr<const Network> network;          // frequency-domain network (may be null)
-  std::shared_ptr<const Network> lumped_network;   // lumped realisation for modes (may be null)
-  std::vector<Attachment> attachments;             // one per netlist mechanical node
+  std::shared_ptr<const Network> network;         // frequency-domain network (may be null)
+  std::shared_ptr<const Network> lumped_network;  // lumped realisation for modes (may be null)
+  std::vector<Attachment> attachments;            // one per netlist mechanical node
   OperatingPoint operating_point;
   int lumped_segments = 4;
   bool has_network() const { return network != nullptr; }

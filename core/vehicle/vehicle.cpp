@@ -61,7 +61,9 @@ Vehicle Vehicle::parse(const std::string& text, const std::string& file_label) {
 void Vehicle::set(const std::string& name, double value) {
   set_parameter(parameters_, file_, name, value, "the vehicle");
 }
-void Vehicle::set_from_string(const std::string& a) { set_parameter_from_string(parameters_, file_, a, "the vehicle"); }
+void Vehicle::set_from_string(const std::string& a) {
+  set_parameter_from_string(parameters_, file_, a, "the vehicle");
+}
 
 namespace {
 
@@ -76,8 +78,9 @@ void check_keys(const json& obj, const std::vector<std::string>& allowed, const 
     bool ok = false;
     for (const auto& a : allowed) ok = ok || a == it.key();
     if (!ok)
-      d.error(file, ptr + "/" + json_pointer_escape(it.key()), label,
-              "unknown key '" + it.key() + "'" + did_you_mean(it.key(), allowed) + "; allowed: " + join(allowed));
+      d.error(
+          file, ptr + "/" + json_pointer_escape(it.key()), label,
+          "unknown key '" + it.key() + "'" + did_you_mean(it.key(), allowed) + "; allowed: " + join(allowed));
   }
 }
 
@@ -113,7 +116,9 @@ class Reader {
       d_.error(file_, "", "", "a vehicle file must be a JSON object, got " + show(doc_));
       return m;
     }
-    check_keys(doc_, {"$schema", "description", "parameters", "bodies", "elements", "road_inputs", "struts", "wheel_stations"},
+    check_keys(doc_,
+               {"$schema", "description", "parameters", "bodies", "elements", "road_inputs", "struts",
+                "wheel_stations"},
                file_, "", "", d_);
     if (doc_.contains("description") && doc_["description"].is_string())
       m.description = doc_["description"].get<std::string>();
@@ -173,7 +178,8 @@ class Reader {
         continue;
       }
       p.name = b.contains("name") && b["name"].is_string() ? b["name"].get<std::string>() : "";
-      if (p.name.empty()) d_.error(file_, p.ptr, "", "a body needs a non-empty string 'name'");
+      if (p.name.empty())
+        d_.error(file_, p.ptr, "", "a body needs a non-empty string 'name'");
       else if (!names.insert(p.name).second)
         d_.error(file_, p.ptr + "/name", "", "duplicate body name '" + p.name + "' ('ground' is reserved)");
       p.kind = b.contains("kind") && b["kind"].is_string() ? b["kind"].get<std::string>() : "";
@@ -184,18 +190,22 @@ class Reader {
                    p.ptr, p.label, d_);
         p.dof = {-1, -1, -1};
         if (!b.contains("dofs") || !b["dofs"].is_object() || b["dofs"].empty()) {
-          d_.error(file_, p.ptr, p.label, "a rigid body needs \"dofs\": {\"heave\": NAME, \"pitch\": NAME, \"roll\": NAME} (any subset)");
+          d_.error(
+              file_, p.ptr, p.label,
+              "a rigid body needs \"dofs\": {\"heave\": NAME, \"pitch\": NAME, \"roll\": NAME} (any subset)");
         } else {
           check_keys(b["dofs"], {"heave", "pitch", "roll"}, file_, p.ptr + "/dofs", p.label, d_);
           const char* c[3] = {"heave", "pitch", "roll"};
           for (int k = 0; k < 3; ++k)
-            if (b["dofs"].contains(c[k])) p.dof[k] = declare_dof(b["dofs"][c[k]], p.ptr + "/dofs/" + c[k], p.label);
+            if (b["dofs"].contains(c[k]))
+              p.dof[k] = declare_dof(b["dofs"][c[k]], p.ptr + "/dofs/" + c[k], p.label);
         }
       } else if (p.kind == "axle") {
         check_keys(b, {"name", "kind", "mass", "roll_inertia", "left", "right"}, file_, p.ptr, p.label, d_);
         for (const char* side : {"left", "right"}) {
           if (!b.contains(side) || !b[side].is_object() || !b[side].contains("dof")) {
-            d_.error(file_, p.ptr, p.label, std::string("an axle needs \"") + side + "\": {\"dof\": NAME, \"y\": m}");
+            d_.error(file_, p.ptr, p.label,
+                     std::string("an axle needs \"") + side + "\": {\"dof\": NAME, \"y\": m}");
             p.dof.push_back(-1);
           } else {
             check_keys(b[side], {"dof", "y"}, file_, p.ptr + "/" + side, p.label, d_);
@@ -209,11 +219,12 @@ class Reader {
       } else if (p.kind == "beam") {
         check_keys(b, {"name", "kind", "mass", "pitch_inertia", "pivot", "dof"}, file_, p.ptr, p.label, d_);
         p.dof = {b.contains("dof") ? declare_dof(b["dof"], p.ptr + "/dof", p.label) : -1};
-        if (!b.contains("dof")) d_.error(file_, p.ptr, p.label, "a beam needs \"dof\": NAME (its pitch angle)");
+        if (!b.contains("dof"))
+          d_.error(file_, p.ptr, p.label, "a beam needs \"dof\": NAME (its pitch angle)");
       } else {
         d_.error(file_, p.ptr + "/kind", p.label,
-                 "kind = " + show(b.contains("kind") ? b["kind"] : json()) + " must be one of: " + join(kinds) +
-                     (p.kind.empty() ? "" : did_you_mean(p.kind, kinds)));
+                 "kind = " + show(b.contains("kind") ? b["kind"] : json()) +
+                     " must be one of: " + join(kinds) + (p.kind.empty() ? "" : did_you_mean(p.kind, kinds)));
         continue;
       }
       pend.push_back(p);
@@ -228,8 +239,12 @@ class Reader {
     };
     const std::vector<ParamSpec> inertia = {
         ParamSpec::real("mass", "kg", "mass").with_default(0.0).at_least(0),
-        ParamSpec::real("pitch_inertia", "kg m^2", "pitch inertia about the reference point").with_default(0.0).at_least(0),
-        ParamSpec::real("roll_inertia", "kg m^2", "roll inertia about the reference point").with_default(0.0).at_least(0),
+        ParamSpec::real("pitch_inertia", "kg m^2", "pitch inertia about the reference point")
+            .with_default(0.0)
+            .at_least(0),
+        ParamSpec::real("roll_inertia", "kg m^2", "roll inertia about the reference point")
+            .with_default(0.0)
+            .at_least(0),
         ParamSpec::real("x", "m", "reference point x").with_default(0.0),
         ParamSpec::real("y", "m", "reference point y").with_default(0.0)};
     // Second pass, in order: a beam's parent must come before it.
@@ -252,12 +267,15 @@ class Reader {
         k.roll = unit(p.dof[2]);
       } else if (p.kind == "axle") {
         const std::vector<ParamSpec> ys = {ParamSpec::real("y", "m", "wheel-station y")};
-        const ParamValues yl = read_fields(ys, b.value("left", json::object()), file_, p.ptr + "/left", p.label, table_, d_);
-        const ParamValues yr = read_fields(ys, b.value("right", json::object()), file_, p.ptr + "/right", p.label, table_, d_);
+        const ParamValues yl =
+            read_fields(ys, b.value("left", json::object()), file_, p.ptr + "/left", p.label, table_, d_);
+        const ParamValues yr =
+            read_fields(ys, b.value("right", json::object()), file_, p.ptr + "/right", p.label, table_, d_);
         const double l = yl.real("y"), r = yr.real("y");
         if (!(l > r)) {
-          d_.error(file_, p.ptr + "/left/y", p.label, "left y = " + format_number(l) +
-                                                          " must exceed right y = " + format_number(r) + " (y points left)");
+          d_.error(file_, p.ptr + "/left/y", p.label,
+                   "left y = " + format_number(l) + " must exceed right y = " + format_number(r) +
+                       " (y points left)");
         } else {
           // z(y) interpolates the two hops: heave and roll at the axle centre.
           k.y0 = 0.5 * (l + r);
@@ -272,8 +290,9 @@ class Reader {
           d_.error(file_, p.ptr, p.label, "a beam needs \"pivot\": {\"body\": PARENT, \"x\": m, \"y\": m}");
         } else {
           const Eigen::VectorXd piv = point(b["pivot"], p.ptr + "/pivot", p.label);
-          const ParamValues pv = read_fields({ParamSpec::real("x", "m", "pivot x"), ParamSpec::real("y", "m", "pivot y").with_default(0.0)},
-                                             b["pivot"], file_, p.ptr + "/pivot", p.label, table_, d_);
+          const ParamValues pv = read_fields(
+              {ParamSpec::real("x", "m", "pivot x"), ParamSpec::real("y", "m", "pivot y").with_default(0.0)},
+              b["pivot"], file_, p.ptr + "/pivot", p.label, table_, d_);
           k.x0 = pv.real("x");
           k.y0 = pv.real("y");
           k.heave = piv;
@@ -283,10 +302,12 @@ class Reader {
       }
       // Inertia only in the coordinates the body can move in.
       mass_ += v.real("mass") * k.heave * k.heave.transpose();
-      if (k.has_pitch) mass_ += v.real("pitch_inertia") * k.pitch * k.pitch.transpose();
+      if (k.has_pitch)
+        mass_ += v.real("pitch_inertia") * k.pitch * k.pitch.transpose();
       else if (v.real("pitch_inertia") > 0 && b.contains("pitch_inertia"))
         d_.error(file_, p.ptr + "/pitch_inertia", p.label, "the body has no pitch DOF; remove pitch_inertia");
-      if (k.has_roll) mass_ += v.real("roll_inertia") * k.roll * k.roll.transpose();
+      if (k.has_roll)
+        mass_ += v.real("roll_inertia") * k.roll * k.roll.transpose();
       else if (v.real("roll_inertia") > 0 && b.contains("roll_inertia"))
         d_.error(file_, p.ptr + "/roll_inertia", p.label, "the body has no roll DOF; remove roll_inertia");
       bodies_[p.name] = k;
@@ -311,8 +332,9 @@ class Reader {
     if (it == bodies_.end()) {
       std::vector<std::string> names{"ground"};
       for (const auto& kv : bodies_) names.push_back(kv.first);
-      d_.error(file_, ptr + "/body", label, "no body named '" + body + "'" + did_you_mean(body, names) +
-                                                " (a beam's parent must be listed before it); bodies: " + join(names));
+      d_.error(file_, ptr + "/body", label,
+               "no body named '" + body + "'" + did_you_mean(body, names) +
+                   " (a beam's parent must be listed before it); bodies: " + join(names));
       return zero();
     }
     const BodyKinematics& k = it->second;
@@ -338,8 +360,9 @@ class Reader {
       check_keys(r[i], {"name", "x", "y"}, file_, ptr, "", d_);
       VehicleRoadInput in;
       in.name = r[i]["name"].get<std::string>();
-      const ParamValues v = read_fields({ParamSpec::real("x", "m", "contact x"), ParamSpec::real("y", "m", "contact y")},
-                                        r[i], file_, ptr, "road input '" + in.name + "'", table_, d_);
+      const ParamValues v =
+          read_fields({ParamSpec::real("x", "m", "contact x"), ParamSpec::real("y", "m", "contact y")}, r[i],
+                      file_, ptr, "road input '" + in.name + "'", table_, d_);
       in.x = v.real("x");
       in.y = v.real("y");
       for (const auto& e : m.road_inputs)
@@ -363,17 +386,22 @@ class Reader {
         d_.error(file_, ptr, "", "an element must be an object");
         continue;
       }
-      const std::string name = e.contains("name") && e["name"].is_string() ? e["name"].get<std::string>() : "";
-      const std::string type = e.contains("type") && e["type"].is_string() ? e["type"].get<std::string>() : "";
+      const std::string name =
+          e.contains("name") && e["name"].is_string() ? e["name"].get<std::string>() : "";
+      const std::string type =
+          e.contains("type") && e["type"].is_string() ? e["type"].get<std::string>() : "";
       const std::string label = type + " '" + name + "'";
-      if (name.empty()) d_.error(file_, ptr, "", "an element needs a non-empty string 'name'");
-      else if (!names.insert(name).second) d_.error(file_, ptr + "/name", "", "duplicate element name '" + name + "'");
+      if (name.empty())
+        d_.error(file_, ptr, "", "an element needs a non-empty string 'name'");
+      else if (!names.insert(name).second)
+        d_.error(file_, ptr + "/name", "", "duplicate element name '" + name + "'");
       const std::vector<std::string> types{"spring", "damper", "tyre"};
       if (type == "spring" || type == "damper") {
         const char* key = type == "spring" ? "stiffness" : "damping";
         check_keys(e, {"name", "type", "a", "b", key}, file_, ptr, label, d_);
-        const ParamValues v = read_fields({ParamSpec::real(key, type == "spring" ? "N m^-1" : "N s m^-1", key).at_least(0)},
-                                          e, file_, ptr, label, table_, d_);
+        const ParamValues v =
+            read_fields({ParamSpec::real(key, type == "spring" ? "N m^-1" : "N s m^-1", key).at_least(0)}, e,
+                        file_, ptr, label, table_, d_);
         if (!e.contains("a") || !e.contains("b")) {
           d_.error(file_, ptr, label, "a " + type + " needs points \"a\" and \"b\"");
           continue;
@@ -382,9 +410,10 @@ class Reader {
         (type == "spring" ? m.stiffness : m.damping) += v.real(key) * g * g.transpose();
       } else if (type == "tyre") {
         check_keys(e, {"name", "type", "point", "road", "stiffness", "damping"}, file_, ptr, label, d_);
-        const ParamValues v = read_fields({ParamSpec::real("stiffness", "N m^-1", "tyre stiffness").at_least(0),
-                                           ParamSpec::real("damping", "N s m^-1", "tyre damping").with_default(0.0).at_least(0)},
-                                          e, file_, ptr, label, table_, d_);
+        const ParamValues v = read_fields(
+            {ParamSpec::real("stiffness", "N m^-1", "tyre stiffness").at_least(0),
+             ParamSpec::real("damping", "N s m^-1", "tyre damping").with_default(0.0).at_least(0)},
+            e, file_, ptr, label, table_, d_);
         if (!e.contains("point")) {
           d_.error(file_, ptr, label, "a tyre needs \"point\" (on a body) and \"road\" (a road input name)");
           continue;
@@ -394,15 +423,17 @@ class Reader {
         t.g = point(e["point"], ptr + "/point", label);
         t.stiffness = v.real("stiffness");
         t.damping = v.real("damping");
-        const std::string road = e.contains("road") && e["road"].is_string() ? e["road"].get<std::string>() : "";
+        const std::string road =
+            e.contains("road") && e["road"].is_string() ? e["road"].get<std::string>() : "";
         std::vector<std::string> road_names;
         for (std::size_t r = 0; r < m.road_inputs.size(); ++r) {
           road_names.push_back(m.road_inputs[r].name);
           if (m.road_inputs[r].name == road) t.road = static_cast<int>(r);
         }
         if (t.road < 0) {
-          d_.error(file_, ptr + "/road", label, "road = " + show(e.value("road", json())) + " names no road input" +
-                                                    did_you_mean(road, road_names) + "; road inputs: " + join(road_names));
+          d_.error(file_, ptr + "/road", label,
+                   "road = " + show(e.value("road", json())) + " names no road input" +
+                       did_you_mean(road, road_names) + "; road inputs: " + join(road_names));
           continue;
         }
         m.stiffness += t.stiffness * t.g * t.g.transpose();
@@ -411,8 +442,9 @@ class Reader {
         m.road_damping.col(t.road) += t.damping * t.g;
         m.tyres.push_back(t);
       } else {
-        d_.error(file_, ptr + "/type", label, "type = " + show(e.value("type", json())) + " must be one of: " +
-                                                  join(types) + (type.empty() ? "" : did_you_mean(type, types)));
+        d_.error(file_, ptr + "/type", label,
+                 "type = " + show(e.value("type", json())) + " must be one of: " + join(types) +
+                     (type.empty() ? "" : did_you_mean(type, types)));
       }
     }
   }
@@ -429,14 +461,16 @@ class Reader {
       const std::string ptr = "/struts/" + std::to_string(i);
       if (!s.is_object() || !s.contains("name") || !s["name"].is_string() || !s.contains("body_point") ||
           !s.contains("axle_point")) {
-        d_.error(file_, ptr, "", "a strut must be {\"name\": NAME, \"body_point\": point, \"axle_point\": point}");
+        d_.error(file_, ptr, "",
+                 "a strut must be {\"name\": NAME, \"body_point\": point, \"axle_point\": point}");
         continue;
       }
       check_keys(s, {"name", "body_point", "axle_point"}, file_, ptr, "", d_);
       VehicleStrut st;
       st.name = s["name"].get<std::string>();
       const std::string label = "strut '" + st.name + "'";
-      st.g = point(s["axle_point"], ptr + "/axle_point", label) - point(s["body_point"], ptr + "/body_point", label);
+      st.g = point(s["axle_point"], ptr + "/axle_point", label) -
+             point(s["body_point"], ptr + "/body_point", label);
       if (s["body_point"].is_object()) {
         Diagnostics ignore;  // already reported by point()
         const ParamValues v = read_fields({ParamSpec::real("x", "m", "x").with_default(0.0),
@@ -445,8 +479,10 @@ class Reader {
         st.x = v.real("x");
         st.y = v.real("y");
       }
-      if (m.strut_index(st.name) >= 0) d_.error(file_, ptr + "/name", "", "duplicate strut '" + st.name + "'");
-      if (st.g.isZero(0.0)) d_.error(file_, ptr, label, "the strut's two points move together: its deflection is always zero");
+      if (m.strut_index(st.name) >= 0)
+        d_.error(file_, ptr + "/name", "", "duplicate strut '" + st.name + "'");
+      if (st.g.isZero(0.0))
+        d_.error(file_, ptr, label, "the strut's two points move together: its deflection is always zero");
       m.struts.push_back(st);
     }
   }
@@ -456,8 +492,9 @@ class Reader {
     const json& w = doc_["wheel_stations"];
     const std::string ptr = "/wheel_stations";
     if (!w.is_object() || !w.contains("corners") || !w["corners"].is_array() || w["corners"].size() != 6) {
-      d_.error(file_, ptr, "", "wheel_stations must be {\"corners\": [6 x {\"strut\", \"tyre\"}] in the order "
-                               "fl, fr, ml, mr, rl, rr, \"a\", \"b\", \"b_wm\", \"b_wr\"}");
+      d_.error(file_, ptr, "",
+               "wheel_stations must be {\"corners\": [6 x {\"strut\", \"tyre\"}] in the order "
+               "fl, fr, ml, mr, rl, rr, \"a\", \"b\", \"b_wm\", \"b_wr\"}");
       return;
     }
     check_keys(w, {"corners", "a", "b", "b_wm", "b_wr"}, file_, ptr, "", d_);
@@ -472,14 +509,18 @@ class Reader {
     for (std::size_t i = 0; i < 6; ++i) {
       const json& c = w["corners"][i];
       const std::string cp = ptr + "/corners/" + std::to_string(i);
-      const std::string strut = c.is_object() && c.contains("strut") && c["strut"].is_string() ? c["strut"].get<std::string>() : "";
-      const std::string tyre = c.is_object() && c.contains("tyre") && c["tyre"].is_string() ? c["tyre"].get<std::string>() : "";
+      const std::string strut =
+          c.is_object() && c.contains("strut") && c["strut"].is_string() ? c["strut"].get<std::string>() : "";
+      const std::string tyre =
+          c.is_object() && c.contains("tyre") && c["tyre"].is_string() ? c["tyre"].get<std::string>() : "";
       const int si = m.strut_index(strut);
       int ti = -1;
       for (std::size_t t = 0; t < m.tyres.size(); ++t)
         if (m.tyres[t].name == tyre) ti = static_cast<int>(t);
       if (si < 0 || ti < 0) {
-        d_.error(file_, cp, "", "a corner must name a strut and a tyre of this vehicle (strut = '" + strut + "', tyre = '" + tyre + "')");
+        d_.error(file_, cp, "",
+                 "a corner must name a strut and a tyre of this vehicle (strut = '" + strut + "', tyre = '" +
+                     tyre + "')");
         ok = false;
         continue;
       }

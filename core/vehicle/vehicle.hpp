@@ -36,15 +36,15 @@ struct VehicleRoadInput {
 
 struct VehicleTyre {
   std::string name;
-  int road = -1;          // index into road_inputs
-  Eigen::VectorXd g;      // contact-point displacement map (n_dof)
-  double stiffness = 0;   // [N m^-1]
-  double damping = 0;     // [N s m^-1]
+  int road = -1;         // index into road_inputs
+  Eigen::VectorXd g;     // contact-point displacement map (n_dof)
+  double stiffness = 0;  // [N m^-1]
+  double damping = 0;    // [N s m^-1]
 };
 
 struct VehicleStrut {
   std::string name;
-  Eigen::VectorXd g;  // delta = g^T x [m], compression positive
+  Eigen::VectorXd g;        // delta = g^T x [m], compression positive
   double x = 0.0, y = 0.0;  // body point [m]
 };
 
@@ -52,12 +52,12 @@ struct VehicleModel {
   std::string file;
   std::string description;
   std::vector<std::string> dofs;
-  Eigen::MatrixXd mass, damping, stiffness;        // M, C, K (n x n)
-  Eigen::MatrixXd road_stiffness, road_damping;    // K_w, C_w (n x n_road)
+  Eigen::MatrixXd mass, damping, stiffness;      // M, C, K (n x n)
+  Eigen::MatrixXd road_stiffness, road_damping;  // K_w, C_w (n x n_road)
   std::vector<VehicleRoadInput> road_inputs;
   std::vector<VehicleTyre> tyres;
   std::vector<VehicleStrut> struts;
-  WheelStations wheel_stations;  // optional (tri-axle trucks)
+  WheelStations wheel_stations;             // optional (tri-axle trucks)
   std::vector<Eigen::VectorXd> axle_rolls;  // roll angle map of each "axle" body [rad per x]
   Eigen::VectorXd gravity_force;            // generalised gravity load, -g sum_b m_b heave_b [N, N m]
   ParameterTable parameters;

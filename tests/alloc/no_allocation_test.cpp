@@ -10,10 +10,10 @@
 #include <cstddef>
 #include <cstdlib>
 
-#include <hydronet/components/register.hpp>
-#include <hydronet/vehicle/coupled_response.hpp>
 #include <hydronet/analysis/random_response.hpp>
 #include <hydronet/analysis/road.hpp>
+#include <hydronet/components/register.hpp>
+#include <hydronet/vehicle/coupled_response.hpp>
 #include <hydronet/vehicle/system.hpp>
 
 extern "C" {
@@ -100,8 +100,10 @@ TEST(NoAllocation, CoupledResponsePerFrequency) {
   const SystemModel m = his();
   CoupledResponse solver(m);
   const RoadInputs road(m.vehicle, RoadSpectrum::parse("gravel"), 20.0, Coherence::Isotropic);
-  Eigen::MatrixXcd e = Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(m.vehicle.road_inputs.size()), 2), x, xe, sw;
-  for (std::size_t i = 0; i < m.vehicle.road_inputs.size(); ++i) e(static_cast<Eigen::Index>(i), road.track(static_cast<int>(i))) = 1.0;
+  Eigen::MatrixXcd e = Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(m.vehicle.road_inputs.size()), 2), x,
+                   xe, sw;
+  for (std::size_t i = 0; i < m.vehicle.road_inputs.size(); ++i)
+    e(static_cast<Eigen::Index>(i), road.track(static_cast<int>(i))) = 1.0;
   solver.compute(s_at(1.0), x);  // first call sizes the outputs
   solver.compute(s_at(1.0), e, xe);
   road.spectral_matrix(1.0, sw);

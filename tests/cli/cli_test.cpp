@@ -62,8 +62,8 @@ void expect_input_error(const CliResult& r, const std::string& message) {
 
 TEST(CliImpedance, JsonOutputEqualsTheLibraryResult) {
   const std::string out = fresh_output("z.json");
-  const CliResult r = run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1,10",
-                               "--json", out, "--quiet"});
+  const CliResult r =
+      run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1,10", "--json", out, "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;  // --quiet
   const json j = read_json(out);
@@ -92,8 +92,8 @@ TEST(CliImpedance, JsonOutputEqualsTheLibraryResult) {
 
 TEST(CliImpedance, TwoPortMatrixLayoutIsImpedanceKIJ) {
   const std::string out = fresh_output("z2.json");
-  const CliResult r = run_cli({"impedance", example(), "--ports", "chamber,acc", "--freq-hz", "5",
-                               "--json", out, "--quiet"});
+  const CliResult r =
+      run_cli({"impedance", example(), "--ports", "chamber,acc", "--freq-hz", "5", "--json", out, "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = read_json(out);
   const Network net = Netlist::load(example()).build(default_registry());
@@ -109,8 +109,8 @@ TEST(CliImpedance, TwoPortMatrixLayoutIsImpedanceKIJ) {
 
 TEST(CliImpedance, SetOverrideChangesTheResultLikeNetlistSet) {
   const std::string out = fresh_output("zset.json");
-  const CliResult r = run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "2",
-                               "--set", "R_T=3e9", "--set", "L_main=2", "--json", out, "--quiet"});
+  const CliResult r = run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "2", "--set",
+                               "R_T=3e9", "--set", "L_main=2", "--json", out, "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = read_json(out);
   EXPECT_EQ(j["parameters"]["R_T"], 3e9);
@@ -133,8 +133,8 @@ TEST(CliImpedance, SetOverrideChangesTheResultLikeNetlistSet) {
 
 TEST(CliImpedance, LogSweepHasCountPointsWithExactEnds) {
   const std::string out = fresh_output("sweep.json");
-  const CliResult r = run_cli({"impedance", example(), "--ports", "chamber", "--sweep-hz",
-                               "0.5:2000:9:log", "--json", out, "--quiet"});
+  const CliResult r = run_cli({"impedance", example(), "--ports", "chamber", "--sweep-hz", "0.5:2000:9:log",
+                               "--json", out, "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::vector<double> f = read_json(out)["frequencies_hz"].get<std::vector<double>>();
   ASSERT_EQ(f.size(), 9u);
@@ -148,8 +148,8 @@ TEST(CliImpedance, LogSweepHasCountPointsWithExactEnds) {
 TEST(CliImpedance, LinearSweepAndCsv) {
   const std::string out = fresh_output("lin.json");
   const std::string csv = fresh_output("lin.csv");
-  const CliResult r = run_cli({"impedance", example(), "--ports", "chamber", "--sweep-hz",
-                               "10:50:5", "--json", out, "--csv", csv});
+  const CliResult r = run_cli(
+      {"impedance", example(), "--ports", "chamber", "--sweep-hz", "10:50:5", "--json", out, "--csv", csv});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(has(r.out, "# port impedance of")) << r.out;
   EXPECT_EQ(read_json(out)["frequencies_hz"], json::array({10.0, 20.0, 30.0, 40.0, 50.0}));
@@ -164,8 +164,8 @@ TEST(CliImpedance, LinearSweepAndCsv) {
 
 TEST(CliImpedance, PortThatIsNoNodeIsRefusedListingTheNodes) {
   const std::string out = fresh_output("badport.json");
-  const CliResult r = run_cli({"impedance", example(), "--ports", "chamberr", "--freq-hz", "1",
-                               "--json", out});
+  const CliResult r =
+      run_cli({"impedance", example(), "--ports", "chamberr", "--freq-hz", "1", "--json", out});
   expect_input_error(r, "--ports: no node named 'chamberr' (did you mean 'chamber'?)");
   expect_input_error(r, "nodes: chamber, st7, B, st14, acc");
   EXPECT_FALSE(fs::exists(out));
@@ -173,8 +173,7 @@ TEST(CliImpedance, PortThatIsNoNodeIsRefusedListingTheNodes) {
 
 TEST(CliImpedance, TankIsNotAPort) {
   const std::string out = fresh_output("tank.json");
-  const CliResult r = run_cli({"impedance", example(), "--ports", "tank", "--freq-hz", "1",
-                               "--json", out});
+  const CliResult r = run_cli({"impedance", example(), "--ports", "tank", "--freq-hz", "1", "--json", out});
   expect_input_error(r, "--ports: 'tank' is the pressure reference");
   EXPECT_FALSE(fs::exists(out));
 }
@@ -226,14 +225,14 @@ TEST(CliImpedance, FrequenciesAreRequiredAndExclusive) {
 
 TEST(CliImpedance, UnknownSetNameListsTheDefinedNames) {
   const std::string out = fresh_output("set.json");
-  const CliResult r = run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1",
-                               "--set", "R_X=1e9", "--json", out});
+  const CliResult r = run_cli(
+      {"impedance", example(), "--ports", "chamber", "--freq-hz", "1", "--set", "R_X=1e9", "--json", out});
   expect_input_error(r, "--set R_X: the netlist defines no parameter 'R_X'");
   expect_input_error(r, "defined: L_main, P_P, P_W, R_A, R_T, V_P");
   EXPECT_FALSE(fs::exists(out));
-  expect_input_error(run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1",
-                              "--set", "R_T=fast"}),
-                     "--set R_T=fast: 'fast' is not a number");
+  expect_input_error(
+      run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1", "--set", "R_T=fast"}),
+      "--set R_T=fast: 'fast' is not a number");
 }
 
 TEST(CliImpedance, SetValueViolatingABoundIsReported) {
@@ -268,17 +267,17 @@ TEST(CliImpedance, FloatingNetworkFailsNamingTheNodesAndLeavesNoOutput) {
 
 TEST(CliImpedance, UnwritableSecondOutputRemovesTheFirst) {
   const std::string out = fresh_output("first.json");
-  const CliResult r = run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1",
-                               "--json", out, "--csv", "/nonexistent-dir/z.csv", "--quiet"});
+  const CliResult r = run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1", "--json", out,
+                               "--csv", "/nonexistent-dir/z.csv", "--quiet"});
   expect_input_error(r, "/nonexistent-dir/z.csv: cannot write file");
   EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(CliImpedance, MissingNetlistIsAnInputError) {
   const std::string out = fresh_output("missing.json");
-  expect_input_error(run_cli({"impedance", "/nonexistent/net.json", "--ports", "a", "--freq-hz", "1",
-                              "--json", out}),
-                     "/nonexistent/net.json: cannot open file");
+  expect_input_error(
+      run_cli({"impedance", "/nonexistent/net.json", "--ports", "a", "--freq-hz", "1", "--json", out}),
+      "/nonexistent/net.json: cannot open file");
   EXPECT_FALSE(fs::exists(out));
 }
 
@@ -327,8 +326,8 @@ TEST(CliCheck, SetIsShownInTheSummary) {
 TEST(CliComponents, ListsAllTypes) {
   const CliResult r = run_cli({"components"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* t : {"Accumulator", "FlowSource", "Inertance", "Orifice", "Pipe",
-                        "PressureSource", "Valve", "Volume"})
+  for (const char* t :
+       {"Accumulator", "FlowSource", "Inertance", "Orifice", "Pipe", "PressureSource", "Valve", "Volume"})
     EXPECT_TRUE(has(r.out, t)) << t << "\n" << r.out;
   std::istringstream lines(r.out);
   std::string line;
@@ -342,8 +341,8 @@ TEST(CliComponents, ListsAllTypes) {
 
 TEST(CliTransfer, WorksAndEqualsTheLibrary) {
   const std::string out = fresh_output("h.json");
-  const CliResult r = run_cli({"transfer", example(), "--from", "chamber", "--to", "B,acc",
-                               "--freq-hz", "1,10", "--json", out});
+  const CliResult r = run_cli(
+      {"transfer", example(), "--from", "chamber", "--to", "B,acc", "--freq-hz", "1,10", "--json", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(has(r.out, "# pressure transfer")) << r.out;
   const json j = read_json(out);
@@ -365,12 +364,12 @@ TEST(CliTransfer, WorksAndEqualsTheLibrary) {
 
 TEST(CliTransfer, BadNodesAreRefusedAndLeaveNoOutput) {
   const std::string out = fresh_output("hbad.json");
-  expect_input_error(run_cli({"transfer", example(), "--from", "nowhere", "--to", "acc",
-                              "--freq-hz", "1", "--json", out}),
-                     "--from: no node named 'nowhere'");
-  expect_input_error(run_cli({"transfer", example(), "--from", "chamber", "--to", "tank",
-                              "--freq-hz", "1", "--json", out}),
-                     "--to: 'tank' is the pressure reference");
+  expect_input_error(
+      run_cli({"transfer", example(), "--from", "nowhere", "--to", "acc", "--freq-hz", "1", "--json", out}),
+      "--from: no node named 'nowhere'");
+  expect_input_error(
+      run_cli({"transfer", example(), "--from", "chamber", "--to", "tank", "--freq-hz", "1", "--json", out}),
+      "--to: 'tank' is the pressure reference");
   EXPECT_FALSE(fs::exists(out));
 }
 

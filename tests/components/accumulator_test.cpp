@@ -21,17 +21,18 @@ using cplx = std::complex<double>;
 namespace {
 
 using test::build_text;
-using test::s_at;
-using test::port_z;
 using test::fails_with;
+using test::port_z;
 using test::rel_err;
+using test::s_at;
 
 const double kFreqsHz[] = {0.1, 3.0, 70.0, 900.0};
 
 // Accumulator at n with the paper's precharge P_P = 1 MPa, V_P = 3 L.
 std::string accumulator(const std::string& params) {
   return R"({"components":[{"name":"acc","type":"Accumulator","ports":{"a":"n"},)"
-         R"("params":{"precharge_pressure":1e6,"precharge_volume":3e-3,)" + params + "}}]}";
+         R"("params":{"precharge_pressure":1e6,"precharge_volume":3e-3,)" +
+         params + "}}]}";
 }
 
 }  // namespace
@@ -55,8 +56,8 @@ TEST(Accumulator, PaperCapacities) {
 TEST(Accumulator, ImpedanceIsOneOverSC) {
   for (double pw : {1e6, 2e6}) {
     const double c = 1e6 * 3e-3 / (1.4 * pw * pw);
-    const Network net = build_text(
-        accumulator(R"("working_pressure":)" + std::string(pw == 1e6 ? "1e6" : "2e6")));
+    const Network net =
+        build_text(accumulator(R"("working_pressure":)" + std::string(pw == 1e6 ? "1e6" : "2e6")));
     for (double f : {1e-6, 0.1, 3.0, 70.0, 900.0, 1e6}) {
       const cplx s = s_at(f);
       EXPECT_LE(rel_err(port_z(net, "n", s), 1.0 / (s * c)), 1e-12) << pw << " " << f;
@@ -68,8 +69,8 @@ TEST(Accumulator, ImpedanceIsOneOverSC) {
 // 1/(2 pi sqrt(L_n C)) where Z = R_n; Z -> 1/(sC) (s -> 0) and s L_n (s -> inf).
 TEST(Accumulator, NeckLossAndInertance) {
   const double c = 3e-3 / 1.4e6, rn = 2e8, ln = 5e6;
-  const Network net = build_text(accumulator(
-      R"("working_pressure":1e6,"neck_loss_coefficient":2e8,"neck_inertance":5e6)"));
+  const Network net =
+      build_text(accumulator(R"("working_pressure":1e6,"neck_loss_coefficient":2e8,"neck_inertance":5e6)"));
   for (double f : kFreqsHz) {
     const cplx s = s_at(f);
     EXPECT_LE(rel_err(port_z(net, "n", s), rn + s * ln + 1.0 / (s * c)), 1e-12) << f;
@@ -102,12 +103,11 @@ TEST(Accumulator, PolytropicGasLaw) {
     const cplx s = s_at(f);
     EXPECT_LE(rel_err(port_z(net, "n", s), 1.0 / (s * c)), 1e-8) << f;
   }
-  const Network iso = build_text(
-      accumulator(R"("working_pressure":2e6,"gas_law":"polytropic","polytropic_index":1)"));
+  const Network iso =
+      build_text(accumulator(R"("working_pressure":2e6,"gas_law":"polytropic","polytropic_index":1)"));
   EXPECT_LE(rel_err(port_z(iso, "n", s_at(3.0)), 1.0 / (s_at(3.0) * (pp * vp / (pw * pw)))), 1e-12);
   // At P_W = P_P the two laws agree: C = V_P/(gamma P_P).
-  EXPECT_LE(std::abs(accumulator_capacity(pp, vp, pp, gamma, true) - vp / (gamma * pp)) /
-                (vp / (gamma * pp)),
+  EXPECT_LE(std::abs(accumulator_capacity(pp, vp, pp, gamma, true) - vp / (gamma * pp)) / (vp / (gamma * pp)),
             1e-14);
 }
 
@@ -128,10 +128,10 @@ TEST(Accumulator, ParameterErrors) {
   EXPECT_TRUE(fails_with(accumulator(R"("working_pressure":2e6,"neck_inertance":-1)"),
                          "test.json: /components/0/params/neck_inertance: Accumulator 'acc': "
                          "neck_inertance = -1 violates neck_inertance >= 0"));
-  EXPECT_TRUE(fails_with(
-      R"({"components":[{"name":"acc","type":"Accumulator","ports":{"a":"n"},"params":{}}]})",
-      "test.json: /components/0/params: Accumulator 'acc': missing required parameter "
-      "'working_pressure' [Pa]: Working (mean) pressure P_W"));
+  EXPECT_TRUE(
+      fails_with(R"({"components":[{"name":"acc","type":"Accumulator","ports":{"a":"n"},"params":{}}]})",
+                 "test.json: /components/0/params: Accumulator 'acc': missing required parameter "
+                 "'working_pressure' [Pa]: Working (mean) pressure P_W"));
 }
 
 }  // namespace hydronet

@@ -19,10 +19,10 @@ using cplx = std::complex<double>;
 namespace {
 
 using test::build_text;
-using test::s_at;
-using test::port_z;
 using test::fails_with;
+using test::port_z;
 using test::rel_err;
+using test::s_at;
 
 const double kFreqsHz[] = {0.1, 3.0, 70.0, 900.0};
 constexpr double kBeta = 1.1e9;  // bulk modulus of build_text's default fluid
@@ -53,8 +53,8 @@ cplx rc_parallel(cplx s) { return kR / (1.0 + s * kR * kC); }
 // Oracle: zeroed, the source is an open circuit: Z_n = R || 1/(sC) = R/(1 + sRC)
 // with or without it (R at s -> 0, 1/(sC) at s -> inf).
 TEST(FlowSource, IsOpenWhenZeroed) {
-  const Network with = build_text(rc_node(
-      R"(,{"name":"src","type":"FlowSource","ports":{"a":"tank","b":"n"},"params":{"flow":1e-4}})"));
+  const Network with = build_text(
+      rc_node(R"(,{"name":"src","type":"FlowSource","ports":{"a":"tank","b":"n"},"params":{"flow":1e-4}})"));
   const Network without = build_text(rc_node(""));
   for (double f : {1e-6, 0.1, 3.0, 70.0, 900.0, 1e6}) {
     const cplx s = s_at(f);
@@ -69,12 +69,12 @@ TEST(FlowSource, IsOpenWhenZeroed) {
 // flow out of n, p_n = -Q R/(1 + sRC).
 TEST(FlowSource, DrivesTheExpectedPressure) {
   const cplx q = std::polar(1e-4, 30.0 * M_PI / 180.0);
-  const Network into = build_text(rc_node(
-      R"(,{"name":"src","type":"FlowSource","ports":{"a":"tank","b":"n"},)"
-      R"("params":{"flow":1e-4,"phase_deg":30}})"));
-  const Network out_of = build_text(rc_node(
-      R"(,{"name":"src","type":"FlowSource","ports":{"a":"n","b":"tank"},)"
-      R"("params":{"flow":1e-4,"phase_deg":30}})"));
+  const Network into =
+      build_text(rc_node(R"(,{"name":"src","type":"FlowSource","ports":{"a":"tank","b":"n"},)"
+                         R"("params":{"flow":1e-4,"phase_deg":30}})"));
+  const Network out_of =
+      build_text(rc_node(R"(,{"name":"src","type":"FlowSource","ports":{"a":"n","b":"tank"},)"
+                         R"("params":{"flow":1e-4,"phase_deg":30}})"));
   for (double f : kFreqsHz) {
     const cplx s = s_at(f);
     EXPECT_LE(rel_err(driven_pressure(into, "n", s), q * rc_parallel(s)), 1e-12) << f;
@@ -102,10 +102,10 @@ TEST(FlowSource, BetweenTwoVolumes) {
 // Oracle: the parameter messages, and the topology rule that a source is no
 // path to tank (a node fed only by a flow source floats).
 TEST(FlowSource, Errors) {
-  EXPECT_TRUE(fails_with(
-      rc_node(R"(,{"name":"src","type":"FlowSource","ports":{"a":"tank","b":"n"}})"),
-      "test.json: /components/2/params: FlowSource 'src': missing required parameter 'flow' "
-      "[m^3 s^-1]: Flow amplitude Q"));
+  EXPECT_TRUE(
+      fails_with(rc_node(R"(,{"name":"src","type":"FlowSource","ports":{"a":"tank","b":"n"}})"),
+                 "test.json: /components/2/params: FlowSource 'src': missing required parameter 'flow' "
+                 "[m^3 s^-1]: Flow amplitude Q"));
   EXPECT_TRUE(fails_with(
       rc_node(R"(,{"name":"src","type":"FlowSource","ports":{"a":"tank","b":"n"},"params":{"flow":"big"}})"),
       "test.json: /components/2/params/flow: FlowSource 'src': flow = \"big\" must be a number or "

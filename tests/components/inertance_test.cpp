@@ -18,19 +18,19 @@ using cplx = std::complex<double>;
 namespace {
 
 using test::build_text;
-using test::num;
-using test::s_at;
-using test::port_z;
 using test::fails_with;
+using test::num;
+using test::port_z;
 using test::rel_err;
+using test::s_at;
 
 const double kFreqsHz[] = {0.1, 3.0, 70.0, 900.0};
 constexpr double kBeta = 1.1e9;  // bulk modulus of build_text's default fluid
 
 std::string inertance(const std::string& params, const std::string& b = "tank",
                       const std::string& extra = "") {
-  return R"({"components":[{"name":"L","type":"Inertance","ports":{"a":"n","b":")" + b +
-         R"("},"params":{)" + params + "}}" + extra + "]}";
+  return R"({"components":[{"name":"L","type":"Inertance","ports":{"a":"n","b":")" + b + R"("},"params":{)" +
+         params + "}}" + extra + "]}";
 }
 
 }  // namespace
@@ -52,8 +52,7 @@ TEST(Inertance, SeriesResonanceWithVolume) {
   const double l = 3.3e7, v = 2e-4, c = v / kBeta;
   const Network net = build_text(
       inertance(R"("inertance":)" + num(l), "m",
-                R"(,{"name":"vol","type":"Volume","ports":{"a":"m"},"params":{"volume":)" + num(v) +
-                    "}}"));
+                R"(,{"name":"vol","type":"Volume","ports":{"a":"m"},"params":{"volume":)" + num(v) + "}}"));
   for (double f : kFreqsHz) {
     const cplx s = s_at(f);
     EXPECT_LE(rel_err(port_z(net, "n", s), s * l + 1.0 / (s * c)), 1e-12) << f;

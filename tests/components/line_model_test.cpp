@@ -16,9 +16,9 @@ using cplx = std::complex<double>;
 
 namespace {
 
-using test::s_at;
 using line::Friction;
 using line::Geometry;
+using test::s_at;
 
 const double kFreqsHz[] = {0.1, 3.0, 70.0, 900.0};
 const Friction kFrictions[] = {Friction::Lossless, Friction::Linear, Friction::Dissipative};
@@ -41,16 +41,15 @@ double rel(cplx a, cplx b) { return std::abs(a - b) / std::abs(b); }
 
 // Largest entry error of a against b, relative to b's largest entry.
 double rel(const line::TwoPort& a, const line::TwoPort& b) {
-  const double scale = std::max(std::max(std::abs(b.a), std::abs(b.b) / kZ0),
-                                std::max(std::abs(b.c) * kZ0, std::abs(b.d)));
+  const double scale =
+      std::max(std::max(std::abs(b.a), std::abs(b.b) / kZ0), std::max(std::abs(b.c) * kZ0, std::abs(b.d)));
   return std::max(std::max(std::abs(a.a - b.a), std::abs(a.b - b.b) / kZ0),
                   std::max(std::abs(a.c - b.c) * kZ0, std::abs(a.d - b.d))) /
          scale;
 }
 
 line::TwoPort product(const line::TwoPort& x, const line::TwoPort& y) {
-  return {x.a * y.a + x.b * y.c, x.a * y.b + x.b * y.d, x.c * y.a + x.d * y.c,
-          x.c * y.b + x.d * y.d};
+  return {x.a * y.a + x.b * y.c, x.a * y.b + x.b * y.d, x.c * y.a + x.d * y.c, x.c * y.b + x.d * y.d};
 }
 
 using cld = std::complex<long double>;
@@ -157,11 +156,8 @@ TEST(LineModel, DissipativeAgainstBesselSeries) {
   for (double f : {0.1, 3.0, 70.0}) {
     const cplx s = s_at(f);
     const cplx k = kR * std::sqrt(s / kNu);
-    const cplx expected =
-        s * kRho / kArea * to_cplx(bessel_i_series(0, k) / bessel_i_series(2, k));
-    EXPECT_LE(rel(line::series_impedance_per_length(kLine, Friction::Dissipative, s), expected),
-              1e-12)
-        << f;
+    const cplx expected = s * kRho / kArea * to_cplx(bessel_i_series(0, k) / bessel_i_series(2, k));
+    EXPECT_LE(rel(line::series_impedance_per_length(kLine, Friction::Dissipative, s), expected), 1e-12) << f;
   }
 }
 
@@ -190,9 +186,9 @@ TEST(LineModel, DissipativeVersusLinearFriction) {
     EXPECT_LE(rel(-tm(kLine, Friction::Linear, s).b, rp + s * lp), 0.02) << f;
   }
   const cplx low = s_at(0.01);
-  EXPECT_NEAR((-tm(kLine, Friction::Dissipative, low).b).imag() /
-                  (-tm(kLine, Friction::Linear, low).b).imag(),
-              4.0 / 3.0, 1e-3);
+  EXPECT_NEAR(
+      (-tm(kLine, Friction::Dissipative, low).b).imag() / (-tm(kLine, Friction::Linear, low).b).imag(),
+      4.0 / 3.0, 1e-3);
   auto re_ratio = [&](double f) {
     return (-tm(kLine, Friction::Dissipative, s_at(f)).b).real() /
            (-tm(kLine, Friction::Linear, s_at(f)).b).real();
@@ -210,9 +206,7 @@ TEST(LineModel, DissipativeHighFrequencyLimit) {
     const double k = kR * std::sqrt(omega / kNu);  // 221 at 10 kHz
     EXPECT_LE(rel(p.zc, kZ0), 1.5 / k) << f;
     EXPECT_LE(std::abs(p.gamma.imag() / (omega * kL / kC) - 1.0), 1.5 / k) << f;
-    EXPECT_LE(std::abs(p.gamma.real() / (kL / (kC * kR) * std::sqrt(omega * kNu / 2.0)) - 1.0),
-              1.5 / k)
-        << f;
+    EXPECT_LE(std::abs(p.gamma.real() / (kL / (kC * kR) * std::sqrt(omega * kNu / 2.0)) - 1.0), 1.5 / k) << f;
   }
   const double ratio = line::propagate(kLine, Friction::Dissipative, s_at(4e4)).gamma.real() /
                        line::propagate(kLine, Friction::Dissipative, s_at(1e4)).gamma.real();

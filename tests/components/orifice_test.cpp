@@ -19,11 +19,11 @@ using cplx = std::complex<double>;
 namespace {
 
 using test::build_text;
-using test::num;
-using test::s_at;
-using test::port_z;
 using test::fails_with;
+using test::num;
+using test::port_z;
 using test::rel_err;
+using test::s_at;
 
 const double kFreqsHz[] = {0.1, 3.0, 70.0, 900.0};
 
@@ -55,8 +55,7 @@ TEST(Orifice, ResistanceFromOperatingPressureDrop) {
   const double rho = 900.0, area = 2e-5, cd = 0.7, dp0 = 3e6;
   const double q0 = cd * area * std::sqrt(2.0 * dp0 / rho);
   expect_constant_impedance(
-      build_text(orifice(R"("area":2e-5,"discharge_coefficient":0.7,"operating_pressure_drop":)" +
-                         num(dp0))),
+      build_text(orifice(R"("area":2e-5,"discharge_coefficient":0.7,"operating_pressure_drop":)" + num(dp0))),
       2.0 * dp0 / q0);
   const Network at_rest = build_text(orifice(R"("area":2e-5,"operating_pressure_drop":0)"));
   for (double f : kFreqsHz) EXPECT_LE(std::abs(port_z(at_rest, "n", s_at(f))), 1e-6);

@@ -25,10 +25,10 @@ using cplx = std::complex<double>;
 namespace {
 
 using test::build_text;
-using test::num;
-using test::s_at;
 using test::fails_with;
+using test::num;
 using test::rel_err;
+using test::s_at;
 
 const double kFreqsHz[] = {0.1, 3.0, 70.0, 900.0};
 constexpr double kRho = 870.0, kNu = 3.2e-5, kBeta = 1.1e9;  // build_text's default fluid
@@ -39,14 +39,12 @@ Eigen::MatrixXcd port_matrix(const Network& net, const std::vector<std::string>&
   pi.compute(s, z);
   return z;
 }
-cplx port_z(const Network& net, const std::string& node, cplx s) {
-  return port_matrix(net, {node}, s)(0, 0);
-}
+cplx port_z(const Network& net, const std::string& node, cplx s) { return port_matrix(net, {node}, s)(0, 0); }
 
 // Pipe 'p' from node a to node `b` with the given params, then `extra` components.
 std::string pipe(const std::string& b, const std::string& params, const std::string& extra = "") {
-  return R"({"components":[{"name":"p","type":"Pipe","ports":{"a":"a","b":")" + b +
-         R"("},"params":{)" + params + "}}" + extra + "]}";
+  return R"({"components":[{"name":"p","type":"Pipe","ports":{"a":"a","b":")" + b + R"("},"params":{)" +
+         params + "}}" + extra + "]}";
 }
 
 std::string geometry(double l, double d, const std::string& friction) {
@@ -84,9 +82,7 @@ Wave wave(double l, double d, const std::string& friction, cplx s, double beta =
   return {s * l / c * k, z0 * k};
 }
 
-double z0_of(double d, double beta = kBeta) {
-  return kRho * std::sqrt(beta / kRho) / (M_PI * d * d / 4);
-}
+double z0_of(double d, double beta = kBeta) { return kRho * std::sqrt(beta / kRho) / (M_PI * d * d / 4); }
 // Lumped totals (notes 1.3).
 double r_total(double l, double d) { return 128.0 * kRho * kNu * l / (M_PI * std::pow(d, 4)); }
 double l_total(double l, double d) { return kRho * l / (M_PI * d * d / 4); }
@@ -137,8 +133,7 @@ TEST(Pipe, LosslessBlockedResonances) {
   const Network net = build_text(pipe("b", geometry(l, d, "lossless")));
   for (double f : kFreqsHz) {
     const double omega = 2.0 * M_PI * f;
-    EXPECT_LE(rel_err(port_z(net, "a", s_at(f)), cplx(0.0, -z0 / std::tan(omega * l / c))), 1e-9)
-        << f;
+    EXPECT_LE(rel_err(port_z(net, "a", s_at(f)), cplx(0.0, -z0 / std::tan(omega * l / c))), 1e-9) << f;
   }
   for (int k = 1; k <= 3; ++k) {
     const double fk = (2 * k - 1) * c / (4 * l);  // 93.7, 281, 468 Hz
@@ -212,8 +207,8 @@ TEST(Pipe, HoseWallAndOwnBulkModulus) {
   const double l = 3.0, d = 0.01, wall_e = 2e-3, wall_mod = 2e9;
   const double beta_e = 1.0 / (1.0 / kBeta + d / (wall_mod * wall_e));  // 0.29 GPa
   const double c = std::sqrt(beta_e / kRho);
-  const Network hose = build_text(
-      pipe("b", geometry(l, d, "lossless") + R"(,"wall_thickness":2e-3,"wall_modulus":2e9)"));
+  const Network hose =
+      build_text(pipe("b", geometry(l, d, "lossless") + R"(,"wall_thickness":2e-3,"wall_modulus":2e9)"));
   for (double f : kFreqsHz) {
     const cplx expected(0.0, -z0_of(d, beta_e) / std::tan(2.0 * M_PI * f * l / c));
     EXPECT_LE(rel_err(port_z(hose, "a", s_at(f)), expected), 1e-9) << f;
@@ -260,8 +255,8 @@ TEST(Pipe, LumpedErrorFallsAsOneOverNSquared) {
         w.zc / std::tanh(w.gamma);
     std::vector<double> err;
     for (int n : {4, 8, 16, 32}) {
-      const Network net = build_text(
-          pipe("b", geometry(l, d, fr) + R"(,"model":"lumped","segments":)" + std::to_string(n)));
+      const Network net =
+          build_text(pipe("b", geometry(l, d, fr) + R"(,"model":"lumped","segments":)" + std::to_string(n)));
       err.push_back((port_matrix(net, {"a", "b"}, s) - exact).norm() / exact.norm());
     }
     for (std::size_t i = 0; i + 1 < err.size(); ++i) {
@@ -286,8 +281,7 @@ TEST(Pipe, DistributedRealisedAsLumpedForModalAnalysis) {
   for (double f : kFreqsHz) {
     const cplx s = s_at(f);
     const cplx series = r_total(l, d) + 4.0 / 3.0 * s * l_total(l, d);
-    EXPECT_LE(rel_err(port_z(net, "a", s), 1.0 / (s * c_total(l, d) / 2.0 + 1.0 / series)), 1e-12)
-        << f;
+    EXPECT_LE(rel_err(port_z(net, "a", s), 1.0 / (s * c_total(l, d) / 2.0 + 1.0 / series)), 1e-12) << f;
   }
 }
 
@@ -302,10 +296,10 @@ TEST(Pipe, ParameterErrors) {
   EXPECT_TRUE(fails_with(pipe("b", R"("length":3,"diameter":0.01,"segments":4)"),
                          "test.json: /components/0/params/segments: Pipe 'p': segments = 4 applies "
                          "only to model \"lumped\""));
-  EXPECT_TRUE(fails_with(
-      pipe("b", R"("length":3,"diameter":0.01,"model":"lumped","friction":"dissipative")"),
-      "test.json: /components/0/params/friction: Pipe 'p': friction \"dissipative\" is frequency "
-      "dependent and needs model \"distributed\""));
+  EXPECT_TRUE(
+      fails_with(pipe("b", R"("length":3,"diameter":0.01,"model":"lumped","friction":"dissipative")"),
+                 "test.json: /components/0/params/friction: Pipe 'p': friction \"dissipative\" is frequency "
+                 "dependent and needs model \"distributed\""));
   EXPECT_TRUE(fails_with(pipe("b", R"("length":3,"diameter":0.01,"wall_thickness":0.002)"),
                          "test.json: /components/0/params/wall_thickness: Pipe 'p': give both "
                          "wall_thickness and wall_modulus for a compliant hose wall"));

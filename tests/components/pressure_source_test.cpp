@@ -19,10 +19,10 @@ using cplx = std::complex<double>;
 namespace {
 
 using test::build_text;
-using test::s_at;
-using test::port_z;
 using test::fails_with;
+using test::port_z;
 using test::rel_err;
+using test::s_at;
 
 const double kFreqsHz[] = {0.1, 3.0, 70.0, 900.0};
 constexpr double kBeta = 1.1e9;  // bulk modulus of build_text's default fluid
@@ -50,8 +50,9 @@ cplx at_unknown(const Network& net, const std::vector<cplx>& x, const std::strin
 
 // Source (ports a, b) -> node m; valve R = 1e9 from m to n; 1 L volume at n.
 std::string divider(const std::string& a, const std::string& b, const std::string& params) {
-  return R"({"components":[{"name":"ps","type":"PressureSource","ports":{"a":")" + a +
-         R"(","b":")" + b + R"("},"params":{)" + params + R"(}},)"
+  return R"({"components":[{"name":"ps","type":"PressureSource","ports":{"a":")" + a + R"(","b":")" + b +
+         R"("},"params":{)" + params +
+         R"(}},)"
          R"({"name":"v","type":"Valve","ports":{"a":"m","b":"n"},"params":{"loss_coefficient":1e9}},)"
          R"({"name":"vol","type":"Volume","ports":{"a":"n"},"params":{"volume":1e-3}}]})";
 }

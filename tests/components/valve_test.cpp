@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <complex>
+#include <cstdio>
 #include <string>
 
 #include <Eigen/Core>
@@ -18,24 +18,27 @@ using cplx = std::complex<double>;
 namespace {
 
 using test::build_text;
-using test::num;
-using test::s_at;
-using test::port_z;
 using test::fails_with;
+using test::num;
+using test::port_z;
 using test::rel_err;
+using test::s_at;
 
 const double kFreqsHz[] = {0.1, 3.0, 70.0, 900.0};
 constexpr double kBeta = 1.1e9;  // bulk modulus of build_text's default fluid
 
 std::string valve_to_tank(const std::string& r) {
   return R"({"components":[{"name":"v","type":"Valve","ports":{"a":"n","b":"tank"},)"
-         R"("params":{"loss_coefficient":)" + r + "}}]}";
+         R"("params":{"loss_coefficient":)" +
+         r + "}}]}";
 }
 
 // Valve n -> m, Volume V at m (C = V / beta).
 std::string valve_volume(double r, double v) {
   return R"({"components":[{"name":"v","type":"Valve","ports":{"a":"n","b":"m"},)"
-         R"("params":{"loss_coefficient":)" + num(r) + R"(}},)"
+         R"("params":{"loss_coefficient":)" +
+         num(r) +
+         R"(}},)"
          R"({"name":"vol","type":"Volume","ports":{"a":"m"},"params":{"volume":)" +
          num(v) + "}}]}";
 }
@@ -96,10 +99,10 @@ TEST(Valve, ParameterErrors) {
                          R"("ports":{"a":"n","b":"tank"},"params":{"loss_coefficient":"$R_A"}}]})",
                          "test.json: /components/0/params/loss_coefficient: Valve 'v': "
                          "loss_coefficient = $R_A = -5 violates loss_coefficient >= 0"));
-  EXPECT_TRUE(fails_with(
-      R"({"components":[{"name":"v","type":"Valve","ports":{"a":"n","b":"tank"}}]})",
-      "test.json: /components/0/params: Valve 'v': missing required parameter "
-      "'loss_coefficient' [kg s^-1 m^-4]: Linear loss coefficient R (0: ideal connection)"));
+  EXPECT_TRUE(
+      fails_with(R"({"components":[{"name":"v","type":"Valve","ports":{"a":"n","b":"tank"}}]})",
+                 "test.json: /components/0/params: Valve 'v': missing required parameter "
+                 "'loss_coefficient' [kg s^-1 m^-4]: Linear loss coefficient R (0: ideal connection)"));
 }
 
 }  // namespace hydronet

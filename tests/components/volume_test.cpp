@@ -19,17 +19,19 @@ using cplx = std::complex<double>;
 namespace {
 
 using test::build_text;
-using test::s_at;
-using test::port_z;
 using test::fails_with;
+using test::port_z;
 using test::rel_err;
+using test::s_at;
 
 const double kFreqsHz[] = {0.1, 3.0, 70.0, 900.0};
 
 // A Volume at node n; `fluid` is the fluid object's body.
 std::string volume(const std::string& params, const std::string& fluid) {
-  return R"({"fluid":{)" + fluid + R"(},"components":[{"name":"vol","type":"Volume",)"
-         R"("ports":{"a":"n"},"params":{)" + params + "}}]}";
+  return R"({"fluid":{)" + fluid +
+         R"(},"components":[{"name":"vol","type":"Volume",)"
+         R"("ports":{"a":"n"},"params":{)" +
+         params + "}}]}";
 }
 
 const std::string kOil = R"("density":870,"kinematic_viscosity":3.2e-5,"bulk_modulus":1.5e9)";
@@ -55,10 +57,9 @@ TEST(Volume, ComplianceFromFluidBulkModulus) {
 // also its entrained air).
 TEST(Volume, OwnBulkModulusOverridesFluid) {
   expect_compliance(build_text(volume(R"("volume":5e-4,"bulk_modulus":8e8)", kOil)), 5e-4 / 8e8);
-  expect_compliance(
-      build_text(volume(R"("volume":5e-4,"bulk_modulus":8e8)",
-                        kOil + R"(,"entrained_air_fraction":0.02,"operating_pressure":2e6)")),
-      5e-4 / 8e8);
+  expect_compliance(build_text(volume(R"("volume":5e-4,"bulk_modulus":8e8)",
+                                      kOil + R"(,"entrained_air_fraction":0.02,"operating_pressure":2e6)")),
+                    5e-4 / 8e8);
 }
 
 // Oracle: 1/beta_e = (1 - x)/beta + x/(n p_abs), n = air_polytropic_index (default 1.4).
@@ -87,14 +88,13 @@ TEST(Volume, ParameterErrors) {
   EXPECT_TRUE(fails_with(volume(R"("volume":1e-3)", kOil + R"(,"entrained_air_fraction":0.01)"),
                          "test.json: /fluid: fluid: entrained_air_fraction = 0.01 needs "
                          "operating_pressure (absolute, Pa) to give the air's compliance"));
-  EXPECT_TRUE(fails_with(
-      volume(R"("volume":1e-3)", kOil + R"(,"entrained_air_fraction":1,"operating_pressure":1e6)"),
-      "test.json: /fluid/entrained_air_fraction: fluid: entrained_air_fraction = 1 violates "
-      "0 <= entrained_air_fraction < 1"));
-  EXPECT_TRUE(fails_with(
-      volume(R"("volume":1e-3)", kOil + R"(,"air_polytropic_index":0.9)"),
-      "test.json: /fluid/air_polytropic_index: fluid: air_polytropic_index = 0.9 violates "
-      "air_polytropic_index >= 1"));
+  EXPECT_TRUE(
+      fails_with(volume(R"("volume":1e-3)", kOil + R"(,"entrained_air_fraction":1,"operating_pressure":1e6)"),
+                 "test.json: /fluid/entrained_air_fraction: fluid: entrained_air_fraction = 1 violates "
+                 "0 <= entrained_air_fraction < 1"));
+  EXPECT_TRUE(fails_with(volume(R"("volume":1e-3)", kOil + R"(,"air_polytropic_index":0.9)"),
+                         "test.json: /fluid/air_polytropic_index: fluid: air_polytropic_index = 0.9 violates "
+                         "air_polytropic_index >= 1"));
 }
 
 }  // namespace hydronet

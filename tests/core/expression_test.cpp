@@ -9,10 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include <hydronet/components/register.hpp>
-#include <hydronet/base/expression.hpp>
 #include <hydronet/analysis/random_response.hpp>
 #include <hydronet/analysis/road.hpp>
+#include <hydronet/base/expression.hpp>
+#include <hydronet/components/register.hpp>
 #include <hydronet/vehicle/system.hpp>
 #include "support/test_support.hpp"
 
@@ -32,18 +32,12 @@ TEST(Expression, ValuesFollowPrecedenceAndSigns) {
   struct Case {
     const char* text;
     double value;
-  } cases[] = {{"$a", 1.5},
-               {"-$a", -1.5},
-               {"+$a", 1.5},
-               {"--$a", 1.5},
-               {"$a + $b * 2", 1.0},
-               {"($a + $b) * 2", 2.5},
-               {"2*-$a", -3.0},
-               {"1e-3*$a", 1.5e-3},
-               {"$a / $b", -6.0},
-               {"$a - $b - 1", 0.75},  // left-associative
-               {"$a / 3 / 0.5", 1.0},
-               {"  ( $D_main / 2 ) * ( $D_main/2 ) ", 1e-4}};
+  } cases[] = {{"$a", 1.5},           {"-$a", -1.5},
+               {"+$a", 1.5},          {"--$a", 1.5},
+               {"$a + $b * 2", 1.0},  {"($a + $b) * 2", 2.5},
+               {"2*-$a", -3.0},       {"1e-3*$a", 1.5e-3},
+               {"$a / $b", -6.0},     {"$a - $b - 1", 0.75},  // left-associative
+               {"$a / 3 / 0.5", 1.0}, {"  ( $D_main / 2 ) * ( $D_main/2 ) ", 1e-4}};
   for (const Case& c : cases) {
     const ExpressionValue e = evaluate_expression(c.text, t);
     EXPECT_TRUE(e.ok) << c.text << ": " << e.error;
@@ -60,7 +54,9 @@ TEST(Expression, ErrorsNameTheCharacterAndTheUndefinedNames) {
   EXPECT_EQ(error("2*$").error, "a parameter name expected after '$' at character 4");
   EXPECT_EQ(error("$a/0").error, "the value is not finite");
   // Deep nesting is an error, not a stack overflow; long sign chains are fine.
-  EXPECT_EQ(error((std::string(100000, '(') + "$a").c_str()).error.rfind("parentheses nested more than 64 deep", 0), 0u);
+  EXPECT_EQ(
+      error((std::string(100000, '(') + "$a").c_str()).error.rfind("parentheses nested more than 64 deep", 0),
+      0u);
   EXPECT_DOUBLE_EQ(evaluate_expression(std::string(100001, '-') + "$a", t).value, -1.5);
   // An undefined name is reported once however often it is used.
   EXPECT_EQ(error("$zz * $zz").undefined, std::vector<std::string>{"zz"});
@@ -81,13 +77,15 @@ TEST(Expression, ComponentParametersTakeExpressions) {
   const double c = 1e-9 / 1.1e9;
   const cplx expected = 1.0 / (1.0 / 2e9 + s * c);
   EXPECT_LT(std::abs(test::port_z(net, "n", s) - expected), 1e-12 * std::abs(expected));
-  EXPECT_TRUE(test::fails_with(R"({"parameters": {"R": 1e9}, "components": [
+  EXPECT_TRUE(test::fails_with(
+      R"({"parameters": {"R": 1e9}, "components": [
       {"name": "v", "type": "Valve", "ports": {"a": "n", "b": "tank"}, "params": {"loss_coefficient": "2*$RR"}}]})",
-                               "/components/0/params/loss_coefficient: Valve 'v': loss_coefficient = \"2*$RR\" refers "
-                               "to undefined parameter 'RR' (did you mean 'R'?)"));
-  EXPECT_TRUE(test::fails_with(R"j({"parameters": {"R": 1e9}, "components": [
+      "/components/0/params/loss_coefficient: Valve 'v': loss_coefficient = \"2*$RR\" refers "
+      "to undefined parameter 'RR' (did you mean 'R'?)"));
+  EXPECT_TRUE(test::fails_with(
+      R"j({"parameters": {"R": 1e9}, "components": [
       {"name": "v", "type": "Valve", "ports": {"a": "n", "b": "tank"}, "params": {"loss_coefficient": "2*$R)"}}]})j",
-                               "loss_coefficient = \"2*$R)\" is not a valid expression: unexpected ')' at character 5"));
+      "loss_coefficient = \"2*$R)\" is not a valid expression: unexpected ')' at character 5"));
   // The value is checked like a number, the message shows the expression.
   EXPECT_TRUE(test::fails_with(R"({"parameters": {"R": 1e9}, "components": [
       {"name": "v", "type": "Valve", "ports": {"a": "n", "b": "tank"}, "params": {"loss_coefficient": "-$R"}}]})",
@@ -109,8 +107,8 @@ Corners truck_corners(const std::string& vehicle_file) {
   RandomResponseOptions o;
   o.psd_outputs.clear();
   const RandomResponse r = random_response(m, road, o);
-  return {r.rms.at("sws.fl"),        r.rms.at("sws.fr"),        r.rms.at("dlc.ml"),
-          r.rms.at("dlc.mr"),        r.static_load.at("rl"),    r.static_load.at("rr")};
+  return {r.rms.at("sws.fl"), r.rms.at("sws.fr"),     r.rms.at("dlc.ml"),
+          r.rms.at("dlc.mr"), r.static_load.at("rl"), r.static_load.at("rr")};
 }
 
 TEST(Expression, TruckStaysSymmetricWhenItsGeometryChanges) {

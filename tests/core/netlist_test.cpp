@@ -9,25 +9,25 @@
 
 #include <Eigen/Core>
 
+#include <hydronet/base/diagnostics.hpp>
+#include <hydronet/base/json_io.hpp>
 #include <hydronet/components/hydraulic/series_branch.hpp>
 #include <hydronet/components/register.hpp>
 #include <hydronet/network/ac_solver.hpp>
-#include <hydronet/base/diagnostics.hpp>
-#include <hydronet/base/json_io.hpp>
 #include <hydronet/network/netlist.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet::test {
 namespace {
 
-const char* kFluid =
-    R"("fluid": {"density": 870.0, "kinematic_viscosity": 3.2e-5, "bulk_modulus": 1.1e9})";
+const char* kFluid = R"("fluid": {"density": 870.0, "kinematic_viscosity": 3.2e-5, "bulk_modulus": 1.1e9})";
 
 // A single valve from node n to tank: its port impedance at n is exactly R.
 std::string valve_netlist(const std::string& params_json, const std::string& r_value) {
   return std::string("{") + kFluid + R"(, "parameters": )" + params_json +
          R"(, "components": [{"name": "ddv", "type": "Valve", "ports": {"a": "n", "b": "tank"},
-             "params": {"loss_coefficient": )" + r_value + "}}]}";
+             "params": {"loss_coefficient": )" +
+         r_value + "}}]}";
 }
 
 double valve_r(const Network& net) {
@@ -84,14 +84,14 @@ TEST(NetlistReader, SetOverrideIsValidatedAgainstTheBound) {
   Netlist nl = Netlist::parse(valve_netlist(R"({"R_A": 1.6e9})", R"("$R_A")"), "t.json");
   nl.set("R_A", -1.0);
   const InputError e = input_error([&] { (void)nl.build(default_registry()); });
-  EXPECT_TRUE(has(e.what(), "t.json: /components/0/params/loss_coefficient: Valve 'ddv': "
-                            "loss_coefficient = $R_A = -1 violates loss_coefficient >= 0"))
+  EXPECT_TRUE(has(e.what(),
+                  "t.json: /components/0/params/loss_coefficient: Valve 'ddv': "
+                  "loss_coefficient = $R_A = -1 violates loss_coefficient >= 0"))
       << e.what();
 }
 
 TEST(NetlistReader, SetOfAnUnknownNameIsAnErrorNamingTheDefinedNames) {
-  Netlist nl =
-      Netlist::parse(valve_netlist(R"({"R_A": 1.6e9, "R_T": 1e9})", R"("$R_A")"), "t.json");
+  Netlist nl = Netlist::parse(valve_netlist(R"({"R_A": 1.6e9, "R_T": 1e9})", R"("$R_A")"), "t.json");
   const InputError e = input_error([&] { nl.set("R_B", 1.0); });
   EXPECT_TRUE(has(e.what(), "t.json: --set R_B: the netlist defines no parameter 'R_B'")) << e.what();
   EXPECT_TRUE(has(e.what(), "did you mean 'R_A'?")) << e.what();
@@ -162,8 +162,7 @@ TEST(NetlistReader, IncludesResolveAgainstTheBaseDirectoryForParsedText) {
 
 TEST(NetlistReader, ParameterObjectsCarryTheirDoc) {
   const Netlist nl = Netlist::parse(
-      valve_netlist(R"({"R_A": {"value": 1.6e9, "doc": "roll damper valve"}, "R_T": 2e9})",
-                    R"("$R_A")"),
+      valve_netlist(R"({"R_A": {"value": 1.6e9, "doc": "roll damper valve"}, "R_T": 2e9})", R"("$R_A")"),
       "t.json");
   EXPECT_EQ(nl.parameters().at("R_A").value, 1.6e9);
   EXPECT_EQ(nl.parameters().at("R_A").doc, "roll damper valve");
@@ -199,8 +198,9 @@ TEST(DidYouMean, UsedInReaderMessages) {
     (void)build_text(R"({"components": [{"name": "p", "type": "Pipee", "ports": {"a": "n", "b": "tank"},
                           "params": {"length": 1, "diameter": 0.02}}]})");
   });
-  EXPECT_TRUE(has(e.what(), "test.json: /components/0/type: 'p': unknown component type 'Pipee' "
-                            "(did you mean 'Pipe'?)"))
+  EXPECT_TRUE(has(e.what(),
+                  "test.json: /components/0/type: 'p': unknown component type 'Pipee' "
+                  "(did you mean 'Pipe'?)"))
       << e.what();
 }
 
@@ -250,8 +250,7 @@ TEST(JsonReader, MissingFileAndDirectoryAreInputErrors) {
   EXPECT_TRUE(has(input_error([&] { (void)read_json_file(dir + "/nope.json"); }).what(),
                   "nope.json: cannot open file"));
   EXPECT_TRUE(has(input_error([&] { (void)read_json_file(dir); }).what(), "is a directory"));
-  EXPECT_TRUE(has(input_error([&] { (void)Netlist::load(dir + "/nope.json"); }).what(),
-                  "cannot open file"));
+  EXPECT_TRUE(has(input_error([&] { (void)Netlist::load(dir + "/nope.json"); }).what(), "cannot open file"));
 }
 
 TEST(NetlistReader, MissingIncludeIsReportedOnceAtTheIncludeEntry) {
@@ -270,9 +269,9 @@ TEST(NetlistReader, MissingIncludeIsReportedOnceAtTheIncludeEntry) {
 TEST(NetlistReader, AnOverlongIncludePathIsAnInputError) {
   std::string longpath;
   for (int i = 0; i < 3000; ++i) longpath += "a/";
-  const std::string main = write_temp("nl_long_inc/main.json", std::string("{") + kFluid +
-                                                                   R"(, "include": [")" + longpath +
-                                                                   R"(x.json"], "components": [
+  const std::string main =
+      write_temp("nl_long_inc/main.json", std::string("{") + kFluid + R"(, "include": [")" + longpath +
+                                              R"(x.json"], "components": [
     {"name": "v", "type": "Volume", "ports": {"a": "n"}, "params": {"volume": 1e-4}}]})");
   const InputError e = input_error([&] { (void)Netlist::load(main); });
   EXPECT_EQ(e.diagnostics().at(0).pointer, "/include/0");
@@ -284,8 +283,9 @@ TEST(NetlistReader, DuplicateComponentNameNamesTheFirstUse) {
         {"name": "v", "type": "Volume", "ports": {"a": "n"}, "params": {"volume": 1e-4}},
         {"name": "v", "type": "Volume", "ports": {"a": "m"}, "params": {"volume": 1e-4}}]})");
   });
-  EXPECT_TRUE(has(e.what(), "test.json: /components/1/name: 'v': duplicate component name 'v' "
-                            "(already used by /components/0)"))
+  EXPECT_TRUE(has(e.what(),
+                  "test.json: /components/1/name: 'v': duplicate component name 'v' "
+                  "(already used by /components/0)"))
       << e.what();
 }
 
@@ -301,8 +301,9 @@ TEST(NetlistReader, AllProblemsAreCollected) {
   EXPECT_TRUE(has(e.what(), "/components/0/params/diameter: Pipe 'p': diameter = 0 violates diameter > 0"));
   EXPECT_TRUE(has(e.what(), "/components/0/params/model: Pipe 'p': model = \"lumpy\""));
   EXPECT_TRUE(has(e.what(), "/components/1/ports: Valve 'w': missing port 'b'"));
-  EXPECT_TRUE(has(e.what(), "/components/1/params/loss_coefficient: Valve 'w': loss_coefficient = "
-                            "\"$X\" refers to undefined parameter 'X'"));
+  EXPECT_TRUE(has(e.what(),
+                  "/components/1/params/loss_coefficient: Valve 'w': loss_coefficient = "
+                  "\"$X\" refers to undefined parameter 'X'"));
 }
 
 TEST(NetlistReader, FloatingSubNetworkNamesItsNodes) {

@@ -28,8 +28,8 @@ TEST(ReferenceDocs, SchemaIsUpToDate) {
 
 TEST(ReferenceDocs, EveryExpectedTypeIsRegistered) {
   // The explicit registration list must hold every shipped type.
-  for (const char* t : {"Valve", "Orifice", "Inertance", "Volume", "Accumulator", "Pipe",
-                        "FlowSource", "PressureSource"})
+  for (const char* t :
+       {"Valve", "Orifice", "Inertance", "Volume", "Accumulator", "Pipe", "FlowSource", "PressureSource"})
     EXPECT_NE(default_registry().find(t), nullptr) << t;
 }
 

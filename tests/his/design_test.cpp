@@ -20,9 +20,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include <hydronet/components/register.hpp>
 #include <hydronet/analysis/design.hpp>
 #include <hydronet/analysis/mode_stiffness.hpp>
+#include <hydronet/components/register.hpp>
 #include <hydronet/vehicle/system.hpp>
 #include "his/his_fixture.hpp"
 #include "support/test_support.hpp"
@@ -136,7 +136,8 @@ std::string system_with_areas(const std::string& name, const Areas& a) {
 TEST(Design, AreaRatioFactorsEqualTheNumericIncompressibleLimit) {
   const double s_ft = 4.5e-3;
   int k = 0;
-  for (const auto& [lambda, mu] : std::vector<std::pair<double, double>>{{0.6, 0.7}, {1.5, 0.4}, {0.4, 0.8}}) {
+  for (const auto& [lambda, mu] :
+       std::vector<std::pair<double, double>>{{0.6, 0.7}, {1.5, 0.4}, {0.4, 0.8}}) {
     const AreaRatioDesign d = area_ratio_design(lambda, mu, kAf, kBm, kBr, kLf, kLm, kLr);
     const Areas a = areas_from(d.lambda_f, lambda, mu, s_ft);
     const System sys = System::load(system_with_areas("his_areas_" + std::to_string(k++), a));
@@ -144,12 +145,15 @@ TEST(Design, AreaRatioFactorsEqualTheNumericIncompressibleLimit) {
     o.incompressible_limit = true;
     const SystemModel model = sys.build(default_registry(), o);
     const ModeStiffnessResult r = added_mode_stiffness(model, {1.0})[0];
-    const double c = param(sys, "P_P") * param(sys, "V_P") / (param(sys, "gamma") * std::pow(param(sys, "P_W"), 2));
+    const double c =
+        param(sys, "P_P") * param(sys, "V_P") / (param(sys, "gamma") * std::pow(param(sys, "P_W"), 2));
     const double pitch = r.body_stiffness(1, 1) * c / (2 * s_ft * s_ft);
     const double roll = r.body_stiffness(2, 2) * c / (2 * s_ft * s_ft);
-    std::printf("[ measured ] lambda %.2f mu %.2f: lambda_f %.3f, pitch factor %.6g (rel %.2e), roll factor %.6g (rel %.2e)\n",
-                lambda, mu, d.lambda_f, d.pitch_factor, std::abs(pitch / d.pitch_factor - 1), d.roll_factor,
-                std::abs(roll / d.roll_factor - 1));
+    std::printf(
+        "[ measured ] lambda %.2f mu %.2f: lambda_f %.3f, pitch factor %.6g (rel %.2e), roll factor %.6g "
+        "(rel %.2e)\n",
+        lambda, mu, d.lambda_f, d.pitch_factor, std::abs(pitch / d.pitch_factor - 1), d.roll_factor,
+        std::abs(roll / d.roll_factor - 1));
     EXPECT_LT(std::abs(pitch / d.pitch_factor - 1), 1e-9);
     EXPECT_LT(std::abs(roll / d.roll_factor - 1), 1e-9);
     // No added bounce stiffness.
@@ -179,7 +183,8 @@ TEST(Design, GasVolumeCheck) {
   EXPECT_DOUBLE_EQ(gas_volume_check(sys, default_registry(), -phi).displaced_volume, g.displaced_volume);
   // A conventional system has no netlist.
   const System tucs = System::load(source_path("netlists/systems/tri_axle_tucs.json"));
-  EXPECT_NE(error_of([&] { gas_volume_check(tucs, default_registry(), phi); }).find("has no netlist"), std::string::npos);
+  EXPECT_NE(error_of([&] { gas_volume_check(tucs, default_registry(), phi); }).find("has no netlist"),
+            std::string::npos);
 }
 
 TEST(Design, RollFrequencyDesignReproducesTheTarget) {
@@ -200,8 +205,8 @@ TEST(Design, RollFrequencyDesignReproducesTheTarget) {
   System check = his();
   check.set("V_P", d.value);
   const double f = body_roll_frequency_hz(check, default_registry());
-  std::printf("[ measured ] roll-frequency design: V_P = %.6g m^3 -> %.6f Hz (target %.3f, rel %.2e)\n", d.value, f,
-              target, std::abs(f / target - 1));
+  std::printf("[ measured ] roll-frequency design: V_P = %.6g m^3 -> %.6f Hz (target %.3f, rel %.2e)\n",
+              d.value, f, target, std::abs(f / target - 1));
   EXPECT_LT(std::abs(f / target - 1), 1e-4);
   EXPECT_DOUBLE_EQ(f, d.roll_frequency_hz);
   // The range ends as reported.
@@ -217,19 +222,23 @@ TEST(Design, RollFrequencyDesignReproducesTheTarget) {
 TEST(Design, RollFrequencyOutsideTheRangeReportsTheNearestBound) {
   const System sys = his();
   const double lower = 2e-3, upper = 5e-3;
-  const RollFrequencyDesign hi = design_for_roll_frequency(sys, default_registry(), "V_P", 5.0, lower, upper, 0.01);
+  const RollFrequencyDesign hi =
+      design_for_roll_frequency(sys, default_registry(), "V_P", 5.0, lower, upper, 0.01);
   EXPECT_FALSE(hi.reached);
   EXPECT_EQ(hi.value, lower);  // the stiffest end
   EXPECT_EQ(hi.roll_frequency_hz, hi.lower_frequency_hz);
-  const RollFrequencyDesign lo = design_for_roll_frequency(sys, default_registry(), "V_P", 1.0, lower, upper, 0.01);
+  const RollFrequencyDesign lo =
+      design_for_roll_frequency(sys, default_registry(), "V_P", 1.0, lower, upper, 0.01);
   EXPECT_FALSE(lo.reached);
   EXPECT_EQ(lo.value, upper);
   EXPECT_EQ(lo.roll_frequency_hz, lo.upper_frequency_hz);
-  EXPECT_NE(error_of([&] { design_for_roll_frequency(sys, default_registry(), "V_P", 2.0, 5e-3, 2e-3, 0.01); })
-                .find("need 0 < LOWER < UPPER"),
+  EXPECT_NE(error_of([&] {
+              design_for_roll_frequency(sys, default_registry(), "V_P", 2.0, 5e-3, 2e-3, 0.01);
+            }).find("need 0 < LOWER < UPPER"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { design_for_roll_frequency(sys, default_registry(), "V_P", 2.0, 0, 2e-3, 0.01); })
-                .find("need 0 < LOWER < UPPER"),
+  EXPECT_NE(error_of([&] {
+              design_for_roll_frequency(sys, default_registry(), "V_P", 2.0, 0, 2e-3, 0.01);
+            }).find("need 0 < LOWER < UPPER"),
             std::string::npos);
 }
 
@@ -237,7 +246,8 @@ TEST(Design, HisRaisesTheBodyRollFrequencyAboveTheConventionalTruck) {
   const double tucs = body_roll_frequency_hz(System::load(source_path("netlists/systems/tri_axle_tucs.json")),
                                              default_registry());
   const double this_ = body_roll_frequency_hz(his(), default_registry());
-  std::printf("[ measured ] undamped body roll frequency: TUCS %.4f Hz (paper 1.687), THIS %.4f Hz\n", tucs, this_);
+  std::printf("[ measured ] undamped body roll frequency: TUCS %.4f Hz (paper 1.687), THIS %.4f Hz\n", tucs,
+              this_);
   EXPECT_LT(std::abs(tucs / 1.687 - 1), 0.02);
   EXPECT_GT(this_, 1.05 * tucs);
 }

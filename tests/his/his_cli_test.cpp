@@ -14,9 +14,9 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include <hydronet/components/register.hpp>
 #include <hydronet/analysis/design.hpp>
 #include <hydronet/analysis/mode_stiffness.hpp>
+#include <hydronet/components/register.hpp>
 #include <hydronet/vehicle/system.hpp>
 #include "support/test_support.hpp"
 
@@ -39,7 +39,9 @@ json read_json(const std::string& path) {
   return json::parse(in);
 }
 
-bool has(const std::string& text, const std::string& needle) { return text.find(needle) != std::string::npos; }
+bool has(const std::string& text, const std::string& needle) {
+  return text.find(needle) != std::string::npos;
+}
 
 void expect_input_error(const CliResult& r, const std::string& message) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -54,7 +56,9 @@ double matrix_diff(const json& j, const Eigen::MatrixXd& m) {
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     EXPECT_EQ(j[static_cast<std::size_t>(i)].size(), static_cast<std::size_t>(m.cols()));
     for (Eigen::Index k = 0; k < m.cols(); ++k)
-      worst = std::max(worst, std::abs(j[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)].get<double>() - m(i, k)));
+      worst = std::max(
+          worst,
+          std::abs(j[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)].get<double>() - m(i, k)));
   }
   return worst / m.cwiseAbs().maxCoeff();
 }
@@ -133,8 +137,8 @@ TEST(HisCli, StiffnessOfTheConventionalTruckIsAnInputError) {
 
 TEST(HisCli, DesignAccumulator) {
   const std::string out = fresh_output("acc.json");
-  const CliResult r = run_cli({"design", "accumulator", "--precharge-pressure", "1e6", "--precharge-volume", "3e-3",
-                               "--working-pressure", "2e6", "--json", out});
+  const CliResult r = run_cli({"design", "accumulator", "--precharge-pressure", "1e6", "--precharge-volume",
+                               "3e-3", "--working-pressure", "2e6", "--json", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(has(r.out, "capacity C            = 5.357143e-10 m^3/Pa")) << r.out;
   EXPECT_TRUE(has(r.out, "volume-change ratio   = 50.00 %")) << r.out;
@@ -149,32 +153,38 @@ TEST(HisCli, DesignAccumulator) {
 
   // From a system: its P_P, V_P, P_W and the gas-volume rule.
   const std::string out2 = fresh_output("acc_sys.json");
-  const CliResult s = run_cli({"design", "accumulator", his_system(), "--roll-angle-deg", "3", "--json", out2, "--table"});
+  const CliResult s =
+      run_cli({"design", "accumulator", his_system(), "--roll-angle-deg", "3", "--json", out2, "--table"});
   ASSERT_EQ(s.exit_code, 0) << s.err;
   EXPECT_TRUE(has(s.out, "gas-volume rule at 3 deg body roll")) << s.out;
   EXPECT_TRUE(has(s.out, "(Fig. 7)")) << s.out;
   const json g = read_json(out2);
   EXPECT_DOUBLE_EQ(g["capacity"].get<double>(), accumulator_design(2e6, 3e-3, 3.5e6).capacity);
-  const GasVolumeCheck lib = gas_volume_check(System::load(his_system()), default_registry(), 3.0 * M_PI / 180);
+  const GasVolumeCheck lib =
+      gas_volume_check(System::load(his_system()), default_registry(), 3.0 * M_PI / 180);
   EXPECT_DOUBLE_EQ(g["gas_volume_rule"]["displaced_volume"].get<double>(), lib.displaced_volume);
-  EXPECT_NEAR(g["gas_volume_rule"]["max_roll_angle_deg"].get<double>(), lib.max_roll_angle * 180 / M_PI, 1e-12);
+  EXPECT_NEAR(g["gas_volume_rule"]["max_roll_angle_deg"].get<double>(), lib.max_roll_angle * 180 / M_PI,
+              1e-12);
   EXPECT_EQ(g["gas_volume_rule"]["ok"], true);
   EXPECT_EQ(g["gas_volume_rule"]["roll_angle_deg"], 3.0);
 
   // --set reaches the system's netlist.
   const std::string out3 = fresh_output("acc_set.json");
-  ASSERT_EQ(run_cli({"design", "accumulator", his_system(), "--set", "P_W=2e6", "--json", out3}).exit_code, 0);
+  ASSERT_EQ(run_cli({"design", "accumulator", his_system(), "--set", "P_W=2e6", "--json", out3}).exit_code,
+            0);
   EXPECT_DOUBLE_EQ(read_json(out3)["capacity"].get<double>(), 2e6 * 3e-3 / (1.4 * 4e12));
 
-  expect_input_error(run_cli({"design", "accumulator", "--precharge-pressure", "2e6", "--precharge-volume", "3e-3",
-                              "--working-pressure", "1e6"}),
+  expect_input_error(run_cli({"design", "accumulator", "--precharge-pressure", "2e6", "--precharge-volume",
+                              "3e-3", "--working-pressure", "1e6"}),
                      "violates working pressure >= precharge pressure");
-  expect_input_error(run_cli({"design", "accumulator", "--precharge-pressure", "2e6"}), "give --precharge-volume");
+  expect_input_error(run_cli({"design", "accumulator", "--precharge-pressure", "2e6"}),
+                     "give --precharge-volume");
 }
 
 TEST(HisCli, DesignAreas) {
   const std::string out = fresh_output("areas.json");
-  const CliResult r = run_cli({"design", "areas", his_system(), "--lambda", "0.6", "--mu", "0.7", "--json", out});
+  const CliResult r =
+      run_cli({"design", "areas", his_system(), "--lambda", "0.6", "--mu", "0.7", "--json", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(has(r.out, "lambda_f = 1 + 2 mu (1 - lambda) = 1.56")) << r.out;
   EXPECT_TRUE(has(r.out, "a_f 3.4, b_m 0.625, b_r 1.975, l_f 0.9, l_m 0.85, l_r 0.85 m")) << r.out;
@@ -184,8 +194,9 @@ TEST(HisCli, DesignAreas) {
   EXPECT_DOUBLE_EQ(j["pitch_factor"].get<double>(), d.pitch_factor);
   EXPECT_DOUBLE_EQ(j["roll_factor"].get<double>(), d.roll_factor);
   // The same with the geometry given on the command line, and the table.
-  const CliResult g = run_cli({"design", "areas", "--lambda", "0.6", "--mu", "0.7", "--a-f", "3.4", "--b-m", "0.625",
-                               "--b-r", "1.975", "--l-f", "0.9", "--l-m", "0.85", "--l-r", "0.85", "--table"});
+  const CliResult g =
+      run_cli({"design", "areas", "--lambda", "0.6", "--mu", "0.7", "--a-f", "3.4", "--b-m", "0.625", "--b-r",
+               "1.975", "--l-f", "0.9", "--l-m", "0.85", "--l-r", "0.85", "--table"});
   ASSERT_EQ(g.exit_code, 0) << g.err;
   EXPECT_TRUE(has(g.out, "pitch factor K_pitch C/(2 S_fT^2) = 6.92742 m^2")) << g.out;
   EXPECT_TRUE(has(g.out, "roll factor  K_roll  C/(2 S_fT^2) = 17.7073 m^2")) << g.out;
@@ -204,8 +215,8 @@ TEST(HisCli, DesignRollFrequency) {
   char target_text[40];
   std::snprintf(target_text, sizeof target_text, "%.17g", target);
   const std::string out = fresh_output("roll.json");
-  const CliResult r = run_cli({"design", "roll-frequency", his_system(), "--target-hz", target_text, "--range",
-                               "2e-3:5e-3", "--json", out});
+  const CliResult r = run_cli({"design", "roll-frequency", his_system(), "--target-hz", target_text,
+                               "--range", "2e-3:5e-3", "--json", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(has(r.out, "reached: V_P = ")) << r.out;
   EXPECT_TRUE(has(r.out, "gas-volume rule at 2 deg body roll")) << r.out;
@@ -223,8 +234,8 @@ TEST(HisCli, DesignRollFrequency) {
 
   // Unreachable: the nearest bound, reached false.
   const std::string out2 = fresh_output("roll_far.json");
-  const CliResult far = run_cli({"design", "roll-frequency", his_system(), "--target-hz", "5", "--range", "2e-3:5e-3",
-                                 "--json", out2});
+  const CliResult far = run_cli(
+      {"design", "roll-frequency", his_system(), "--target-hz", "5", "--range", "2e-3:5e-3", "--json", out2});
   ASSERT_EQ(far.exit_code, 0) << far.err;
   EXPECT_TRUE(has(far.out, "NOT reachable in the range; nearest: V_P = 0.002")) << far.out;
   const json f = read_json(out2);
@@ -235,12 +246,15 @@ TEST(HisCli, DesignRollFrequency) {
 
 TEST(HisCli, DesignRollFrequencyBadArguments) {
   for (const char* range : {"abc", "1e-3", "1e-3:x", "1e-3;5e-3", "1e-3:", ":1e-3", "1e-3:5e-3:1"})
-    expect_input_error(run_cli({"design", "roll-frequency", his_system(), "--range", range}), "expected LOWER:UPPER");
+    expect_input_error(run_cli({"design", "roll-frequency", his_system(), "--range", range}),
+                       "expected LOWER:UPPER");
   for (const char* range : {"5e-3:2e-3", "0:1e-3", "-1e-3:1e-3", "1e-3:1e-3"})
-    expect_input_error(run_cli({"design", "roll-frequency", his_system(), "--range", range}), "need 0 < LOWER < UPPER");
+    expect_input_error(run_cli({"design", "roll-frequency", his_system(), "--range", range}),
+                       "need 0 < LOWER < UPPER");
   expect_input_error(run_cli({"design", "roll-frequency", his_system(), "--vary", "V_Q"}),
                      "--vary V_Q: the netlist defines no such parameter");
-  expect_input_error(run_cli({"design", "roll-frequency", tucs_system()}), "--vary V_P: the netlist defines no such parameter");
+  expect_input_error(run_cli({"design", "roll-frequency", tucs_system()}),
+                     "--vary V_P: the netlist defines no such parameter");
   expect_input_error(run_cli({"design", "roll-frequency"}), "SYSTEM");
   expect_input_error(run_cli({"design"}), "subcommand");
 }

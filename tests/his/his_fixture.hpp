@@ -26,7 +26,8 @@ inline std::string read_text(const std::string& path) {
 // system's path.
 inline std::string his_variant_system(const std::string& name,
                                       const std::function<void(nlohmann::json& netlist)>& edit) {
-  nlohmann::json nl = nlohmann::json::parse(read_text(source_path("netlists/circuits/roll_resistant_tri_axle.json")));
+  nlohmann::json nl =
+      nlohmann::json::parse(read_text(source_path("netlists/circuits/roll_resistant_tri_axle.json")));
   nl.erase("$schema");
   nl["include"] = {source_path("netlists/common/iso_vg32.json")};
   edit(nl);

@@ -25,8 +25,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include <hydronet/components/register.hpp>
 #include <hydronet/analysis/mode_stiffness.hpp>
+#include <hydronet/components/register.hpp>
 #include <hydronet/vehicle/system.hpp>
 #include "his/his_fixture.hpp"
 #include "support/test_support.hpp"
@@ -37,7 +37,7 @@ namespace {
 // Body geometry of netlists/vehicles/tri_axle_truck.json, written out.
 const double kAf = 3.4, kBm = 0.625, kBr = 1.975;  // CG to the front, middle, rear struts [m]
 const double kLf = 0.90, kLm = 0.85, kLr = 0.85;   // strut half spacings [m]
-const double kB = 1.3;                              // CG to the bogie pivot (wheel stations) [m]
+const double kB = 1.3;                             // CG to the bogie pivot (wheel stations) [m]
 const std::vector<double> kLimitFreqs = {0.5, 2.0, 10.0};
 
 System his() { return System::load(source_path("netlists/systems/tri_axle_his.json")); }
@@ -89,14 +89,14 @@ void eq10_11(const HisData& h, Eigen::Matrix3d& k, Eigen::Matrix3d& c) {
   const double pitch = (h.sb[0] - h.st[0]) * kAf - (h.sb[1] - h.st[1]) * kBm - (h.sb[2] - h.st[2]) * kBr;
   const double roll = roll_term(h);
   Eigen::Matrix3d kma;
-  kma << sh * sh, sh * pitch, 0,  //
-      sh * pitch, pitch * pitch, 0, //
+  kma << sh * sh, sh * pitch, 0,     //
+      sh * pitch, pitch * pitch, 0,  //
       0, 0, roll * roll;
   auto cma = [](const double s[3]) {
     const double f2 = s[0] * s[0], m2 = s[1] * s[1], r2 = s[2] * s[2];
     Eigen::Matrix3d m;
-    m << f2 + m2 + r2, f2 * kAf - m2 * kBm - r2 * kBr, 0,                       //
-        f2 * kAf - m2 * kBm - r2 * kBr, f2 * kAf * kAf + m2 * kBm * kBm + r2 * kBr * kBr, 0, //
+    m << f2 + m2 + r2, f2 * kAf - m2 * kBm - r2 * kBr, 0,                                     //
+        f2 * kAf - m2 * kBm - r2 * kBr, f2 * kAf * kAf + m2 * kBm * kBm + r2 * kBr * kBr, 0,  //
         0, 0, f2 * kLf * kLf + m2 * kLm * kLm + r2 * kLr * kLr;
     return m;
   };
@@ -138,9 +138,9 @@ Eigen::MatrixXcd lumped_kh(const HisData& h, cplx s) {
 Eigen::MatrixXd f_tcm4() {
   const double l[6] = {kLf, kLf, kLm, kLm, kLr, kLr};
   Eigen::MatrixXd f(4, 6);
-  f << 1, 1, 1, 1, 1, 1,                                                                  //
-      kAf, kAf, -kB, -kB, -kB, -kB,                                                       //
-      l[0], -l[1], l[2], -l[3], l[4], -l[5],                                              //
+  f << 1, 1, 1, 1, 1, 1,                      //
+      kAf, kAf, -kB, -kB, -kB, -kB,           //
+      l[0], -l[1], l[2], -l[3], l[4], -l[5],  //
       l[0] * kAf, -l[1] * kAf, -l[2] * kB, l[3] * kB, -l[4] * kB, l[5] * kB;
   return f;
 }
@@ -193,8 +193,8 @@ TEST(Stiffness, IncompressibleLimitEqualsEq10And11WrittenOut) {
     EXPECT_LT(worst_k, 1e-9) << "R_A " << r_a;
     EXPECT_LT(worst_c, 1e-9) << "R_A " << r_a;
     EXPECT_LT(worst_ws, 1e-9) << "R_A " << r_a;
-    std::printf("[ measured ] R_A = %g: K_roll %.2e, K_B %.2e, C_B %.2e, wheel stations %.2e (relative)\n", r_a,
-                worst_roll, worst_k, worst_c, worst_ws);
+    std::printf("[ measured ] R_A = %g: K_roll %.2e, K_B %.2e, C_B %.2e, wheel stations %.2e (relative)\n",
+                r_a, worst_roll, worst_k, worst_c, worst_ws);
   }
 }
 
@@ -234,23 +234,22 @@ BounceInertia bounce_inertia(const System& sys) {
   struct Line {
     double length, diameter, q;
   };
-  const Line lines[] = {
-      {param(sys, "L_front_cross"), dm, h.st[0]},         // st7-A: the front top chamber's flow
-      {param(sys, "L_front_cross"), dm, h.sb[0]},         // A-st10: the front bottom chamber's
-      {param(sys, "L_A_B"), dm, sh_f},                    // A-B: the front pair's net
-      {param(sys, "L_B_C"), dm, sh_f},                    // B-C (no accumulator flow)
-      {param(sys, "L_branch"), db, h.st[1]},              // st20-D
-      {param(sys, "L_branch"), db, h.st[2]},              // st22-D
-      {param(sys, "L_D_C"), dm, h.st[1] + h.st[2]},       // D-C
-      {param(sys, "L_C_E"), dm, h.sb[1] + h.sb[2]},       // C-E (= S^_f - S_mT - S_rT)
-      {param(sys, "L_branch"), db, h.sb[1]},              // E-st26
-      {param(sys, "L_branch"), db, h.sb[2]},              // E-st28
-      {param(sys, "L_acc"), dm, 0.0}};                    // st14-accumulator
+  const Line lines[] = {{param(sys, "L_front_cross"), dm, h.st[0]},    // st7-A: the front top chamber's flow
+                        {param(sys, "L_front_cross"), dm, h.sb[0]},    // A-st10: the front bottom chamber's
+                        {param(sys, "L_A_B"), dm, sh_f},               // A-B: the front pair's net
+                        {param(sys, "L_B_C"), dm, sh_f},               // B-C (no accumulator flow)
+                        {param(sys, "L_branch"), db, h.st[1]},         // st20-D
+                        {param(sys, "L_branch"), db, h.st[2]},         // st22-D
+                        {param(sys, "L_D_C"), dm, h.st[1] + h.st[2]},  // D-C
+                        {param(sys, "L_C_E"), dm, h.sb[1] + h.sb[2]},  // C-E (= S^_f - S_mT - S_rT)
+                        {param(sys, "L_branch"), db, h.sb[1]},         // E-st26
+                        {param(sys, "L_branch"), db, h.sb[2]},         // E-st28
+                        {param(sys, "L_acc"), dm, 0.0}};               // st14-accumulator
   BounceInertia b;
   for (const Line& l : lines) b.m_fluid += 2.0 * fl.density * l.length / area(l.diameter) * l.q * l.q;
   const double c_f = param(sys, "V_dead_f") / fl.bulk_modulus, c_r = param(sys, "V_dead_r") / fl.bulk_modulus;
   // Per circuit: (q, R, C) of its six ports.
-  const double ports[6][3] = {{-h.st[0], h.r_t, c_f}, {h.sb[0], h.r_b, c_f}, {-h.st[1], h.r_t, c_r},
+  const double ports[6][3] = {{-h.st[0], h.r_t, c_f}, {h.sb[0], h.r_b, c_f},  {-h.st[1], h.r_t, c_r},
                               {h.sb[1], h.r_b, c_r},  {-h.st[2], h.r_t, c_r}, {h.sb[2], h.r_b, c_r}};
   double x = 0;
   for (const auto& p : ports) {
@@ -298,9 +297,10 @@ TEST(Stiffness, ZeroSumOfAreaDifferencesGivesNoAddedBounceStiffness) {
   const double w = 2.0 * M_PI * 0.05;
   const double bound = w * w * bounce_inertia(sys).m_fluid / k_roll;
   const double k_static = (4.0 * low[0].body_stiffness(0, 0) - low[1].body_stiffness(0, 0)) / 3.0;
-  std::printf("[ measured ] full model at 0.05 Hz: K_bounce/K_roll = %.3e (bound omega^2 m_fluid/K_roll = %.3e); "
-              "static part %.3e of K_roll\n",
-              ratio, bound, std::abs(k_static) / k_roll);
+  std::printf(
+      "[ measured ] full model at 0.05 Hz: K_bounce/K_roll = %.3e (bound omega^2 m_fluid/K_roll = %.3e); "
+      "static part %.3e of K_roll\n",
+      ratio, bound, std::abs(k_static) / k_roll);
   EXPECT_LT(ratio, bound);
   EXPECT_LT(low[0].body_stiffness(0, 0), 0.0);  // mass-like
   EXPECT_LT(std::abs(k_static), 1e-6 * k_roll);
@@ -315,22 +315,26 @@ TEST(Stiffness, FullModelBounceIsTheInertiaOfTheBounceFlows) {
   BuildOptions lossless;
   lossless.lossless = true;
   const double m_lossless =
-      -added_mode_stiffness(shipped.build(default_registry(), lossless), {f})[0].body_stiffness(0, 0) / (w * w);
+      -added_mode_stiffness(shipped.build(default_registry(), lossless), {f})[0].body_stiffness(0, 0) /
+      (w * w);
   EXPECT_LT(std::abs(m_lossless / b.m_fluid - 1), 1e-5) << m_lossless << " vs " << b.m_fluid;
 
   // Valves and compressible chambers, lossless lines.
   const System lines = System::load(lossless_lines_system());
-  const double m_valves = -added_mode_stiffness(lines.build(default_registry()), {f})[0].body_stiffness(0, 0) / (w * w);
+  const double m_valves =
+      -added_mode_stiffness(lines.build(default_registry()), {f})[0].body_stiffness(0, 0) / (w * w);
   const double m_ref = b.m_fluid - b.valve_term + b.acc_term;
   EXPECT_LT(std::abs(m_valves / m_ref - 1), 1e-4) << m_valves << " vs " << m_ref;
 
   // The shipped lines add friction cross terms (R_line R_valve C_k, of
   // relative order R_line / R_valve ~ 1e-2); 3 % covers them.
-  const double m_full = -added_mode_stiffness(shipped.build(default_registry()), {f})[0].body_stiffness(0, 0) / (w * w);
+  const double m_full =
+      -added_mode_stiffness(shipped.build(default_registry()), {f})[0].body_stiffness(0, 0) / (w * w);
   EXPECT_LT(std::abs(m_full / m_ref - 1), 0.03) << m_full << " vs " << m_ref;
-  std::printf("[ measured ] bounce fluid mass: lossless %.4f vs %.4f kg; valves %.4f vs %.4f kg; shipped %.4f kg "
-              "(valve term %.2f, accumulator term %.3f kg)\n",
-              m_lossless, b.m_fluid, m_valves, m_ref, m_full, b.valve_term, b.acc_term);
+  std::printf(
+      "[ measured ] bounce fluid mass: lossless %.4f vs %.4f kg; valves %.4f vs %.4f kg; shipped %.4f kg "
+      "(valve term %.2f, accumulator term %.3f kg)\n",
+      m_lossless, b.m_fluid, m_valves, m_ref, m_full, b.valve_term, b.acc_term);
 }
 
 TEST(Stiffness, SymmetricCircuitsDoNotCoupleBouncePitchWithRollWarp) {
@@ -371,9 +375,12 @@ TEST(Stiffness, NumericLimitMatchesPaperClosedForm) {
   // A system without wheel stations / HIS pattern: nullopt with a reason.
   const System conv = System::load(source_path("netlists/systems/tri_axle_tucs.json"));
   std::string why;
-  EXPECT_FALSE(paper_closed_form(conv.build(default_registry()), Netlist::parse(R"({"fluid": {"density": 870,
+  EXPECT_FALSE(paper_closed_form(conv.build(default_registry()),
+                                 Netlist::parse(R"({"fluid": {"density": 870,
       "kinematic_viscosity": 3.2e-5, "bulk_modulus": 1.1e9}, "components": [{"name": "v", "type": "Valve",
-      "ports": {"a": "n", "b": "tank"}, "params": {"loss_coefficient": 1}}]})", "x.json"), &why));
+      "ports": {"a": "n", "b": "tank"}, "params": {"loss_coefficient": 1}}]})",
+                                                "x.json"),
+                                 &why));
   EXPECT_FALSE(why.empty());
 }
 
@@ -409,9 +416,10 @@ TEST(Stiffness, FullModelStaticStiffnessSharesTheVolumeWithLineAndChamberComplia
   const Eigen::Matrix3d expected = k_ref * h.c / c_total(sys);
   const double roll = std::abs(k_static(2, 2) / expected(2, 2) - 1);
   const double pitch = std::abs(k_static(1, 1) / expected(1, 1) - 1);
-  std::printf("[ measured ] full model static roll / pitch stiffness vs 2 K_MA/C_total: %.3e / %.3e "
-              "(C_total/C - 1 = %.3e)\n",
-              roll, pitch, c_total(sys) / h.c - 1);
+  std::printf(
+      "[ measured ] full model static roll / pitch stiffness vs 2 K_MA/C_total: %.3e / %.3e "
+      "(C_total/C - 1 = %.3e)\n",
+      roll, pitch, c_total(sys) / h.c - 1);
   EXPECT_LT(roll, 1e-6);
   EXPECT_LT(pitch, 1e-6);
   EXPECT_LT(rel(k_static, expected), 1e-6);
@@ -442,9 +450,10 @@ TEST(Stiffness, AsymmetricAreasGiveTheBounceStiffnessOfTheirNetVolume) {
   const SystemModel model = sys.build(default_registry());
   const auto full = added_mode_stiffness(model, {0.05});
   const double k_static = static_body_stiffness(model)(0, 0);
-  std::printf("[ measured ] asymmetric areas, full model: K_bounce(0.05 Hz) / (2 (sum S^)^2/C) - 1 = %.3e; static "
-              "K_bounce / (2 (sum S^)^2/C_total) - 1 = %.3e\n",
-              full[0].body_stiffness(0, 0) / k_bounce - 1, k_static / k_static_ref - 1);
+  std::printf(
+      "[ measured ] asymmetric areas, full model: K_bounce(0.05 Hz) / (2 (sum S^)^2/C) - 1 = %.3e; static "
+      "K_bounce / (2 (sum S^)^2/C_total) - 1 = %.3e\n",
+      full[0].body_stiffness(0, 0) / k_bounce - 1, k_static / k_static_ref - 1);
   EXPECT_LT(std::abs(k_static / k_static_ref - 1), 1e-6);
   EXPECT_NEAR(full[0].body_stiffness(0, 0) / k_bounce, 1.0, 0.05);
 }

@@ -35,7 +35,9 @@ using nlohmann::json;
 const char* kFluid = R"("fluid": {"density": 870.0, "kinematic_viscosity": 3.2e-5, "bulk_modulus": 1.1e9})";
 const std::vector<double> kFreqs = {0.3, 2.0, 17.0, 140.0};
 
-bool has(const std::string& text, const std::string& needle) { return text.find(needle) != std::string::npos; }
+bool has(const std::string& text, const std::string& needle) {
+  return text.find(needle) != std::string::npos;
+}
 
 template <class F>
 std::string error_of(F&& f) {
@@ -48,9 +50,7 @@ std::string error_of(F&& f) {
   return "";
 }
 
-Network build(const std::string& text) {
-  return Netlist::parse(text, "t.json").build(default_registry());
-}
+Network build(const std::string& text) { return Netlist::parse(text, "t.json").build(default_registry()); }
 
 // max over frequencies of max |Z_a - Z_b| / max |Z_b|.
 double max_rel_diff(const Network& a, const Network& b, const std::vector<std::string>& ports) {
@@ -81,18 +81,22 @@ const char* kLegDef = R"("leg": {
       {"name": "p", "type": "Pipe", "ports": {"a": "m", "b": "out"},
        "params": {"length": "$L", "diameter": "$D", "model": "distributed", "friction": "linear"}}]})";
 
-const char* kGlobals = R"("parameters": {"D": 0.018, "P_P": 2e6, "V_P": 1e-3, "P_W": 3e6, "L": 7.0, "L_long": 3.5,
+const char* kGlobals =
+    R"("parameters": {"D": 0.018, "P_P": 2e6, "V_P": 1e-3, "P_W": 3e6, "L": 7.0, "L_long": 3.5,
                                          "R_big": 4e9})";
 
 // The hand-written flat equivalent of one leg instance.
-std::string flat_leg(const std::string& prefix, const std::string& in, const std::string& out, const std::string& r,
-                     const std::string& l) {
-  return R"({"name": ")" + prefix + R"(_v", "type": "Valve", "ports": {"a": ")" + in + R"(", "b": ")" + prefix +
-         R"(_m"}, "params": {"loss_coefficient": )" + r + R"(}},
-      {"name": ")" + prefix + R"(_acc", "type": "Accumulator", "ports": {"a": ")" + prefix + R"(_m"},
+std::string flat_leg(const std::string& prefix, const std::string& in, const std::string& out,
+                     const std::string& r, const std::string& l) {
+  return R"({"name": ")" + prefix + R"(_v", "type": "Valve", "ports": {"a": ")" + in + R"(", "b": ")" +
+         prefix + R"(_m"}, "params": {"loss_coefficient": )" + r + R"(}},
+      {"name": ")" +
+         prefix + R"(_acc", "type": "Accumulator", "ports": {"a": ")" + prefix + R"(_m"},
        "params": {"precharge_pressure": 2e6, "precharge_volume": 1e-3, "working_pressure": 3e6}},
-      {"name": ")" + prefix + R"(_p", "type": "Pipe", "ports": {"a": ")" + prefix + R"(_m", "b": ")" + out + R"("},
-       "params": {"length": )" + l + R"(, "diameter": 0.018, "model": "distributed", "friction": "linear"}})";
+      {"name": ")" +
+         prefix + R"(_p", "type": "Pipe", "ports": {"a": ")" + prefix + R"(_m", "b": ")" + out + R"("},
+       "params": {"length": )" +
+         l + R"(, "diameter": 0.018, "model": "distributed", "friction": "linear"}})";
 }
 
 // Two instances: X overrides R (a literal) and L (a "$NAME" resolved in the
@@ -107,8 +111,8 @@ std::string two_leg_netlist() {
 }
 
 std::string two_leg_flat(const std::string& y_length) {
-  return std::string("{") + kFluid + R"(, "components": [)" + flat_leg("X", "n1", "n2", "2.5e9", "3.5") + ",\n" +
-         flat_leg("Y", "n2", "n3", "1e9", y_length) + R"(,
+  return std::string("{") + kFluid + R"(, "components": [)" + flat_leg("X", "n1", "n2", "2.5e9", "3.5") +
+         ",\n" + flat_leg("Y", "n2", "n3", "1e9", y_length) + R"(,
       {"name": "vol", "type": "Volume", "ports": {"a": "n3"}, "params": {"volume": 4e-4}},
       {"name": "drain", "type": "Valve", "ports": {"a": "n3", "b": "tank"}, "params": {"loss_coefficient": 3e9}}]})";
 }
@@ -142,7 +146,8 @@ TEST(Subcircuit, InstanceParametersOverrideDefaultsAndNamesResolveInstanceThenGl
   // (L) does not reach the instances.
   Netlist nl = Netlist::parse(two_leg_netlist(), "t.json");
   nl.set("L", 11.0);
-  EXPECT_LT(max_rel_diff(nl.build(default_registry()), build(two_leg_flat("2.0")), {"n1", "n2", "n3"}), 1e-13);
+  EXPECT_LT(max_rel_diff(nl.build(default_registry()), build(two_leg_flat("2.0")), {"n1", "n2", "n3"}),
+            1e-13);
   nl.set("D", 0.025);
   EXPECT_GT(max_rel_diff(nl.build(default_registry()), build(two_leg_flat("2.0")), {"n1", "n2", "n3"}), 1e-3);
   // The instance value may itself reference a global ($L_long): it follows --set.
@@ -179,13 +184,14 @@ std::string nested_netlist(const std::string& pair_params) {
         {"name": "second", "type": "leg", "ports": {"in": "mid", "out": "b"}, "params": {"R": "$R2", "L": "$L_long"}},
         {"name": "trap", "type": "Volume", "ports": {"a": "mid"}, "params": {"volume": 2e-4}}]}},
     "components": [
-      {"name": "P", "type": "pair", "ports": {"a": "n1", "b": "n2"})" + pair_params + R"(},
+      {"name": "P", "type": "pair", "ports": {"a": "n1", "b": "n2"})" +
+         pair_params + R"(},
       {"name": "drain", "type": "Valve", "ports": {"a": "n2", "b": "tank"}, "params": {"loss_coefficient": 3e9}}]})";
 }
 
 std::string nested_flat(const std::string& r1, const std::string& r2) {
-  return std::string("{") + kFluid + R"(, "components": [)" + flat_leg("P_first", "n1", "P_mid", r1, "2.0") + ",\n" +
-         flat_leg("P_second", "P_mid", "n2", r2, "3.5") + R"(,
+  return std::string("{") + kFluid + R"(, "components": [)" + flat_leg("P_first", "n1", "P_mid", r1, "2.0") +
+         ",\n" + flat_leg("P_second", "P_mid", "n2", r2, "3.5") + R"(,
       {"name": "P_trap", "type": "Volume", "ports": {"a": "P_mid"}, "params": {"volume": 2e-4}},
       {"name": "drain", "type": "Valve", "ports": {"a": "n2", "b": "tank"}, "params": {"loss_coefficient": 3e9}}]})";
 }
@@ -211,33 +217,40 @@ TEST(Subcircuit, NestedSubcircuitsEqualTheFlatCircuit) {
 // A netlist with the leg sub-circuit and one instance given as JSON text.
 std::string with_instance(const std::string& instance) {
   return std::string("{") + kFluid + ", " + kGlobals + R"(, "subcircuits": {)" + kLegDef + R"(},
-    "components": [)" + instance + R"(,
+    "components": [)" +
+         instance + R"(,
       {"name": "drain", "type": "Valve", "ports": {"a": "n2", "b": "tank"}, "params": {"loss_coefficient": 3e9}}]})";
 }
 
 TEST(Subcircuit, UnknownPortMissingPortAndUnknownParameterAreReported) {
   const std::string unknown_port = error_of([] {
-    build(with_instance(R"({"name": "X", "type": "leg", "ports": {"in": "n1", "out": "n2", "outlet": "n3"}})"));
+    build(
+        with_instance(R"({"name": "X", "type": "leg", "ports": {"in": "n1", "out": "n2", "outlet": "n3"}})"));
   });
-  EXPECT_TRUE(has(unknown_port, "t.json: /components/0/ports/outlet: sub-circuit leg 'X': unknown port 'outlet'"))
+  EXPECT_TRUE(
+      has(unknown_port, "t.json: /components/0/ports/outlet: sub-circuit leg 'X': unknown port 'outlet'"))
       << unknown_port;
   EXPECT_TRUE(has(unknown_port, "leg has ports in, out")) << unknown_port;
 
-  const std::string missing = error_of([] { build(with_instance(R"({"name": "X", "type": "leg", "ports": {"in": "n1"}})")); });
-  EXPECT_TRUE(has(missing, "t.json: /components/0/ports: sub-circuit leg 'X': missing port 'out'")) << missing;
+  const std::string missing =
+      error_of([] { build(with_instance(R"({"name": "X", "type": "leg", "ports": {"in": "n1"}})")); });
+  EXPECT_TRUE(has(missing, "t.json: /components/0/ports: sub-circuit leg 'X': missing port 'out'"))
+      << missing;
 
   const std::string no_ports = error_of([] { build(with_instance(R"({"name": "X", "type": "leg"})")); });
   EXPECT_TRUE(has(no_ports, "missing \"ports\": {PORT: NODE} for ports in, out")) << no_ports;
 
   const std::string param = error_of([] {
-    build(with_instance(R"({"name": "X", "type": "leg", "ports": {"in": "n1", "out": "n2"}, "params": {"Rr": 1e9}})"));
+    build(with_instance(
+        R"({"name": "X", "type": "leg", "ports": {"in": "n1", "out": "n2"}, "params": {"Rr": 1e9}})"));
   });
   EXPECT_TRUE(has(param, "/components/0/params/Rr: sub-circuit leg 'X': unknown parameter 'Rr'")) << param;
   EXPECT_TRUE(has(param, "leg declares L, R")) << param;
 
   // An instance parameter is checked as a number; "$NAME" must resolve.
   const std::string ref = error_of([] {
-    build(with_instance(R"({"name": "X", "type": "leg", "ports": {"in": "n1", "out": "n2"}, "params": {"R": "$nope"}})"));
+    build(with_instance(
+        R"({"name": "X", "type": "leg", "ports": {"in": "n1", "out": "n2"}, "params": {"R": "$nope"}})"));
   });
   EXPECT_TRUE(has(ref, "nope")) << ref;
 }
@@ -283,12 +296,15 @@ TEST(Subcircuit, BadDefinitionsAreReported) {
         "ports": {"a": "x", "b": "tank"}, "params": {"loss_coefficient": 1}}]})"),
                    "t.json");
   });
-  EXPECT_TRUE(has(no_ports, "t.json: /subcircuits/bad: sub-circuit 'bad': needs \"ports\": [NODE, ...]")) << no_ports;
+  EXPECT_TRUE(has(no_ports, "t.json: /subcircuits/bad: sub-circuit 'bad': needs \"ports\": [NODE, ...]"))
+      << no_ports;
   const std::string no_components =
       error_of([&] { Netlist::parse(netlist_with(R"({"ports": ["x"], "components": []})"), "t.json"); });
-  EXPECT_TRUE(has(no_components, "t.json: /subcircuits/bad: sub-circuit 'bad': needs a non-empty \"components\" array"))
+  EXPECT_TRUE(has(no_components,
+                  "t.json: /subcircuits/bad: sub-circuit 'bad': needs a non-empty \"components\" array"))
       << no_components;
-  const std::string missing_components = error_of([&] { Netlist::parse(netlist_with(R"({"ports": ["x"]})"), "t.json"); });
+  const std::string missing_components =
+      error_of([&] { Netlist::parse(netlist_with(R"({"ports": ["x"]})"), "t.json"); });
   EXPECT_TRUE(has(missing_components, "needs a non-empty \"components\" array")) << missing_components;
   const std::string tank_port = error_of([&] {
     Netlist::parse(netlist_with(R"({"ports": ["tank"], "components": [{"name": "v", "type": "Valve",
@@ -299,7 +315,8 @@ TEST(Subcircuit, BadDefinitionsAreReported) {
   const std::string not_object = error_of([&] { Netlist::parse(netlist_with("[1, 2]"), "t.json"); });
   EXPECT_TRUE(has(not_object, "a sub-circuit must be an object")) << not_object;
   // A sub-circuit may not shadow a component type.
-  const std::string shadow = std::string("{") + kFluid + R"(, "subcircuits": {"Valve": {"ports": ["a"], "components": [
+  const std::string shadow =
+      std::string("{") + kFluid + R"(, "subcircuits": {"Valve": {"ports": ["a"], "components": [
       {"name": "v", "type": "Volume", "ports": {"a": "a"}, "params": {"volume": 1e-4}}]}},
     "components": [{"name": "v", "type": "Valve", "ports": {"a": "n", "b": "tank"}, "params": {"loss_coefficient": 1e9}}]})";
   const std::string e = error_of([&] { build(shadow); });
@@ -309,7 +326,8 @@ TEST(Subcircuit, BadDefinitionsAreReported) {
 TEST(Subcircuit, InstanceNamesMustBeUniqueAmongTheirSiblings) {
   // Two instances of different sub-circuits under one name would merge their
   // inner nodes ("X/m") silently, with no component name in common.
-  const std::string text = std::string("{") + kFluid + ", " + kGlobals + R"(, "subcircuits": {)" + kLegDef + R"(,
+  const std::string text =
+      std::string("{") + kFluid + ", " + kGlobals + R"(, "subcircuits": {)" + kLegDef + R"(,
     "other": {"ports": ["in"], "components": [
       {"name": "w", "type": "Valve", "ports": {"a": "in", "b": "m"}, "params": {"loss_coefficient": 1e9}},
       {"name": "vol", "type": "Volume", "ports": {"a": "m"}, "params": {"volume": 1e-4}}]}},
@@ -322,7 +340,8 @@ TEST(Subcircuit, InstanceNamesMustBeUniqueAmongTheirSiblings) {
   EXPECT_TRUE(has(e, "duplicate component name 'X'")) << e;
 
   // An instance and a plain component of the same name are also a clash.
-  const std::string clash = with_instance(R"({"name": "drain", "type": "leg", "ports": {"in": "n1", "out": "n2"}})");
+  const std::string clash =
+      with_instance(R"({"name": "drain", "type": "leg", "ports": {"in": "n1", "out": "n2"}})");
   const std::string e2 = error_of([&] { build(clash); });
   EXPECT_TRUE(has(e2, "duplicate component name 'drain'")) << e2;
 }
@@ -345,12 +364,16 @@ TEST(Subcircuit, ShippedHisNetlistHasTheExpectedStructure) {
   EXPECT_EQ(count.size(), 4u);
 
   const std::vector<std::string> nodes = net.node_names();
-  const auto has_node = [&](const std::string& n) { return std::find(nodes.begin(), nodes.end(), n) != nodes.end(); };
+  const auto has_node = [&](const std::string& n) {
+    return std::find(nodes.begin(), nodes.end(), n) != nodes.end();
+  };
   for (const std::string inst : {"I", "II"}) {
-    for (const std::string j : {"A", "B", "C", "D", "E", "acc", "st7", "st10", "st14", "st20", "st22", "st26", "st28"})
+    for (const std::string j :
+         {"A", "B", "C", "D", "E", "acc", "st7", "st10", "st14", "st20", "st22", "st26", "st28"})
       EXPECT_TRUE(has_node(inst + "/" + j)) << inst << "/" << j;
     // The sub-circuit's ports are the cylinder chambers, not INSTANCE/stK.
-    for (const std::string p : {"st1", "st2", "st3", "st4", "st5", "st6"}) EXPECT_FALSE(has_node(inst + "/" + p));
+    for (const std::string p : {"st1", "st2", "st3", "st4", "st5", "st6"})
+      EXPECT_FALSE(has_node(inst + "/" + p));
   }
   for (const std::string c : {"fl", "fr", "ml", "mr", "rl", "rr"}) {
     EXPECT_TRUE(has_node(c + "_top")) << c;
@@ -362,9 +385,9 @@ TEST(Subcircuit, ShippedHisNetlistHasTheExpectedStructure) {
 
   // Circuit I: left tops + right bottoms; circuit II the mirror (paper 0.2).
   const std::map<std::string, std::pair<std::string, std::string>> ddv = {
-      {"ddv_st1", {"fl_top", "fr_top"}},   {"ddv_st2", {"fr_bottom", "fl_bottom"}},
-      {"ddv_st3", {"ml_top", "mr_top"}},   {"ddv_st4", {"mr_bottom", "ml_bottom"}},
-      {"ddv_st5", {"rl_top", "rr_top"}},   {"ddv_st6", {"rr_bottom", "rl_bottom"}}};
+      {"ddv_st1", {"fl_top", "fr_top"}}, {"ddv_st2", {"fr_bottom", "fl_bottom"}},
+      {"ddv_st3", {"ml_top", "mr_top"}}, {"ddv_st4", {"mr_bottom", "ml_bottom"}},
+      {"ddv_st5", {"rl_top", "rr_top"}}, {"ddv_st6", {"rr_bottom", "rl_bottom"}}};
   for (const auto& [name, chambers] : ddv) {
     for (int k = 0; k < 2; ++k) {
       const std::string comp = (k == 0 ? "I/" : "II/") + name;
@@ -397,7 +420,8 @@ TEST(Subcircuit, ShippedHisNetlistHasTheExpectedStructure) {
 
 TEST(Subcircuit, ShippedHisStrutStiffnessIsMirrorSymmetricAndReciprocal) {
   const Network net = shipped().build(default_registry());
-  const std::vector<std::string> struts{"strut_fl", "strut_fr", "strut_ml", "strut_mr", "strut_rl", "strut_rr"};
+  const std::vector<std::string> struts{"strut_fl", "strut_fr", "strut_ml",
+                                        "strut_mr", "strut_rl", "strut_rr"};
   StrutStiffness kh_of(net, struts);
   const int mirror[6] = {1, 0, 3, 2, 5, 4};
   Eigen::MatrixXcd k;
@@ -416,7 +440,8 @@ TEST(Subcircuit, ShippedHisStrutStiffnessIsMirrorSymmetricAndReciprocal) {
   }
   EXPECT_LT(worst_mirror, 1e-12) << worst_mirror;
   EXPECT_LT(worst_recip, 1e-12) << worst_recip;
-  std::printf("[ measured ] K_H mirror %.3e, reciprocity %.3e (relative to max |K_H|)\n", worst_mirror, worst_recip);
+  std::printf("[ measured ] K_H mirror %.3e, reciprocity %.3e (relative to max |K_H|)\n", worst_mirror,
+              worst_recip);
 }
 
 }  // namespace

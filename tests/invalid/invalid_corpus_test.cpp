@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include <hydronet/components/register.hpp>
 #include <hydronet/base/diagnostics.hpp>
+#include <hydronet/components/register.hpp>
 #include <hydronet/network/netlist.hpp>
 #include "support/test_support.hpp"
 
@@ -36,8 +36,7 @@ std::vector<std::string> case_names() {
   std::vector<std::string> names;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(corpus_dir(), ec))
-    if (e.is_regular_file() && e.path().extension() == ".json")
-      names.push_back(e.path().stem().string());
+    if (e.is_regular_file() && e.path().extension() == ".json") names.push_back(e.path().stem().string());
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -139,8 +138,7 @@ TEST(InvalidCorpusInventory, HasAtLeast25CasesEachWithExpectations) {
   // Every .expected belongs to a case (a renamed .json is noticed).
   for (const auto& e : fs::directory_iterator(corpus_dir())) {
     if (e.path().extension() != ".expected") continue;
-    EXPECT_TRUE(std::find(names.begin(), names.end(), e.path().stem().string()) != names.end())
-        << e.path();
+    EXPECT_TRUE(std::find(names.begin(), names.end(), e.path().stem().string()) != names.end()) << e.path();
   }
 }
 

@@ -18,10 +18,10 @@
 #include <nlohmann/json.hpp>
 
 #include <hydronet/components/register.hpp>
+#include <hydronet/network/strut_stiffness.hpp>
 #include <hydronet/vehicle/coupled_response.hpp>
 #include <hydronet/vehicle/modes.hpp>
 #include <hydronet/vehicle/outputs.hpp>
-#include <hydronet/network/strut_stiffness.hpp>
 #include <hydronet/vehicle/system.hpp>
 #include <hydronet/vehicle/vehicle.hpp>
 #include <hydronet/vehicle/wheel_stations.hpp>
@@ -59,7 +59,8 @@ struct CylinderData {
 };
 CylinderData cylinder(int corner) {
   const bool front = corner < 2;
-  return {front ? 5.027e-3 : 2.099e-3, front ? 2.992e-3 : 3.117e-3, 4e-4 + 0.5e-4 * corner, 7e-4 - 0.4e-4 * corner};
+  return {front ? 5.027e-3 : 2.099e-3, front ? 2.992e-3 : 3.117e-3, 4e-4 + 0.5e-4 * corner,
+          7e-4 - 0.4e-4 * corner};
 }
 
 // The truck vehicle file as JSON; with struts_on_beams the four bogie struts
@@ -92,12 +93,16 @@ std::string truck_cylinder_system(const std::string& vehicle_path, const std::st
     comps.push_back({{"name", "cyl_" + k},
                      {"type", "Cylinder"},
                      {"ports", {{"top", k + "_top"}, {"bottom", k + "_bot"}, {"strut", "s_" + k}}},
-                     {"params", {{"area_top", d.st}, {"area_bottom", d.sb}, {"dead_volume_top", d.vt},
-                                 {"dead_volume_bottom", d.vb}}}});
+                     {"params",
+                      {{"area_top", d.st},
+                       {"area_bottom", d.sb},
+                       {"dead_volume_top", d.vt},
+                       {"dead_volume_bottom", d.vb}}}});
     attach["s_" + k] = k;
   }
-  const json netlist = {{"fluid", {{"density", 870.0}, {"kinematic_viscosity", 3.2e-5}, {"bulk_modulus", kBeta}}},
-                        {"components", comps}};
+  const json netlist = {
+      {"fluid", {{"density", 870.0}, {"kinematic_viscosity", 3.2e-5}, {"bulk_modulus", kBeta}}},
+      {"components", comps}};
   const std::string nl_path = test::write_temp("mech/" + name + "_cylinders.json", netlist.dump(1));
   const json sys = {{"vehicle", vehicle_path}, {"netlist", nl_path}, {"attach", attach}};
   return test::write_temp("mech/" + name + "_system.json", sys.dump(1));
@@ -139,7 +144,8 @@ void expect_reduced_equals_monolithic(const SystemModel& sys, const std::string&
 
 // Dense oracle: X = (s^2 M + s C + K)^-1 (K_w + s C_w).
 Eigen::MatrixXcd dense_frf(const VehicleModel& v, cplx s) {
-  const Eigen::MatrixXcd a = (s * s) * v.mass.cast<cplx>() + s * v.damping.cast<cplx>() + v.stiffness.cast<cplx>();
+  const Eigen::MatrixXcd a =
+      (s * s) * v.mass.cast<cplx>() + s * v.damping.cast<cplx>() + v.stiffness.cast<cplx>();
   const Eigen::MatrixXcd b = v.road_stiffness.cast<cplx>() + s * v.road_damping.cast<cplx>();
   return a.fullPivLu().solve(b);
 }
@@ -151,7 +157,8 @@ TEST(Coupled, ReducedEqualsMonolithicHalfCarHis) {
 }
 
 TEST(Coupled, ReducedEqualsMonolithicQuarterCarStrut) {
-  expect_reduced_equals_monolithic(load_model("netlists/systems/quarter_car_strut.json"), "quarter_car_strut");
+  expect_reduced_equals_monolithic(load_model("netlists/systems/quarter_car_strut.json"),
+                                   "quarter_car_strut");
 }
 
 TEST(Coupled, ReducedEqualsMonolithicTruckCylinders) {
@@ -185,7 +192,8 @@ TEST(Coupled, HalfCarHisReciprocity) {
 TEST(Coupled, ClosedCylindersAreSprings) {
   const System cyl_sys = System::load(truck_cylinder_system());
   const SystemModel cyl = cyl_sys.build(default_registry());
-  const SystemModel spr = System::load(spring_vehicle(truck_json(false), "truck_springs")).build(default_registry());
+  const SystemModel spr =
+      System::load(spring_vehicle(truck_json(false), "truck_springs")).build(default_registry());
   ASSERT_FALSE(spr.has_network());
   ASSERT_EQ(spr.vehicle.num_dofs(), 11);
   CoupledResponse rc(cyl), rs(spr);
@@ -280,7 +288,8 @@ TEST(Coupled, ModesAreRootsOfTheDynamicStiffness) {
       auto det = [&](cplx s) {
         kh.compute(s, k_h);
         const Eigen::MatrixXcd a = (s * s) * v.mass.cast<cplx>() + (c_on * s) * v.damping.cast<cplx>() +
-                                   v.stiffness.cast<cplx>() + ga.transpose().cast<cplx>() * k_h * ga.cast<cplx>();
+                                   v.stiffness.cast<cplx>() +
+                                   ga.transpose().cast<cplx>() * k_h * ga.cast<cplx>();
         return a.determinant();
       };
       for (std::size_t i = 0; i < std::min<std::size_t>(modes.size(), 6); ++i) {
@@ -292,7 +301,8 @@ TEST(Coupled, ModesAreRootsOfTheDynamicStiffness) {
           l -= step;
           if (std::abs(step) < 1e-15 * std::abs(l)) break;
         }
-        EXPECT_LE(std::abs(l - l0) / std::abs(l), 1e-10) << file << (undamped ? " undamped " : " damped ") << i;
+        EXPECT_LE(std::abs(l - l0) / std::abs(l), 1e-10)
+            << file << (undamped ? " undamped " : " damped ") << i;
         if (undamped) {
           EXPECT_LE(std::abs(l.real()) / std::abs(l), 1e-12) << file << " " << i;
           EXPECT_LE(std::abs(modes[i].damping_ratio), 1e-10) << file << " " << i;
@@ -310,11 +320,11 @@ TEST(Coupled, WheelStationEnergyConsistency) {
   ASSERT_TRUE(ws.defined);
   const double a = 3.4, b = 1.3, bwm = 0.675, bwr = 0.675, lf = 0.9, lr = 0.85;
   Eigen::MatrixXd f(6, 6);
-  f << 1, 1, 1, 1, 1, 1,                          //
-      a, a, -b, -b, -b, -b,                       //
-      lf, -lf, lr, -lr, lr, -lr,                  //
+  f << 1, 1, 1, 1, 1, 1,                                  //
+      a, a, -b, -b, -b, -b,                               //
+      lf, -lf, lr, -lr, lr, -lr,                          //
       lf * a, -lf * a, -lr * b, lr * b, -lr * b, lr * b,  //
-      0, 0, bwm, 0, -bwr, 0,                      //
+      0, 0, bwm, 0, -bwr, 0,                              //
       0, 0, 0, bwm, 0, -bwr;
   EXPECT_LE((ws.f_tcm - f).norm() / f.norm(), 1e-15);
   EXPECT_LE((ws.f_tcm.transpose() * ws.dv_tcm - Eigen::MatrixXd::Identity(6, 6)).norm(), 1e-12);

@@ -17,11 +17,11 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include <hydronet/components/register.hpp>
 #include <hydronet/base/diagnostics.hpp>
-#include <hydronet/vehicle/modes.hpp>
+#include <hydronet/components/register.hpp>
 #include <hydronet/network/netlist.hpp>
 #include <hydronet/network/strut_stiffness.hpp>
+#include <hydronet/vehicle/modes.hpp>
 #include <hydronet/vehicle/system.hpp>
 #include <hydronet/vehicle/vehicle.hpp>
 #include "support/test_support.hpp"
@@ -47,7 +47,8 @@ std::string num(double v) {
 // A netlist with one Cylinder "cyl" (ports top, bot, strut) and extra components.
 std::string cylinder_netlist(const std::string& cyl_params, const std::string& extra = "") {
   return R"({"components":[{"name":"cyl","type":"Cylinder","ports":{"top":"top","bottom":"bot","strut":"strut"},)"
-         R"("params":{)" + cyl_params + "}}" + extra + "]}";
+         R"("params":{)" +
+         cyl_params + "}}" + extra + "]}";
 }
 
 cplx kh(const Network& net, cplx s) {
@@ -95,8 +96,8 @@ std::string error_text(const std::string& json) {
 // -beta S_b/V_b per metre of compression.
 TEST(Cylinder, ClosedVolumesStiffness) {
   const double st = 5.027e-3, sb = 2.992e-3, vt = 6e-4, vb = 9e-4;
-  const Network net = build_text(cylinder_netlist(R"("area_top":)" + num(st) + R"(,"area_bottom":)" + num(sb) +
-                                                  R"(,"dead_volume_top":)" + num(vt) +
+  const Network net = build_text(cylinder_netlist(R"("area_top":)" + num(st) + R"(,"area_bottom":)" +
+                                                  num(sb) + R"(,"dead_volume_top":)" + num(vt) +
                                                   R"(,"dead_volume_bottom":)" + num(vb)));
   const double expected = kBeta * (st * st / vt + sb * sb / vb);
   for (double f : kFreqsHz) {
@@ -109,10 +110,9 @@ TEST(Cylinder, ClosedVolumesStiffness) {
   }
   // An explicit bulk_modulus overrides the fluid's.
   const double beta2 = 7.0e8;
-  const Network net2 = build_text(cylinder_netlist(R"("area_top":)" + num(st) + R"(,"area_bottom":)" + num(sb) +
-                                                   R"(,"dead_volume_top":)" + num(vt) +
-                                                   R"(,"dead_volume_bottom":)" + num(vb) +
-                                                   R"(,"bulk_modulus":)" + num(beta2)));
+  const Network net2 = build_text(cylinder_netlist(
+      R"("area_top":)" + num(st) + R"(,"area_bottom":)" + num(sb) + R"(,"dead_volume_top":)" + num(vt) +
+      R"(,"dead_volume_bottom":)" + num(vb) + R"(,"bulk_modulus":)" + num(beta2)));
   const double expected2 = beta2 * (st * st / vt + sb * sb / vb);
   EXPECT_LE(rel_err(kh(net2, s_at(2.0)), expected2), 1e-12);
 }
@@ -127,9 +127,9 @@ TEST(Cylinder, ValveAccumulatorOnTopChamber) {
       R"(,{"name":"v","type":"Valve","ports":{"a":"top","b":"acc"},"params":{"loss_coefficient":)" + num(r) +
       R"(}},{"name":"a","type":"Accumulator","ports":{"a":"acc"},"params":{"precharge_pressure":)" + num(pp) +
       R"(,"precharge_volume":)" + num(vp) + R"(,"working_pressure":)" + num(pw) + "}}";
-  const Network net = build_text(cylinder_netlist(R"("area_top":)" + num(st) + R"(,"area_bottom":)" + num(sb) +
-                                                  R"(,"dead_volume_top":)" + num(vt) +
-                                                  R"(,"dead_volume_bottom":)" + num(vb),
+  const Network net = build_text(cylinder_netlist(R"("area_top":)" + num(st) + R"(,"area_bottom":)" +
+                                                      num(sb) + R"(,"dead_volume_top":)" + num(vt) +
+                                                      R"(,"dead_volume_bottom":)" + num(vb),
                                                   extra));
   for (double f : kFreqsHz) {
     const cplx s = s_at(f);
@@ -148,10 +148,9 @@ TEST(Cylinder, AreasFromBoreAndRod) {
   const double d = 0.08, rod = 0.0509, vt = 3e-4, vb = 7e-4;
   const double full = M_PI * d * d / 4.0, annulus = M_PI * (d * d - rod * rod) / 4.0;
   for (const std::string inst : {"rod_down", "rod_up"}) {
-    const Network net = build_text(cylinder_netlist(R"("bore_diameter":)" + num(d) + R"(,"rod_diameter":)" +
-                                                    num(rod) + R"(,"installation":")" + inst +
-                                                    R"(","dead_volume_top":)" + num(vt) +
-                                                    R"(,"dead_volume_bottom":)" + num(vb)));
+    const Network net = build_text(cylinder_netlist(
+        R"("bore_diameter":)" + num(d) + R"(,"rod_diameter":)" + num(rod) + R"(,"installation":")" + inst +
+        R"(","dead_volume_top":)" + num(vt) + R"(,"dead_volume_bottom":)" + num(vb)));
     const double st = inst == "rod_down" ? full : annulus, sb = inst == "rod_down" ? annulus : full;
     const auto [pt, pb] = unit_pressures(net, s_at(1.0));
     EXPECT_LE(std::abs(pt.real() * vt / kBeta - st) / st, 1e-12) << inst;
@@ -169,11 +168,10 @@ TEST(Cylinder, AreasFromBoreAndRod) {
 TEST(Cylinder, LeakageAndFriction) {
   const double st = 5.0e-3, sb = 3.0e-3, vt = 6e-4, vb = 4e-4, gl = 2e-11, cf = 3500.0;
   const double ct = vt / kBeta, cb = vb / kBeta;
-  const Network net = build_text(cylinder_netlist(R"("area_top":)" + num(st) + R"(,"area_bottom":)" + num(sb) +
-                                                  R"(,"dead_volume_top":)" + num(vt) +
-                                                  R"(,"dead_volume_bottom":)" + num(vb) +
-                                                  R"(,"leakage_coefficient":)" + num(gl) +
-                                                  R"(,"friction_damping":)" + num(cf)));
+  const Network net = build_text(
+      cylinder_netlist(R"("area_top":)" + num(st) + R"(,"area_bottom":)" + num(sb) +
+                       R"(,"dead_volume_top":)" + num(vt) + R"(,"dead_volume_bottom":)" + num(vb) +
+                       R"(,"leakage_coefficient":)" + num(gl) + R"(,"friction_damping":)" + num(cf)));
   for (double f : kFreqsHz) {
     const cplx s = s_at(f);
     const cplx a11 = s * ct + gl, a12 = -gl, a21 = -gl, a22 = s * cb + gl;
@@ -185,12 +183,12 @@ TEST(Cylinder, LeakageAndFriction) {
   }
   // Low-frequency limit: the chambers equalise through the leak.
   const cplx k0 = kh(net, s_at(1e-9));
-  EXPECT_LE(std::abs(k0.real() - (st - sb) * (st - sb) / (ct + cb)) / ((st - sb) * (st - sb) / (ct + cb)), 1e-6);
+  EXPECT_LE(std::abs(k0.real() - (st - sb) * (st - sb) / (ct + cb)) / ((st - sb) * (st - sb) / (ct + cb)),
+            1e-6);
   // Friction alone: K_H = closed-volume stiffness + s c_f exactly.
-  const Network fr = build_text(cylinder_netlist(R"("area_top":)" + num(st) + R"(,"area_bottom":)" + num(sb) +
-                                                 R"(,"dead_volume_top":)" + num(vt) +
-                                                 R"(,"dead_volume_bottom":)" + num(vb) +
-                                                 R"(,"friction_damping":)" + num(cf)));
+  const Network fr = build_text(cylinder_netlist(
+      R"("area_top":)" + num(st) + R"(,"area_bottom":)" + num(sb) + R"(,"dead_volume_top":)" + num(vt) +
+      R"(,"dead_volume_bottom":)" + num(vb) + R"(,"friction_damping":)" + num(cf)));
   for (double f : kFreqsHz) {
     const cplx s = s_at(f);
     EXPECT_LE(rel_err(kh(fr, s), st * st / ct + sb * sb / cb + s * cf), 1e-12) << f;
@@ -201,16 +199,17 @@ TEST(Cylinder, LeakageAndFriction) {
 TEST(Cylinder, ParameterErrors) {
   const std::string vols = R"(,"dead_volume_top":1e-4,"dead_volume_bottom":1e-4)";
   EXPECT_EQ(error_text(cylinder_netlist(R"("area_top":1e-3,"area_bottom":1e-3,"bore_diameter":0.05,)"
-                                        R"("rod_diameter":0.02,"installation":"rod_up")" + vols)),
+                                        R"("rod_diameter":0.02,"installation":"rod_up")" +
+                                        vols)),
             "test.json: /components/0/params: Cylinder 'cyl': give either area_top and area_bottom, or "
             "bore_diameter, rod_diameter and installation, not both");
-  EXPECT_EQ(error_text(cylinder_netlist(R"("bore_diameter":0.05,"rod_diameter":0.05,"installation":"rod_up")" +
-                                        vols)),
+  EXPECT_EQ(error_text(cylinder_netlist(
+                R"("bore_diameter":0.05,"rod_diameter":0.05,"installation":"rod_up")" + vols)),
             "test.json: /components/0/params/rod_diameter: Cylinder 'cyl': rod_diameter = 0.05 "
             "violates rod_diameter < bore_diameter (bore_diameter = 0.05)");
-  EXPECT_TRUE(fails_with(cylinder_netlist(R"("bore_diameter":0.05,"rod_diameter":0.06,"installation":"rod_up")" +
-                                          vols),
-                         "rod_diameter = 0.06 violates rod_diameter < bore_diameter (bore_diameter = 0.05)"));
+  EXPECT_TRUE(fails_with(
+      cylinder_netlist(R"("bore_diameter":0.05,"rod_diameter":0.06,"installation":"rod_up")" + vols),
+      "rod_diameter = 0.06 violates rod_diameter < bore_diameter (bore_diameter = 0.05)"));
   EXPECT_EQ(error_text(cylinder_netlist(R"("bore_diameter":0.05,"rod_diameter":0.02)" + vols)),
             "test.json: /components/0/params: Cylinder 'cyl': give all of bore_diameter, rod_diameter and "
             "installation");
@@ -219,9 +218,9 @@ TEST(Cylinder, ParameterErrors) {
   EXPECT_TRUE(fails_with(cylinder_netlist(vols.substr(1)),
                          "Cylinder 'cyl': give area_top and area_bottom, or bore_diameter, rod_diameter and "
                          "installation"));
-  EXPECT_TRUE(fails_with(cylinder_netlist(R"("bore_diameter":0.05,"rod_diameter":0.02,"installation":"sideways")" +
-                                          vols),
-                         "installation"));
+  EXPECT_TRUE(fails_with(
+      cylinder_netlist(R"("bore_diameter":0.05,"rod_diameter":0.02,"installation":"sideways")" + vols),
+      "installation"));
 }
 
 // (e) A closed-volume cylinder between a free rigid mass (heave only, no
@@ -237,8 +236,8 @@ TEST(Cylinder, DeadVolumesOnAMass) {
   ASSERT_EQ(v.num_dofs(), 1);
   ASSERT_EQ(v.struts.size(), 1u);
   EXPECT_EQ(v.struts[0].g[0], -1.0);
-  const Network net = build_text(cylinder_netlist(R"("area_top":)" + num(st) + R"(,"area_bottom":)" + num(sb) +
-                                                  R"(,"dead_volume_top":)" + num(vt) +
+  const Network net = build_text(cylinder_netlist(R"("area_top":)" + num(st) + R"(,"area_bottom":)" +
+                                                  num(sb) + R"(,"dead_volume_top":)" + num(vt) +
                                                   R"(,"dead_volume_bottom":)" + num(vb)));
   const double omega2 = kBeta * (st * st / vt + sb * sb / vb) / m;
   Attachment a;

@@ -43,7 +43,9 @@ json read_json(const std::string& path) {
   return json::parse(in);
 }
 
-bool has(const std::string& text, const std::string& needle) { return text.find(needle) != std::string::npos; }
+bool has(const std::string& text, const std::string& needle) {
+  return text.find(needle) != std::string::npos;
+}
 
 json run_modes(const std::string& system, bool undamped) {
   const std::string out = fresh_output(std::string("modes_") + (undamped ? "u_" : "d_") +
@@ -85,8 +87,9 @@ TEST(SystemCli, ModesJsonTruck) {
   const json doc = run_modes(system, false);
   ASSERT_TRUE(doc.contains("modes")) << doc.dump();
   ASSERT_TRUE(doc["modes"].is_array());
-  const std::vector<std::string> dofs{"heave", "pitch", "roll", "hop_fl", "hop_fr", "hop_ml", "hop_mr",
-                                      "hop_rl", "hop_rr", "beam_pitch_left", "beam_pitch_right"};
+  const std::vector<std::string> dofs{"heave",           "pitch",  "roll",   "hop_fl", "hop_fr",
+                                      "hop_ml",          "hop_mr", "hop_rl", "hop_rr", "beam_pitch_left",
+                                      "beam_pitch_right"};
   EXPECT_EQ(doc["dofs"].get<std::vector<std::string>>(), dofs);
   double previous = 0.0;
   for (const auto& m : doc["modes"]) {
@@ -147,10 +150,12 @@ TEST(SystemCli, HisRaisesRollFrequency) {
   // Lossless network: every damping ratio zero (was -3.4e-7 for the roll mode
   // before the variable scaling in compute_modes).
   for (const json* doc : {&conv, &his})
-    for (const auto& m : (*doc)["modes"]) EXPECT_LE(std::abs(m["damping_ratio"].get<double>()), 1e-10) << m.dump();
+    for (const auto& m : (*doc)["modes"])
+      EXPECT_LE(std::abs(m["damping_ratio"].get<double>()), 1e-10) << m.dump();
   EXPECT_EQ(his["lumped_segments"], 4);
   // Conventional half car: the roll-dominant root of det(K - w^2 M) = 0 (Eigen).
-  const VehicleModel v = System::load(source_path("netlists/systems/half_car.json")).build(default_registry()).vehicle;
+  const VehicleModel v =
+      System::load(source_path("netlists/systems/half_car.json")).build(default_registry()).vehicle;
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(v.stiffness, v.mass);
   const int roll = v.dof_index("roll");
   double f_roll = 0.0, best = -1.0;
@@ -208,8 +213,8 @@ TEST(SystemCli, FrfJson) {
 
   // --outputs / --road select.
   const std::string out2 = fresh_output("frf_his_roll.json");
-  const test::CliResult r2 = run_cli({"frf", system, "--freq-hz", "2", "--outputs", "roll_angle", "--road", "r",
-                                      "--json", out2, "--quiet"});
+  const test::CliResult r2 = run_cli(
+      {"frf", system, "--freq-hz", "2", "--outputs", "roll_angle", "--road", "r", "--json", out2, "--quiet"});
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   const json doc2 = read_json(out2);
   EXPECT_EQ(doc2["roads"].get<std::vector<std::string>>(), (std::vector<std::string>{"r"}));
@@ -230,7 +235,8 @@ TEST(SystemCli, BadSystemFiles) {
     if (cmd == "frf") return run_cli({cmd, path, "--freq-hz", "1", "--quiet"});
     return run_cli({cmd, path, "--quiet"});
   };
-  const json ok = {{"vehicle", vehicle}, {"netlist", netlist}, {"attach", {{"strut_l", "l"}, {"strut_r", "r"}}}};
+  const json ok = {
+      {"vehicle", vehicle}, {"netlist", netlist}, {"attach", {{"strut_l", "l"}, {"strut_r", "r"}}}};
   {
     const test::CliResult r = run_cli({"modes", system("ok.json", ok), "--quiet"});
     EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -239,8 +245,7 @@ TEST(SystemCli, BadSystemFiles) {
   unknown["colour"] = "red";
   const std::string unknown_path = system("unknown_key.json", unknown);
   for (const char* cmd : {"modes", "frf"})
-    expect_input_error(run(cmd, unknown_path),
-                       unknown_path + ": /colour: unknown key 'colour'");
+    expect_input_error(run(cmd, unknown_path), unknown_path + ": /colour: unknown key 'colour'");
   expect_input_error(run_cli({"modes", system("missing_vehicle.json", {{"description", "no vehicle"}})}),
                      "missing key 'vehicle'");
   json bad_strut = ok;
@@ -257,14 +262,13 @@ TEST(SystemCli, BadSystemFiles) {
   unattached["attach"].erase("strut_r");
   const std::string unattached_path = system("unattached.json", unattached);
   for (const char* cmd : {"modes", "frf"})
-    expect_input_error(run(cmd, unattached_path),
-                       "mechanical node 'strut_r' of the netlist is not attached");
+    expect_input_error(run(cmd, unattached_path), "mechanical node 'strut_r' of the netlist is not attached");
   json bad_param = ok;
   bad_param["parameters"] = {{"R_Q", 1e9}};
   expect_input_error(run_cli({"modes", system("bad_param.json", bad_param)}),
                      "neither the netlist nor the vehicle defines 'R_Q'");
   expect_input_error(run_cli({"modes", system("attach_no_netlist.json",
-                                               {{"vehicle", vehicle}, {"attach", {{"strut_l", "l"}}}})}),
+                                              {{"vehicle", vehicle}, {"attach", {{"strut_l", "l"}}}})}),
                      "attach given without a netlist");
   json no_attach = ok;
   no_attach.erase("attach");

@@ -15,9 +15,9 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 
+#include <hydronet/base/diagnostics.hpp>
 #include <hydronet/components/register.hpp>
 #include <hydronet/vehicle/coupled_response.hpp>
-#include <hydronet/base/diagnostics.hpp>
 #include <hydronet/vehicle/modes.hpp>
 #include <hydronet/vehicle/system.hpp>
 #include <hydronet/vehicle/vehicle.hpp>
@@ -128,7 +128,8 @@ Truck hand_truck(const Vehicle& veh) {
 }
 
 // Undamped natural frequencies [Hz], massless DOFs condensed statically.
-std::vector<double> condensed_frequencies(const MatrixXd& m, const MatrixXd& k, const std::vector<int>& massless) {
+std::vector<double> condensed_frequencies(const MatrixXd& m, const MatrixXd& k,
+                                          const std::vector<int>& massless) {
   const int n = static_cast<int>(m.rows());
   std::vector<int> keep;
   for (int i = 0; i < n; ++i)
@@ -147,7 +148,8 @@ std::vector<double> condensed_frequencies(const MatrixXd& m, const MatrixXd& k, 
   Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> es(kc, mc);
   EXPECT_EQ(es.info(), Eigen::Success);
   std::vector<double> f;
-  for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) f.push_back(std::sqrt(es.eigenvalues()[i]) / (2.0 * M_PI));
+  for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i)
+    f.push_back(std::sqrt(es.eigenvalues()[i]) / (2.0 * M_PI));
   std::sort(f.begin(), f.end());
   return f;
 }
@@ -207,8 +209,9 @@ TEST(Vehicle, QuarterCarClosedForm) {
 TEST(Vehicle, TruckMatricesFromGeometry) {
   const Vehicle veh = Vehicle::load(test::source_path(kTruck));
   const VehicleModel v = veh.build();
-  ASSERT_EQ(v.dofs, (std::vector<std::string>{"heave", "pitch", "roll", "hop_fl", "hop_fr", "hop_ml", "hop_mr",
-                                               "hop_rl", "hop_rr", "beam_pitch_left", "beam_pitch_right"}));
+  ASSERT_EQ(v.dofs,
+            (std::vector<std::string>{"heave", "pitch", "roll", "hop_fl", "hop_fr", "hop_ml", "hop_mr",
+                                      "hop_rl", "hop_rr", "beam_pitch_left", "beam_pitch_right"}));
   EXPECT_EQ(v.num_dofs(), 11);
   const Truck t = hand_truck(veh);
   EXPECT_LE(rel_diff(v.mass, t.m), 1e-14);
@@ -251,7 +254,8 @@ TEST(Vehicle, TruckMassMatrix) {
     if (std::abs(ev[i]) <= tol) ++zero;
   }
   EXPECT_EQ(zero, 2);
-  EXPECT_EQ(v.massless_dofs(), (std::vector<int>{v.dof_index("beam_pitch_left"), v.dof_index("beam_pitch_right")}));
+  EXPECT_EQ(v.massless_dofs(),
+            (std::vector<int>{v.dof_index("beam_pitch_left"), v.dof_index("beam_pitch_right")}));
   // K is positive definite (the tyres hold every DOF).
   Eigen::LLT<MatrixXd> llt(v.stiffness);
   EXPECT_EQ(llt.info(), Eigen::Success);
@@ -262,18 +266,18 @@ TEST(Vehicle, TruckMassMatrix) {
 // FRF of heave and pitch to an antisymmetric road (w_l = -w_r at every axle)
 // vanishes, as does roll under a symmetric road.
 TEST(Vehicle, TruckMirrorSymmetry) {
-  const SystemModel sys = System::load(test::source_path("netlists/systems/tri_axle_tucs.json"))
-                              .build(default_registry());
+  const SystemModel sys =
+      System::load(test::source_path("netlists/systems/tri_axle_tucs.json")).build(default_registry());
   const VehicleModel& v = sys.vehicle;
   const int n = v.num_dofs();
   MatrixXd p = MatrixXd::Zero(n, n);
-  auto map = [&](const char* a, const char* b, double sign) {
-    p(v.dof_index(a), v.dof_index(b)) = sign;
-  };
+  auto map = [&](const char* a, const char* b, double sign) { p(v.dof_index(a), v.dof_index(b)) = sign; };
   map("heave", "heave", 1);
   map("pitch", "pitch", 1);
   map("roll", "roll", -1);
-  const char* pairs[4][2] = {{"hop_fl", "hop_fr"}, {"hop_ml", "hop_mr"}, {"hop_rl", "hop_rr"},
+  const char* pairs[4][2] = {{"hop_fl", "hop_fr"},
+                             {"hop_ml", "hop_mr"},
+                             {"hop_rl", "hop_rr"},
                              {"beam_pitch_left", "beam_pitch_right"}};
   for (const auto& pr : pairs) {
     map(pr[0], pr[1], 1);
@@ -288,7 +292,8 @@ TEST(Vehicle, TruckMirrorSymmetry) {
   EXPECT_LE(rel_diff(p.transpose() * v.damping * p, v.damping), 1e-15);
   EXPECT_LE(rel_diff(p.transpose() * v.stiffness * p, v.stiffness), 1e-15);
   EXPECT_LE(rel_diff(p.transpose() * v.road_stiffness * q, v.road_stiffness), 1e-15);
-  EXPECT_LE((p.transpose() * v.road_damping * q - v.road_damping).norm(), 1e-15 * std::max(1.0, v.road_damping.norm()));
+  EXPECT_LE((p.transpose() * v.road_damping * q - v.road_damping).norm(),
+            1e-15 * std::max(1.0, v.road_damping.norm()));
 
   CoupledResponse resp(sys);
   Eigen::MatrixXcd x;
@@ -351,7 +356,8 @@ TEST(Vehicle, TruckSmallBeamInertiaLimit) {
   for (bool undamped : {true, false}) {
     ModeOptions opts;
     opts.undamped = undamped;
-    const std::vector<Mode> ref = compute_modes(Vehicle::load(test::source_path(kTruck)).build(), nullptr, {}, opts);
+    const std::vector<Mode> ref =
+        compute_modes(Vehicle::load(test::source_path(kTruck)).build(), nullptr, {}, opts);
     ASSERT_EQ(ref.size(), 9u);
     double previous = 1.0;
     for (double j : {1e-2, 1e-3, 1e-4}) {
@@ -364,7 +370,8 @@ TEST(Vehicle, TruckSmallBeamInertiaLimit) {
       double worst = 0.0;
       for (const Mode& r : ref) {
         double best = 1e300;
-        for (const Mode& m : modes) best = std::min(best, std::abs(m.eigenvalue - r.eigenvalue) / std::abs(r.eigenvalue));
+        for (const Mode& m : modes)
+          best = std::min(best, std::abs(m.eigenvalue - r.eigenvalue) / std::abs(r.eigenvalue));
         worst = std::max(worst, best);
       }
       EXPECT_LT(worst, previous) << "J = " << j << (undamped ? " undamped" : " damped");
@@ -400,7 +407,8 @@ TEST(Vehicle, TruckTandemSeeSawModes) {
     // Beam angle = (hop_m - hop_r)/(b_wm + b_wr) on each side, body still.
     const cplx left = (x[v.dof_index("hop_ml")] - x[v.dof_index("hop_rl")]) / (b_wm + b_wr);
     EXPECT_LE(std::abs(x[v.dof_index("beam_pitch_left")] - left), 1e-7 * std::abs(left)) << m.frequency_hz;
-    EXPECT_LE(std::abs(x[v.dof_index("heave")]) + std::abs(x[v.dof_index("pitch")]) + std::abs(x[v.dof_index("roll")]),
+    EXPECT_LE(std::abs(x[v.dof_index("heave")]) + std::abs(x[v.dof_index("pitch")]) +
+                  std::abs(x[v.dof_index("roll")]),
               1e-9 * x.norm());
   }
   EXPECT_EQ(see_saw, 2);
@@ -421,7 +429,8 @@ TEST(Vehicle, TruckTandemSeeSawModes) {
   if (has_tyre_damping) {
     veh.set("c_tf", 2000.0);
     veh.set("c_tr", 2000.0);
-    for (const Mode& m : compute_modes(veh.build(), nullptr, {})) EXPECT_GT(m.damping_ratio, 1e-4) << m.frequency_hz;
+    for (const Mode& m : compute_modes(veh.build(), nullptr, {}))
+      EXPECT_GT(m.damping_ratio, 1e-4) << m.frequency_hz;
   }
 }
 
@@ -491,33 +500,40 @@ TEST(Vehicle, FileErrors) {
   const std::string wheel = R"({"name":"wheel","kind":"wheel","mass":10,"dof":"h"})";
   // Valid baseline.
   EXPECT_NO_THROW(Vehicle::parse(vehicle(body + "," + wheel), "ok.json").build());
-  EXPECT_TRUE(vehicle_fails_with(vehicle(R"({"name":"body","kind":"rigd","mass":1,"dofs":{"heave":"z"}})"),
-                                 "bad.json: /bodies/0/kind: body 'body': kind = \"rigd\" must be one of: rigid, axle, "
-                                 "wheel, beam"));
-  EXPECT_TRUE(vehicle_fails_with(vehicle(body + R"(,{"name":"wheel","kind":"wheel","mass":10,"dof":"z"})"),
-                                 "bad.json: /bodies/1/dof: body 'wheel': DOF 'z' is already declared by another body"));
   EXPECT_TRUE(vehicle_fails_with(
-      vehicle(body + "," + wheel,
-              R"(,"elements":[{"name":"k","type":"spring","a":{"body":"bdy"},"b":{"body":"wheel"},"stiffness":1}])"),
+      vehicle(R"({"name":"body","kind":"rigd","mass":1,"dofs":{"heave":"z"}})"),
+      "bad.json: /bodies/0/kind: body 'body': kind = \"rigd\" must be one of: rigid, axle, "
+      "wheel, beam"));
+  EXPECT_TRUE(vehicle_fails_with(
+      vehicle(body + R"(,{"name":"wheel","kind":"wheel","mass":10,"dof":"z"})"),
+      "bad.json: /bodies/1/dof: body 'wheel': DOF 'z' is already declared by another body"));
+  EXPECT_TRUE(vehicle_fails_with(
+      vehicle(
+          body + "," + wheel,
+          R"(,"elements":[{"name":"k","type":"spring","a":{"body":"bdy"},"b":{"body":"wheel"},"stiffness":1}])"),
       "bad.json: /elements/0/a/body: spring 'k': no body named 'bdy'"));
   EXPECT_TRUE(vehicle_fails_with(
       vehicle(body + "," + wheel,
               R"(,"road_inputs":[{"name":"w","x":0,"y":0}],)"
               R"("elements":[{"name":"t","type":"tyre","point":{"body":"wheel"},"road":"v","stiffness":1}])"),
       "bad.json: /elements/0/road: tyre 't': road = \"v\" names no road input"));
-  EXPECT_TRUE(vehicle_fails_with(vehicle(body + R"(,{"name":"b","kind":"beam","pitch_inertia":0,"dof":"beta"})"),
-                                 "bad.json: /bodies/1: body 'b': a beam needs \"pivot\""));
+  EXPECT_TRUE(
+      vehicle_fails_with(vehicle(body + R"(,{"name":"b","kind":"beam","pitch_inertia":0,"dof":"beta"})"),
+                         "bad.json: /bodies/1: body 'b': a beam needs \"pivot\""));
   EXPECT_TRUE(vehicle_fails_with(vehicle(R"({"name":"body","kind":"rigid","mass":-5,"dofs":{"heave":"z"}})"),
                                  "mass = -5 violates mass >= 0"));
   EXPECT_TRUE(vehicle_fails_with(vehicle(R"({"name":"body","kind":"rigid","mas":5,"dofs":{"heave":"z"}})"),
                                  "bad.json: /bodies/0/mas: body 'body': unknown key 'mas'"));
-  EXPECT_TRUE(vehicle_fails_with(vehicle(body, R"(,"struts":[])" R"(,"colour":"red")"),
+  EXPECT_TRUE(vehicle_fails_with(vehicle(body, R"(,"struts":[])"
+                                               R"(,"colour":"red")"),
                                  "bad.json: /colour: unknown key 'colour'"));
   EXPECT_TRUE(vehicle_fails_with(
-      vehicle(R"({"name":"axle","kind":"axle","mass":50,"left":{"dof":"l","y":-0.8},"right":{"dof":"r","y":0.8}})"),
+      vehicle(
+          R"({"name":"axle","kind":"axle","mass":50,"left":{"dof":"l","y":-0.8},"right":{"dof":"r","y":0.8}})"),
       "bad.json: /bodies/0/left/y: body 'axle': left y = -0.8 must exceed right y = 0.8 (y points left)"));
   EXPECT_TRUE(vehicle_fails_with(
-      vehicle(R"({"name":"axle","kind":"axle","mass":50,"left":{"dof":"l","y":0.8},"right":{"dof":"r","y":0.8}})"),
+      vehicle(
+          R"({"name":"axle","kind":"axle","mass":50,"left":{"dof":"l","y":0.8},"right":{"dof":"r","y":0.8}})"),
       "left y = 0.8 must exceed right y = 0.8"));
   EXPECT_TRUE(vehicle_fails_with(vehicle(body + "," + body), "duplicate body name 'body'"));
   EXPECT_TRUE(vehicle_fails_with(vehicle(R"({"name":"ground","kind":"wheel","mass":1,"dof":"h"})"),
@@ -525,11 +541,12 @@ TEST(Vehicle, FileErrors) {
   EXPECT_TRUE(vehicle_fails_with(
       vehicle(body, R"(,"struts":[{"name":"s","body_point":{"body":"body"},"axle_point":{"body":"body"}}])"),
       "the strut's two points move together"));
-  EXPECT_TRUE(vehicle_fails_with(vehicle(R"({"name":"w","kind":"wheel","mass":1,"dof":"h","pitch_inertia":3})"),
-                                 "unknown key 'pitch_inertia'"));
+  EXPECT_TRUE(
+      vehicle_fails_with(vehicle(R"({"name":"w","kind":"wheel","mass":1,"dof":"h","pitch_inertia":3})"),
+                         "unknown key 'pitch_inertia'"));
   EXPECT_TRUE(vehicle_fails_with(R"({"bodies":[]})", "bodies must be a non-empty array"));
-  EXPECT_TRUE(vehicle_fails_with(vehicle(R"({"name":"body","kind":"rigid","mass":"$m_s","dofs":{"heave":"z"}})"),
-                                 "m_s"));
+  EXPECT_TRUE(vehicle_fails_with(
+      vehicle(R"({"name":"body","kind":"rigid","mass":"$m_s","dofs":{"heave":"z"}})"), "m_s"));
 }
 
 }  // namespace hydronet

@@ -94,9 +94,12 @@ void random_branch(Rng& rng, NetlistWriter& w, const std::string& a, const std::
     w.add("Inertance", ports, {{"inertance", rng.log_uniform(1e6, 1e8)}});
   } else if (pick < 0.57) {
     json params = {{"area", rng.log_uniform(3e-6, 3e-5)}};
-    if (ideal_allowed && rng.chance(0.2)) params["operating_flow"] = 0.0;
-    else if (rng.chance(0.5)) params["operating_flow"] = rng.log_uniform(1e-5, 1e-3);
-    else params["operating_pressure_drop"] = rng.log_uniform(1e4, 1e6);
+    if (ideal_allowed && rng.chance(0.2))
+      params["operating_flow"] = 0.0;
+    else if (rng.chance(0.5))
+      params["operating_flow"] = rng.log_uniform(1e-5, 1e-3);
+    else
+      params["operating_pressure_drop"] = rng.log_uniform(1e4, 1e6);
     w.add("Orifice", ports, params);
   } else if (pick < 0.78) {
     static const char* frictions[] = {"linear", "lossless", "dissipative"};
@@ -180,8 +183,9 @@ TEST(KluDenseOracle, RandomNetworksAgreeAndAreReciprocal) {
   std::map<std::string, int> kinds;
   for (int trial = 0; trial < 24; ++trial) {
     // Sizes log-uniform over 5..200, with the two extremes always present.
-    const int n_nodes =
-        trial == 0 ? 200 : trial == 1 ? 5 : static_cast<int>(std::lround(rng.log_uniform(5, 200)));
+    const int n_nodes = trial == 0   ? 200
+                        : trial == 1 ? 5
+                                     : static_cast<int>(std::lround(rng.log_uniform(5, 200)));
     const RandomNetwork rn = random_network(rng, n_nodes);
     for (const auto& kv : rn.kinds) kinds[kv.first] += kv.second;
     const std::vector<std::string> ports = random_ports(rng, n_nodes, rng.integer(1, std::min(4, n_nodes)));
@@ -209,9 +213,8 @@ TEST(KluDenseOracle, RandomNetworksAgreeAndAreReciprocal) {
         "Accumulator neck", "Pipe distributed linear", "Pipe distributed lossless",
         "Pipe distributed dissipative", "Pipe lumped linear", "Pipe lumped lossless"})
     EXPECT_GT(kinds[kind], 0) << "no " << kind << " in the random networks";
-  std::cout << "[KLU vs dense] 24 networks (up to " << largest
-            << " unknowns): max relative difference " << worst_klu_dense
-            << ", max |Z - Z^T|/|Z| " << worst_reciprocity << "\n";
+  std::cout << "[KLU vs dense] 24 networks (up to " << largest << " unknowns): max relative difference "
+            << worst_klu_dense << ", max |Z - Z^T|/|Z| " << worst_reciprocity << "\n";
 }
 
 // Checks that `kind` reports the network as singular at f_hz with a
@@ -227,8 +230,7 @@ void expect_singular(const Network& net, SolverKind kind, double f_hz, const std
     const std::string msg = e.what();
     EXPECT_NE(msg.find("singular at f = " + format_number(f_hz) + " Hz"), std::string::npos)
         << solver << ": " << msg;
-    EXPECT_TRUE(msg.find(" at node '") != std::string::npos ||
-                msg.find(" at unknown '") != std::string::npos)
+    EXPECT_TRUE(msg.find(" at node '") != std::string::npos || msg.find(" at unknown '") != std::string::npos)
         << solver << " names no node or unknown: " << msg;
     std::cout << "[singular, " << solver << "] " << msg << "\n";
   } catch (const std::exception& e) {
@@ -257,11 +259,16 @@ TEST(KluDenseOracle, IdealLoopInLargeNetworkIsSingular) {
   Rng rng(4242u);
   nlohmann::json doc = nlohmann::json::parse(random_network(rng, 40).text);
   auto& comps = doc["components"];
-  comps.push_back({{"name", "ideal_ab"}, {"type", "Valve"}, {"ports", {{"a", "n7"}, {"b", "n19"}}},
+  comps.push_back({{"name", "ideal_ab"},
+                   {"type", "Valve"},
+                   {"ports", {{"a", "n7"}, {"b", "n19"}}},
                    {"params", {{"loss_coefficient", 0.0}}}});
-  comps.push_back({{"name", "ideal_bc"}, {"type", "Valve"}, {"ports", {{"a", "n19"}, {"b", "n33"}}},
+  comps.push_back({{"name", "ideal_bc"},
+                   {"type", "Valve"},
+                   {"ports", {{"a", "n19"}, {"b", "n33"}}},
                    {"params", {{"loss_coefficient", 0.0}}}});
-  comps.push_back({{"name", "still_orifice"}, {"type", "Orifice"},
+  comps.push_back({{"name", "still_orifice"},
+                   {"type", "Orifice"},
                    {"ports", {{"a", "n33"}, {"b", "n7"}}},
                    {"params", {{"area", 1e-5}, {"operating_flow", 0.0}}}});
   Network net = test::build_text(doc.dump());
@@ -330,8 +337,7 @@ TEST(KluRefactorOracle, SweepMatchesFreshFactorisation) {
     worst = std::max(worst, diff);
     EXPECT_LE(diff, kRefactorTolerance) << "f = " << f_hz << " Hz";
   }
-  std::cout << "[KLU refactor] 200 frequencies: max relative difference to fresh " << worst
-            << "\n";
+  std::cout << "[KLU refactor] 200 frequencies: max relative difference to fresh " << worst << "\n";
 }
 
 // Oracle: KLU's own pivoting factor count. Across a 200-point sweep on a
@@ -343,8 +349,7 @@ TEST(KluRefactorOracle, SweepRarelyRepivots) {
   Eigen::MatrixXcd z;
   for (double f_hz : sw.freqs_hz) pz.compute(jw(f_hz), z);
   const int full = pz.solver().full_factorizations();
-  std::cout << "[KLU refactor] 200 frequencies 0.1..1000 Hz: " << full
-            << " full (pivoting) factorisations\n";
+  std::cout << "[KLU refactor] 200 frequencies 0.1..1000 Hz: " << full << " full (pivoting) factorisations\n";
   EXPECT_GE(full, 1);
   EXPECT_LE(full, 3);
 }

@@ -47,7 +47,7 @@ constexpr double kSpiceTolerance = 1e-6;
 constexpr double kBeta = 1073741824.0;  // 2^30 Pa
 
 // The fluid written into every netlist of this file.
-constexpr double kDensity = 870.0;             // kg m^-3
+constexpr double kDensity = 870.0;              // kg m^-3
 constexpr double kKinematicViscosity = 3.2e-5;  // m^2 s^-1
 
 // Deterministic random numbers: mt19937 output mapped by hand, so the networks
@@ -89,14 +89,13 @@ class AnalogueWriter {
   // A lumped Pipe and, on the SPICE side, its ladder of Pi sections:
   // C/2N | R/N + L/N | C/2N per segment, with R = 128 mu l/(pi d^4),
   // L = rho l/A, C = A l/beta.
-  void lumped_pipe(const std::string& a, const std::string& b, double length, double diameter,
-                   int segments) {
+  void lumped_pipe(const std::string& a, const std::string& b, double length, double diameter, int segments) {
     const std::string name = "pipe" + std::to_string(++pipes_);
     json c;
     c["name"] = name;
     c["type"] = "Pipe";
     c["ports"] = {{"a", a}, {"b", b}};
-    c["params"] = {{"length", length},   {"diameter", diameter}, {"model", "lumped"},
+    c["params"] = {{"length", length},     {"diameter", diameter}, {"model", "lumped"},
                    {"friction", "linear"}, {"segments", segments}, {"bulk_modulus", kBeta}};
     components_.push_back(c);
     ++elements_;
@@ -120,17 +119,15 @@ class AnalogueWriter {
   std::string netlist_text(const std::string& description) const {
     json doc;
     doc["description"] = description;
-    doc["fluid"] = {{"density", kDensity},
-                    {"kinematic_viscosity", kKinematicViscosity},
-                    {"bulk_modulus", kBeta}};
+    doc["fluid"] = {
+        {"density", kDensity}, {"kinematic_viscosity", kKinematicViscosity}, {"bulk_modulus", kBeta}};
     doc["components"] = components_;
     return doc.dump(1);
   }
   // The deck: elements, a 1 A AC source into `port`, and a control block that
   // sweeps and writes the probed node voltages to `data_file`.
-  std::string deck(const std::string& title, const std::string& port,
-                   const std::vector<std::string>& probes, const std::string& ac_command,
-                   const std::string& data_file) const {
+  std::string deck(const std::string& title, const std::string& port, const std::vector<std::string>& probes,
+                   const std::string& ac_command, const std::string& data_file) const {
     std::ostringstream d;
     d << title << "\n" << spice_.str();
     d << "I1 0 " << port << " DC 0 AC 1\n";
@@ -158,12 +155,11 @@ class AnalogueWriter {
   static std::string spice_node(const std::string& n) { return n == kTankNode ? "0" : n; }
   void spice(const std::string& kind, const std::string& a, const std::string& b, double v) {
     // Same number as the hydronet component (add_component was just called).
-    spice_ << kind << count_ << " " << spice_node(a) << " " << spice_node(b) << " " << num(v)
-           << "\n";
+    spice_ << kind << count_ << " " << spice_node(a) << " " << spice_node(b) << " " << num(v) << "\n";
   }
   void spice_only(const std::string& kind, const std::string& a, const std::string& b, double v) {
-    spice_ << kind << "x" << ++extra_ << " " << spice_node(a) << " " << spice_node(b) << " "
-           << num(v) << "\n";
+    spice_ << kind << "x" << ++extra_ << " " << spice_node(a) << " " << spice_node(b) << " " << num(v)
+           << "\n";
   }
 
   json components_ = json::array();
@@ -192,9 +188,8 @@ SpiceResult run_ngspice(const AnalogueWriter& w, const std::string& base, const 
   const std::string data_path = (dir / (base + ".data")).string();
   const std::string log_path = (dir / (base + ".log")).string();
   std::filesystem::remove(data_path);
-  const std::string deck_path =
-      test::write_temp("spice/" + base + ".cir", w.deck("* hydronet oracle " + base, port, probes,
-                                                        ac_command, data_path));
+  const std::string deck_path = test::write_temp(
+      "spice/" + base + ".cir", w.deck("* hydronet oracle " + base, port, probes, ac_command, data_path));
   const std::string cmd = "ngspice -b '" + deck_path + "' >'" + log_path + "' 2>&1";
   const int status = std::system(cmd.c_str());
   EXPECT_EQ(status, 0) << "ngspice failed: " << cmd << "\n" << test::slurp(log_path);
@@ -212,8 +207,8 @@ SpiceResult run_ngspice(const AnalogueWriter& w, const std::string& base, const 
     while (ls >> x) cols.push_back(x);
     if (cols.empty()) continue;
     if (cols.size() != 3 * probes.size()) {
-      ADD_FAILURE() << "unexpected wrdata line (" << cols.size() << " columns, expected "
-                    << 3 * probes.size() << "): " << line;
+      ADD_FAILURE() << "unexpected wrdata line (" << cols.size() << " columns, expected " << 3 * probes.size()
+                    << "): " << line;
       res.freq_hz.clear();
       return res;
     }
@@ -241,19 +236,18 @@ double compare_with_hydronet(const std::vector<std::string>& probes, const Spice
       const cplx theirs = spice.v[k][i];
       const double err = test::rel_err(theirs, ours);
       worst = std::max(worst, err);
-      EXPECT_LE(err, kSpiceTolerance) << "V(" << probes[k] << ") at f = " << f_hz
-                                      << " Hz: ngspice " << theirs << ", hydronet Z(" << probes[k]
-                                      << ", " << probes[0] << ") = " << ours;
+      EXPECT_LE(err, kSpiceTolerance) << "V(" << probes[k] << ") at f = " << f_hz << " Hz: ngspice " << theirs
+                                      << ", hydronet Z(" << probes[k] << ", " << probes[0] << ") = " << ours;
     }
   }
   return worst;
 }
 
-#define REQUIRE_NGSPICE()                                                                    \
-  do {                                                                                       \
-    if (!ngspice_on_path())                                                                  \
+#define REQUIRE_NGSPICE()                                                                     \
+  do {                                                                                        \
+    if (!ngspice_on_path())                                                                   \
       FAIL() << "ngspice is not on PATH: this oracle test needs it (Debian package ngspice; " \
-                "tools/setup.sh installs it)";                                               \
+                "tools/setup.sh installs it)";                                                \
   } while (0)
 
 std::string node(int i) { return "n" + std::to_string(i); }
@@ -306,8 +300,8 @@ TEST(SpiceOracle, RandomLumpedNetworkMatchesNgspice) {
   EXPECT_NEAR(spice.freq_hz.back(), 200.0, 1e-9);
   const double worst = compare_with_hydronet(probes, spice);
   std::cout << "[ngspice oracle] " << w.elements() << " elements, " << spice.freq_hz.size()
-            << " frequencies 0.1..200 Hz, " << probes.size()
-            << " probes: max relative difference " << worst << "\n";
+            << " frequencies 0.1..200 Hz, " << probes.size() << " probes: max relative difference " << worst
+            << "\n";
 }
 
 // Oracle: ngspice on the RLC ladder of a lumped Pipe (3 Pi sections, linear

@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include <hydronet/components/register.hpp>
 #include <hydronet/analysis/regression.hpp>
 #include <hydronet/base/sha256.hpp>
+#include <hydronet/components/register.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet {
@@ -33,11 +33,11 @@ TEST(RegressionComparator, AbsoluteToleranceAndZeroFloor) {
   Tolerance t;
   t.relative = 1e-3;
   t.absolute = 1e-9;
-  EXPECT_LE(deviation_ratio(0.99e-9, 0.0, t), 1.0);   // only the absolute part applies at 0
+  EXPECT_LE(deviation_ratio(0.99e-9, 0.0, t), 1.0);  // only the absolute part applies at 0
   EXPECT_GT(deviation_ratio(1.01e-9, 0.0, t), 1.0);
   t.absolute = 0.0;
-  t.zero_floor = 1e-3;  // values below the floor are judged as if they were 1e-3
-  EXPECT_LE(deviation_ratio(0.99e-6, 0.0, t), 1.0);   // 1e-3 * 1e-3 = 1e-6 allowed
+  t.zero_floor = 1e-3;                               // values below the floor are judged as if they were 1e-3
+  EXPECT_LE(deviation_ratio(0.99e-6, 0.0, t), 1.0);  // 1e-3 * 1e-3 = 1e-6 allowed
   EXPECT_GT(deviation_ratio(1.01e-6, 0.0, t), 1.0);
   EXPECT_LE(deviation_ratio(1.0 + 0.99e-3, 1.0, t), 1.0);  // above the floor: relative
 }
@@ -45,7 +45,7 @@ TEST(RegressionComparator, AbsoluteToleranceAndZeroFloor) {
 TEST(RegressionComparator, ComplexValuesUseTheModulusOfTheDifference) {
   Tolerance t;
   t.relative = 1e-6;
-  const std::complex<double> b(3.0, 4.0);  // |b| = 5, allowance 5e-6
+  const std::complex<double> b(3.0, 4.0);                                         // |b| = 5, allowance 5e-6
   EXPECT_LE(deviation_ratio(b + std::complex<double>(3e-6, 3.9e-6), b, t), 1.0);  // |d| = 4.92e-6
   EXPECT_GT(deviation_ratio(b + std::complex<double>(3e-6, 4.1e-6), b, t), 1.0);  // |d| = 5.08e-6
 }
@@ -65,7 +65,8 @@ TEST(RegressionComparator, NanAndInfAlwaysFail) {
 TEST(RegressionComparator, MovedResonanceWithinAndBeyondTheFrequencyTolerance) {
   Tolerance t;
   t.frequency_relative = 1e-3;
-  const json expected = {{"modes", {{{"frequency_hz", 2.0}, {"damping_ratio", 0.1}, {"dominant_dof", "roll"}}}}};
+  const json expected = {
+      {"modes", {{{"frequency_hz", 2.0}, {"damping_ratio", 0.1}, {"dominant_dof", "roll"}}}}};
   json moved = expected;
   moved["modes"][0]["frequency_hz"] = 2.0 * (1 + 0.9e-3);
   for (const auto& q : compare_case("modes", expected, moved, t, json::object()))
@@ -76,7 +77,8 @@ TEST(RegressionComparator, MovedResonanceWithinAndBeyondTheFrequencyTolerance) {
     if (q.quantity == "frequency_hz") frequency_failed = !q.pass;
   EXPECT_TRUE(frequency_failed);
   // Impedance peaks use the same rule.
-  const json ez = {{"frequencies_hz", {1.0}}, {"ports", {"a"}}, {"impedance", {{{{1.0, 0.0}}}}}, {"peaks_hz", {5.0}}};
+  const json ez = {
+      {"frequencies_hz", {1.0}}, {"ports", {"a"}}, {"impedance", {{{{1.0, 0.0}}}}}, {"peaks_hz", {5.0}}};
   json az = ez;
   az["peaks_hz"][0] = 5.0 * (1 + 2e-3);
   bool peak_failed = false;
@@ -88,7 +90,8 @@ TEST(RegressionComparator, MovedResonanceWithinAndBeyondTheFrequencyTolerance) {
 TEST(RegressionComparator, PerQuantityToleranceOverridesTheDefault) {
   Tolerance t;
   t.relative = 1e-9;
-  const json ef = {{"rms", {{"a_w", 1.0}, {"sws.fl", 1.0}}}}, af = {{"rms", {{"a_w", 1.0 + 1e-6}, {"sws.fl", 1.0}}}};
+  const json ef = {{"rms", {{"a_w", 1.0}, {"sws.fl", 1.0}}}},
+             af = {{"rms", {{"a_w", 1.0 + 1e-6}, {"sws.fl", 1.0}}}};
   for (const auto& q : compare_case("response", ef, af, t, json::object()))
     if (q.quantity == "rms.a_w") {
       EXPECT_FALSE(q.pass);
@@ -100,7 +103,8 @@ TEST(RegressionComparator, PerQuantityToleranceOverridesTheDefault) {
 TEST(RegressionComparator, Sha256MatchesKnownDigests) {
   EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
   EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  EXPECT_EQ(sha256_hex(std::string(1000, 'a')), "41edece42d63e8d9bf515a9ba6932e1c20cbc9f5a5d134645adb5db1b9737ea3");
+  EXPECT_EQ(sha256_hex(std::string(1000, 'a')),
+            "41edece42d63e8d9bf515a9ba6932e1c20cbc9f5a5d134645adb5db1b9737ea3");
 }
 
 // A golden workflow in a scratch folder: write with --update, pass, edit an
@@ -129,20 +133,25 @@ TEST(RegressionWorkflow, UpdatePassFailStale) {
   EXPECT_NE(r.out.find("FAIL"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("f = 10 Hz, Z(p,p)"), std::string::npos) << r.out;
   // Back in tolerance, but the netlist file changed (a description added): stale, exit 4.
-  doc["cases"][0]["expected"]["impedance"][1][0][0][0] = json::parse(std::ifstream(golden))["cases"][0]["expected"]["impedance"][0][0][0][0];
+  doc["cases"][0]["expected"]["impedance"][1][0][0][0] =
+      json::parse(std::ifstream(golden))["cases"][0]["expected"]["impedance"][0][0][0][0];
   std::ofstream(golden) << doc.dump();
   std::string text;
   {
     std::ifstream in(net);
     text.assign(std::istreambuf_iterator<char>(in), {});
   }
-  std::ofstream(net) << text.substr(0, text.find('{') + 1) << "\"description\": \"edited\"," << text.substr(text.find('{') + 1);
+  std::ofstream(net) << text.substr(0, text.find('{') + 1) << "\"description\": \"edited\","
+                     << text.substr(text.find('{') + 1);
   r = test::run_cli({"regress", golden});
   EXPECT_EQ(r.exit_code, 4) << r.out;
   EXPECT_NE(r.out.find("STALE"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("input changed since the golden values were written: net.json"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("input changed since the golden values were written: net.json"), std::string::npos)
+      << r.out;
   // Bad input: exit 2.
-  const std::string bad = test::write_temp("golden_wf/bad.golden.json", R"({"cases": [{"name": "x", "analysis": "impedance", "input": "net.json", "expectd": {}}]})");
+  const std::string bad = test::write_temp(
+      "golden_wf/bad.golden.json",
+      R"({"cases": [{"name": "x", "analysis": "impedance", "input": "net.json", "expectd": {}}]})");
   r = test::run_cli({"regress", bad});
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("expectd: unknown key (did you mean 'expected'?)"), std::string::npos) << r.err;

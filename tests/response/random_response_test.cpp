@@ -22,11 +22,11 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include <hydronet/components/register.hpp>
-#include <hydronet/vehicle/coupled_response.hpp>
 #include <hydronet/analysis/iso2631.hpp>
 #include <hydronet/analysis/random_response.hpp>
 #include <hydronet/analysis/road.hpp>
+#include <hydronet/components/register.hpp>
+#include <hydronet/vehicle/coupled_response.hpp>
 #include <hydronet/vehicle/system.hpp>
 #include "support/test_support.hpp"
 
@@ -78,7 +78,8 @@ TEST(RandomResponse, OneDofWhiteVelocityRoad) {
                 m, k, c);
   const SystemModel sys = System::load(write_temp("response/one_dof.json", text)).build(default_registry());
   const double a = 2.56e-6, v = 20.0;  // G_d(n0) n0^2 of ISO class C
-  const RoadInputs road(sys.vehicle, RoadSpectrum::parse("table:" + white_velocity_table(a)), v, Coherence::Full);
+  const RoadInputs road(sys.vehicle, RoadSpectrum::parse("table:" + white_velocity_table(a)), v,
+                        Coherence::Full);
   const double gzdot = 4.0 * M_PI * M_PI * a * v;
   RandomResponseOptions opt;
   opt.f_min_hz = 0.01;
@@ -89,14 +90,14 @@ TEST(RandomResponse, OneDofWhiteVelocityRoad) {
   ASSERT_TRUE(res.converged);
   const double sigma = res.rms.at("sws.rel");
   // Closed form over 0..inf: sigma^2 = G_zdot/(8 zeta wn). The band misses
-  //   above f_max: int G_zdot w^2/|D|^2 df -> G_zdot/(4 pi^2 f_max), a fraction 4 zeta f_n/(pi f_max) = 4.1e-4 of sigma^2;
-  //   below f_min: G_zdot 4 pi^2 f_min^3/(3 wn^4), a fraction 3e-12.
+  //   above f_max: int G_zdot w^2/|D|^2 df -> G_zdot/(4 pi^2 f_max), a fraction 4 zeta f_n/(pi f_max)
+  //   = 4.1e-4 of sigma^2; below f_min: G_zdot 4 pi^2 f_min^3/(3 wn^4), a fraction 3e-12.
   // So the closed form holds to 2.1e-4 in sigma; with the first-order tail removed to O((f_n/f_max)^3).
   const double closed = std::sqrt(gzdot / (8.0 * zeta * wn));
   const double tail = 4.0 * zeta * (wn / (2.0 * M_PI)) / (M_PI * opt.f_max_hz);
   const double banded = closed * std::sqrt(1.0 - tail);
-  std::printf("[ 1-DOF    ] sigma_rel %.6e, closed form %.6e (%.2e), band-corrected %.6e (%.2e), %d points\n", sigma,
-              closed, sigma / closed - 1, banded, sigma / banded - 1, res.grid_points);
+  std::printf("[ 1-DOF    ] sigma_rel %.6e, closed form %.6e (%.2e), band-corrected %.6e (%.2e), %d points\n",
+              sigma, closed, sigma / closed - 1, banded, sigma / banded - 1, res.grid_points);
   EXPECT_NEAR(sigma, closed, 1e-3 * closed);
   EXPECT_NEAR(sigma, banded, 2e-4 * banded);
   // The suspension force k (w - z) + c s (w - z) is m times the acceleration: dlc = sigma_F / (m g).
@@ -135,7 +136,8 @@ void check_quarter_car(const std::string& road_spec, double v) {
   auto g = [&](double f) { return spec.temporal_psd(f, v); };
   // Simpson with 200000 intervals; split at the ISO band edge n = 2.83 (a jump) when inside.
   std::vector<double> edges{opt.f_min_hz, opt.f_max_hz};
-  if (road_spec.rfind("iso", 0) == 0 && 2.83 * v < opt.f_max_hz) edges = {opt.f_min_hz, 2.83 * v, opt.f_max_hz};
+  if (road_spec.rfind("iso", 0) == 0 && 2.83 * v < opt.f_max_hz)
+    edges = {opt.f_min_hz, 2.83 * v, opt.f_max_hz};
   double s2 = 0, t2 = 0;
   for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
     const double lo = edges[i] * (1 + 1e-12), hi = edges[i + 1] * (1 - 1e-12);
@@ -143,9 +145,10 @@ void check_quarter_car(const std::string& road_spec, double v) {
     t2 += simpson_log([&](double f) { return std::norm(q.tyre(f)) * g(f); }, lo, hi, 200000);
   }
   const double sws = std::sqrt(s2), tyre = std::sqrt(t2), load = (q.ms + q.mu) * kG;
-  std::printf("[ quarter  ] %s %.0f m/s: sws %.6e vs %.6e (%.2e), tyre force %.6e vs %.6e (%.2e), %d points\n",
-              road_spec.c_str(), v, res.rms.at("sws.s"), sws, res.rms.at("sws.s") / sws - 1, res.rms.at("tyre_force.w"),
-              tyre, res.rms.at("tyre_force.w") / tyre - 1, res.grid_points);
+  std::printf(
+      "[ quarter  ] %s %.0f m/s: sws %.6e vs %.6e (%.2e), tyre force %.6e vs %.6e (%.2e), %d points\n",
+      road_spec.c_str(), v, res.rms.at("sws.s"), sws, res.rms.at("sws.s") / sws - 1,
+      res.rms.at("tyre_force.w"), tyre, res.rms.at("tyre_force.w") / tyre - 1, res.grid_points);
   EXPECT_NEAR(res.rms.at("sws.s"), sws, 2e-3 * sws);
   EXPECT_NEAR(res.rms.at("tyre_force.w"), tyre, 2e-3 * tyre);
   EXPECT_NEAR(res.rms.at("dlc.w"), tyre / load, 2e-3 * tyre / load);
@@ -178,7 +181,8 @@ TEST(RandomResponse, TyresSharingARoadInputAreSummed) {
   }
   doc["elements"] = split;
   const SystemModel one = load_system("netlists/vehicles/quarter_car.json");
-  const SystemModel two = System::load(write_temp("response/quarter_split.json", doc.dump())).build(default_registry());
+  const SystemModel two =
+      System::load(write_temp("response/quarter_split.json", doc.dump())).build(default_registry());
   const RoadSpectrum gravel = RoadSpectrum::parse("gravel");
   const RandomResponse a = random_response(one, RoadInputs(one.vehicle, gravel, 20.0, Coherence::Full));
   const RandomResponse b = random_response(two, RoadInputs(two.vehicle, gravel, 20.0, Coherence::Full));
@@ -245,7 +249,8 @@ TEST_F(RandomResponseTruck, GridRefinementConvergesToFineFixedGrid) {
     std::function<Eigen::RowVectorXcd(const Eigen::MatrixXcd&, cd)> row;
   };
   std::vector<Check> checks;
-  checks.push_back({"roll_angle", [roll](const Eigen::MatrixXcd& x, cd) { return Eigen::RowVectorXcd(x.row(roll)); }});
+  checks.push_back(
+      {"roll_angle", [roll](const Eigen::MatrixXcd& x, cd) { return Eigen::RowVectorXcd(x.row(roll)); }});
   checks.push_back({"heave_acceleration", [heave](const Eigen::MatrixXcd& x, cd s) {
                       return Eigen::RowVectorXcd(s * s * x.row(heave));
                     }});
@@ -260,7 +265,8 @@ TEST_F(RandomResponseTruck, GridRefinementConvergesToFineFixedGrid) {
     if (corner != "fl" && corner != "ml") continue;
     checks.push_back({"tyre_force." + corner, [t](const Eigen::MatrixXcd& x, cd s) {
                         // (k + c s)(w - z): unit road input at the tyre's own road.
-                        Eigen::RowVectorXcd h = -(t.stiffness + t.damping * s) * (t.g.cast<cd>().transpose() * x);
+                        Eigen::RowVectorXcd h =
+                            -(t.stiffness + t.damping * s) * (t.g.cast<cd>().transpose() * x);
                         h(t.road) += t.stiffness + t.damping * s;
                         return h;
                       }});
@@ -268,8 +274,8 @@ TEST_F(RandomResponseTruck, GridRefinementConvergesToFineFixedGrid) {
   for (const Check& c : checks) {
     const double fine = std::sqrt(simpson_log([&](double f) { return psd(f, c.row); }, 0.5, 80.0, 20000));
     const double got = r.rms.at(c.key);
-    std::printf("[ truck    ] %-20s %.6e, fine grid %.6e (%.2e), %d points\n", c.key.c_str(), got, fine, got / fine - 1,
-                r.grid_points);
+    std::printf("[ truck    ] %-20s %.6e, fine grid %.6e (%.2e), %d points\n", c.key.c_str(), got, fine,
+                got / fine - 1, r.grid_points);
     EXPECT_NEAR(got, fine, 2e-3 * fine) << c.key;
   }
 }
@@ -284,14 +290,17 @@ TEST_F(RandomResponseTruck, StaticTyreLoadsCarryTheWeight) {
   // Statics: the body weight splits between the front springs (x = 3.4) and the
   // bogie pivot (x = -1.3), the centred pivot shares it equally between the
   // middle and rear axles; each axle adds its own weight.
-  const double front = kG * (20000.0 * 1.3 / 4.7 / 2.0 + 300.0), bogie = kG * (20000.0 * 3.4 / 4.7 / 4.0 + 550.0);
+  const double front = kG * (20000.0 * 1.3 / 4.7 / 2.0 + 300.0),
+               bogie = kG * (20000.0 * 3.4 / 4.7 / 4.0 + 550.0);
   for (const char* c : {"fl", "fr"}) EXPECT_NEAR(r.static_load.at(c), front, 1e-9 * front) << c;
   for (const char* c : {"ml", "mr", "rl", "rr"}) EXPECT_NEAR(r.static_load.at(c), bogie, 1e-9 * bogie) << c;
   for (const auto& kv : r.static_load)
-    EXPECT_NEAR(r.rms.at("dlc." + kv.first), r.rms.at("tyre_force." + kv.first) / kv.second, 1e-12) << kv.first;
+    EXPECT_NEAR(r.rms.at("dlc." + kv.first), r.rms.at("tyre_force." + kv.first) / kv.second, 1e-12)
+        << kv.first;
 
   const SystemModel q = load_system("netlists/vehicles/quarter_car.json");
-  const RandomResponse rq = random_response(q, RoadInputs(q.vehicle, RoadSpectrum::parse("gravel"), 20.0, Coherence::Full));
+  const RandomResponse rq =
+      random_response(q, RoadInputs(q.vehicle, RoadSpectrum::parse("gravel"), 20.0, Coherence::Full));
   ASSERT_EQ(rq.static_load.size(), 1u);
   EXPECT_NEAR(rq.static_load.at("w"), kG * 440.0, 1e-9 * kG * 440.0);
 }
@@ -306,8 +315,10 @@ TEST_F(RandomResponseTruck, AwIsTheBandSumOfWeightedAccelerations) {
   ASSERT_EQ(bands.size(), 23u);
   double aw2 = 0, unweighted = 0;
   for (const ThirdOctaveBand& b : bands) {
-    const double sb = simpson_log([&](double f) { return psd(f, accel(heave)); }, b.lower_hz, b.upper_hz, 400);
-    const double sp = simpson_log([&](double f) { return psd(f, accel(pitch)); }, b.lower_hz, b.upper_hz, 400);
+    const double sb =
+        simpson_log([&](double f) { return psd(f, accel(heave)); }, b.lower_hz, b.upper_hz, 400);
+    const double sp =
+        simpson_log([&](double f) { return psd(f, accel(pitch)); }, b.lower_hz, b.upper_hz, 400);
     const double sr = simpson_log([&](double f) { return psd(f, accel(roll)); }, b.lower_hz, b.upper_hz, 400);
     const double wk = std::abs(iso2631_weighting(Weighting::Wk, b.centre_hz));
     const double we = std::abs(iso2631_weighting(Weighting::We, b.centre_hz));
@@ -316,8 +327,8 @@ TEST_F(RandomResponseTruck, AwIsTheBandSumOfWeightedAccelerations) {
   }
   const double aw = std::sqrt(aw2);
   const double got = res_->rms.at("a_w");
-  std::printf("[ a_w      ] %.6e, band sum %.6e (%.2e); unweighted heave over the bands %.4e\n", got, aw, got / aw - 1,
-              std::sqrt(unweighted));
+  std::printf("[ a_w      ] %.6e, band sum %.6e (%.2e); unweighted heave over the bands %.4e\n", got, aw,
+              got / aw - 1, std::sqrt(unweighted));
   EXPECT_NEAR(got, aw, 5e-3 * aw);
   // The a_w bands are the ISO 0.5-80 Hz set whatever the RMS band.
   RandomResponseOptions wide;
@@ -338,21 +349,24 @@ TEST(RandomResponse, HisReducesSuspensionRollWithUncorrelatedTracks) {
   RandomResponseOptions opt;
   opt.psd_outputs = {};
   const RoadSpectrum gravel = RoadSpectrum::parse("gravel");
-  const RandomResponse a = random_response(tucs, RoadInputs(tucs.vehicle, gravel, 20.0, Coherence::None), opt);
+  const RandomResponse a =
+      random_response(tucs, RoadInputs(tucs.vehicle, gravel, 20.0, Coherence::None), opt);
   const RandomResponse b = random_response(his, RoadInputs(his.vehicle, gravel, 20.0, Coherence::None), opt);
   ASSERT_TRUE(a.converged);
   ASSERT_TRUE(b.converged);
   const double susp = b.rms.at("suspension_roll_angle") / a.rms.at("suspension_roll_angle");
   const double body = b.rms.at("roll_angle") / a.rms.at("roll_angle");
-  std::printf("[ HIS/TUCS ] coherence none: suspension roll %.4e / %.4e = %.3f, body roll %.4e / %.4e = %.3f\n",
-              b.rms.at("suspension_roll_angle"), a.rms.at("suspension_roll_angle"), susp, b.rms.at("roll_angle"),
-              a.rms.at("roll_angle"), body);
+  std::printf(
+      "[ HIS/TUCS ] coherence none: suspension roll %.4e / %.4e = %.3f, body roll %.4e / %.4e = %.3f\n",
+      b.rms.at("suspension_roll_angle"), a.rms.at("suspension_roll_angle"), susp, b.rms.at("roll_angle"),
+      a.rms.at("roll_angle"), body);
   EXPECT_LT(susp, 0.6);
   EXPECT_GT(susp, 0.1);
   EXPECT_GT(body, susp);  // the road's cross-slope reaches the body through the axles
   EXPECT_LT(body, 1.0);
   // The HIS acts on roll and warp: the wheel-station roll displacement falls too.
-  EXPECT_LT(b.rms.at("wheel_station_mode_displacement.roll"), 0.6 * a.rms.at("wheel_station_mode_displacement.roll"));
+  EXPECT_LT(b.rms.at("wheel_station_mode_displacement.roll"),
+            0.6 * a.rms.at("wheel_station_mode_displacement.roll"));
 }
 
 }  // namespace

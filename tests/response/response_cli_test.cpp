@@ -26,7 +26,9 @@ std::string fresh_path(const std::string& name) {
   return p;
 }
 
-bool has(const std::string& text, const std::string& needle) { return text.find(needle) != std::string::npos; }
+bool has(const std::string& text, const std::string& needle) {
+  return text.find(needle) != std::string::npos;
+}
 
 json read_json(const std::string& path) {
   std::ifstream in(path);
@@ -72,8 +74,8 @@ void expect_inputs(const json& j, double speed, const std::string& road, const s
 TEST(ResponseCli, TruckComparisonWritesTablesJsonCsvAndPlots) {
   const std::string out = fresh_path("cmp.json"), csv = fresh_path("cmp_psd.csv"), dir = fresh_path("plots");
   const CliResult r = run_cli({"response", source_path("netlists/systems/tri_axle_tucs.json"), "--compare",
-                               source_path("netlists/systems/tri_axle_his.json"), "--json", out, "--csv-psd", csv,
-                               "--plot", dir});
+                               source_path("netlists/systems/tri_axle_his.json"), "--json", out, "--csv-psd",
+                               csv, "--plot", dir});
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_TRUE(has(r.out, "Table 1")) << r.out;
   EXPECT_TRUE(has(r.out, "Table 2")) << r.out;
@@ -95,8 +97,10 @@ TEST(ResponseCli, TruckComparisonWritesTablesJsonCsvAndPlots) {
   EXPECT_EQ(j["rms"], j["systems"][0]["rms"]);
   // The HIS is the second system: less suspension roll, a stiffer roll mode.
   const json &tucs = j["systems"][0], &his = j["systems"][1];
-  EXPECT_LT(his["rms"]["suspension_roll_angle"].get<double>(), tucs["rms"]["suspension_roll_angle"].get<double>());
-  EXPECT_GT(his["modes"]["body_roll_frequency_hz"].get<double>(), tucs["modes"]["body_roll_frequency_hz"].get<double>());
+  EXPECT_LT(his["rms"]["suspension_roll_angle"].get<double>(),
+            tucs["rms"]["suspension_roll_angle"].get<double>());
+  EXPECT_GT(his["modes"]["body_roll_frequency_hz"].get<double>(),
+            tucs["modes"]["body_roll_frequency_hz"].get<double>());
 
   // CSV: one row per system and frequency.
   std::ifstream in(csv);
@@ -127,8 +131,8 @@ TEST(ResponseCli, TruckComparisonWritesTablesJsonCsvAndPlots) {
 
 TEST(ResponseCli, SingleSystemJsonHasTheSameKeys) {
   const std::string out = fresh_path("one.json");
-  const CliResult r = run_cli({"response", source_path("netlists/systems/tri_axle_tucs.json"), "--coherence", "none",
-                               "--road", "iso8608:C", "--speed-kmh", "54", "--json", out});
+  const CliResult r = run_cli({"response", source_path("netlists/systems/tri_axle_tucs.json"), "--coherence",
+                               "none", "--road", "iso8608:C", "--speed-kmh", "54", "--json", out});
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_TRUE(has(r.out, "Table 1")) << r.out;
   EXPECT_TRUE(has(r.out, "Table 2")) << r.out;
@@ -155,9 +159,12 @@ TEST(ResponseCli, BadInputsExitTwoAndWriteNothing) {
   int i = 0;
   for (const Case& c : cases) {
     const std::string tag = "bad" + std::to_string(i++);
-    const std::string out = fresh_path(tag + ".json"), csv = fresh_path(tag + ".csv"), dir = fresh_path(tag + "_plots");
-    std::vector<std::string> args = {"response", source_path("netlists/systems/tri_axle_tucs.json"), "--json", out,
-                                     "--csv-psd", csv, "--plot", dir};
+    const std::string out = fresh_path(tag + ".json"), csv = fresh_path(tag + ".csv"),
+                      dir = fresh_path(tag + "_plots");
+    std::vector<std::string> args = {"response",  source_path("netlists/systems/tri_axle_tucs.json"),
+                                     "--json",    out,
+                                     "--csv-psd", csv,
+                                     "--plot",    dir};
     args.insert(args.end(), c.args.begin(), c.args.end());
     const CliResult r = run_cli(args);
     SCOPED_TRACE(c.args[0] + " " + c.args[1]);

@@ -18,12 +18,12 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
-#include <hydronet/components/register.hpp>
-#include <hydronet/vehicle/coupled_response.hpp>
-#include <hydronet/base/diagnostics.hpp>
-#include <hydronet/vehicle/outputs.hpp>
 #include <hydronet/analysis/random_response.hpp>
 #include <hydronet/analysis/road.hpp>
+#include <hydronet/base/diagnostics.hpp>
+#include <hydronet/components/register.hpp>
+#include <hydronet/vehicle/coupled_response.hpp>
+#include <hydronet/vehicle/outputs.hpp>
 #include <hydronet/vehicle/system.hpp>
 #include <hydronet/vehicle/vehicle.hpp>
 #include "support/test_support.hpp"
@@ -128,7 +128,8 @@ TEST(RoadSpectrum, TemporalPsdAndWhiteVelocity) {
   const double v = 20.0;
   for (double f : {0.3, 1.0, 5.0, 30.0}) {
     EXPECT_DOUBLE_EQ(c.temporal_psd(f, v), c.spatial_psd(f / v) / v);
-    // Notes 3.3: G_z(f) = G_d(n0) n0^2 v / f^2 and (2 pi f)^2 G_z = 4 pi^2 G_d(n0) n0^2 v = 2.0213e-3 m^2 s^-2/Hz.
+    // Notes 3.3: G_z(f) = G_d(n0) n0^2 v / f^2 and (2 pi f)^2 G_z = 4 pi^2 G_d(n0) n0^2 v = 2.0213e-3 m^2
+    // s^-2/Hz.
     const double gz = 256e-6 * 0.01 * v / (f * f);
     EXPECT_NEAR(c.temporal_psd(f, v), gz, 1e-12 * gz);
     EXPECT_NEAR(std::pow(2.0 * M_PI * f, 2) * c.temporal_psd(f, v), 2.0213e-3, 0.5e-7) << f;
@@ -144,7 +145,8 @@ TEST(RoadCoherence, IsotropicValues) {
   // Notes 3.4, w = 2, B = 2 m: z K1(z) to the printed digits.
   const double n[5] = {0.01, 0.05, 0.1, 0.2, 0.5};
   const double printed[5] = {0.9787, 0.7685, 0.5002, 0.1827, 0.0062};
-  for (int i = 0; i < 5; ++i) EXPECT_NEAR(isotropic_coherence(n[i], 2.0, 2.0), printed[i], 0.5e-4) << "n = " << n[i];
+  for (int i = 0; i < 5; ++i)
+    EXPECT_NEAR(isotropic_coherence(n[i], 2.0, 2.0), printed[i], 0.5e-4) << "n = " << n[i];
   // Closed forms of [2/Gamma(w/2)] (z/2)^(w/2) K_(w/2)(z): w = 1 gives e^-z, w = 3 gives (1 + z) e^-z.
   for (double nn : {0.003, 0.02, 0.1, 0.4}) {
     const double z = 2.0 * M_PI * nn * 1.8;
@@ -173,9 +175,9 @@ struct TruckInput {
   bool left;
   double distance_behind_front;  // m
 };
-const TruckInput kTruck[6] = {{"fl", true, 0.0},           {"fr", false, 0.0},
-                              {"ml", true, 3.4 + 0.625},   {"mr", false, 3.4 + 0.625},
-                              {"rl", true, 3.4 + 1.975},   {"rr", false, 3.4 + 1.975}};
+const TruckInput kTruck[6] = {{"fl", true, 0.0},         {"fr", false, 0.0},
+                              {"ml", true, 3.4 + 0.625}, {"mr", false, 3.4 + 0.625},
+                              {"rl", true, 3.4 + 1.975}, {"rr", false, 3.4 + 1.975}};
 
 TEST(RoadInputs, TruckDelays) {
   const VehicleModel v = truck();
@@ -241,7 +243,8 @@ TEST(RoadInputs, TruckSpectralMatrixStructure) {
 // Full coherence, all inputs at one x (the half car): S = G_z ones, so the
 // output PSD is G_z |sum_j h_j|^2, the single-track result.
 TEST(RoadInputs, FullCoherenceZeroDelayIsSingleTrack) {
-  const SystemModel sys = System::load(source_path("netlists/vehicles/half_car_roll.json")).build(default_registry());
+  const SystemModel sys =
+      System::load(source_path("netlists/vehicles/half_car_roll.json")).build(default_registry());
   const VehicleModel& v = sys.vehicle;
   ASSERT_EQ(v.road_inputs.size(), 2u);
   const RoadSpectrum spec = RoadSpectrum::parse("gravel");
@@ -269,8 +272,8 @@ TEST(RoadInputs, FullCoherenceZeroDelayIsSingleTrack) {
   std::vector<double> acc(opt.psd_outputs.size(), 0.0);
   auto single_track = [&](double f, std::size_t o) {
     for (const OutputDef& d : defs)
-      if (d.name == opt.psd_outputs[o]) return std::norm(evaluate_output(d, cd(0.0, 2.0 * M_PI * f), x).sum()) *
-                                                spec.temporal_psd(f, speed);
+      if (d.name == opt.psd_outputs[o])
+        return std::norm(evaluate_output(d, cd(0.0, 2.0 * M_PI * f), x).sum()) * spec.temporal_psd(f, speed);
     ADD_FAILURE() << opt.psd_outputs[o];
     return 0.0;
   };
@@ -292,8 +295,8 @@ TEST(RoadInputs, FullCoherenceZeroDelayIsSingleTrack) {
       EXPECT_NEAR(psd[k], expect, 1e-9 * expect) << name << " at " << f << " Hz";
     }
     const std::string key = name.rfind("tyre_force.", 0) == 0 ? "tyre_force.r" : name;
-    std::printf("[ 1 track  ] %-20s rms %.6e, summed-FRF Simpson %.6e (%.2e)\n", name.c_str(), res.rms.at(key),
-                std::sqrt(acc[o]), res.rms.at(key) / std::sqrt(acc[o]) - 1);
+    std::printf("[ 1 track  ] %-20s rms %.6e, summed-FRF Simpson %.6e (%.2e)\n", name.c_str(),
+                res.rms.at(key), std::sqrt(acc[o]), res.rms.at(key) / std::sqrt(acc[o]) - 1);
     EXPECT_NEAR(res.rms.at(key), std::sqrt(acc[o]), 2e-3 * std::sqrt(acc[o])) << name;
   }
   // Symmetric vehicle, identical tracks: no roll.

@@ -32,8 +32,8 @@ Network build_text(const std::string& json_text, const std::vector<std::string>&
 namespace {
 std::string temp_dir() {
   static const std::string dir = [] {
-    std::string base = std::filesystem::temp_directory_path().string() + "/hydronet-tests-" +
-                       std::to_string(::getpid());
+    std::string base =
+        std::filesystem::temp_directory_path().string() + "/hydronet-tests-" + std::to_string(::getpid());
     std::filesystem::create_directories(base);
     return base;
   }();
@@ -43,8 +43,10 @@ std::string temp_dir() {
 std::string shell_quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) {
-    if (c == '\'') out += "'\\''";
-    else out += c;
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
   }
   return out + "'";
 }

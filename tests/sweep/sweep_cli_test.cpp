@@ -20,8 +20,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <hydronet/components/register.hpp>
 #include <hydronet/analysis/sweep.hpp>
+#include <hydronet/components/register.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet::test {
@@ -33,7 +33,9 @@ using nlohmann::json;
 std::string truck() { return source_path("netlists/systems/tri_axle_his.json"); }
 std::string quarter() { return source_path("netlists/systems/quarter_car_strut.json"); }
 
-bool has(const std::string& text, const std::string& needle) { return text.find(needle) != std::string::npos; }
+bool has(const std::string& text, const std::string& needle) {
+  return text.find(needle) != std::string::npos;
+}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
@@ -56,19 +58,21 @@ std::vector<std::string> cat(std::vector<std::string> a, const std::vector<std::
 }
 
 // The quarter-car grid used by the cheap tests: 3 x 2 points.
-const std::vector<std::string> kQuarterGrid = {"sweep", quarter(), "--vary", "R_B=1e9,2e9,4e9", "--vary",
-                                               "V_P=2e-4:4e-4:2", "--no-progress", "--quiet"};
+const std::vector<std::string> kQuarterGrid = {
+    "sweep", quarter(), "--vary", "R_B=1e9,2e9,4e9", "--vary", "V_P=2e-4:4e-4:2", "--no-progress", "--quiet"};
 // A truck grid with the cheap metrics: 2 x 3 points.
-const std::vector<std::string> kTruckGrid = {"sweep",  truck(),          "--vary",    "R_T=1e9,2e9",
-                                             "--vary", "R_B=3e9:6e9:3", "--metrics", "roll_angle,a_w,dlc.fl",
-                                             "--no-progress", "--quiet"};
+const std::vector<std::string> kTruckGrid = {
+    "sweep",         truck(),         "--vary",    "R_T=1e9,2e9",
+    "--vary",        "R_B=3e9:6e9:3", "--metrics", "roll_angle,a_w,dlc.fl",
+    "--no-progress", "--quiet"};
 
 // --jobs 1 and --jobs 2 write byte-identical JSON, equal to the library's
 // result for the same spec; the CSV has one row per point with the documented
 // header and the JSON's numbers.
 TEST(SweepCli, JobsIdenticalAndCsv) {
   const std::string dir = fresh_dir("sweep_cli/jobs");
-  const CliResult r1 = run_cli(cat(kTruckGrid, {"--jobs", "1", "--json", dir + "/j1.json", "--csv", dir + "/j1.csv"}));
+  const CliResult r1 =
+      run_cli(cat(kTruckGrid, {"--jobs", "1", "--json", dir + "/j1.json", "--csv", dir + "/j1.csv"}));
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
   const CliResult r2 = run_cli(cat(kTruckGrid, {"--jobs", "2", "--json", dir + "/j2.json"}));
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
@@ -100,7 +104,8 @@ TEST(SweepCli, JobsIdenticalAndCsv) {
     ASSERT_EQ(f.size(), 9u) << csv[p + 1];
     const json& pt = doc["points"][p];
     EXPECT_EQ(std::stol(f[0]), pt["index"].get<long>());
-    for (std::size_t k = 0; k < 2; ++k) EXPECT_EQ(std::strtod(f[1 + k].c_str(), nullptr), pt["values"][k].get<double>());
+    for (std::size_t k = 0; k < 2; ++k)
+      EXPECT_EQ(std::strtod(f[1 + k].c_str(), nullptr), pt["values"][k].get<double>());
     for (std::size_t k = 0; k < 3; ++k)
       EXPECT_EQ(std::strtod(f[3 + k].c_str(), nullptr), pt["metrics"][k].get<double>()) << csv[p + 1];
     EXPECT_EQ(std::stoi(f[6]), pt["grid_points"].get<int>());
@@ -114,15 +119,17 @@ TEST(SweepCli, ShardsMergeToSingleRun) {
   const std::string dir = fresh_dir("sweep_cli/shards");
   ASSERT_EQ(run_cli(cat(kQuarterGrid, {"--jobs", "2", "--json", dir + "/all.json"})).exit_code, 0);
   for (const char* s : {"0", "1"}) {
-    const CliResult r = run_cli(cat(kQuarterGrid, {"--jobs", "1", "--shard", std::string(s) + "/2", "--json",
-                                                   dir + "/s" + s + ".json"}));
+    const CliResult r = run_cli(cat(
+        kQuarterGrid, {"--jobs", "1", "--shard", std::string(s) + "/2", "--json", dir + "/s" + s + ".json"}));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(has(r.out, "3 of 6 points (shard " + std::string(s) + "/2)")) << r.out;
   }
-  const CliResult m = run_cli({"merge", dir + "/s0.json", dir + "/s1.json", "--json", dir + "/merged.json", "--quiet"});
+  const CliResult m =
+      run_cli({"merge", dir + "/s0.json", dir + "/s1.json", "--json", dir + "/merged.json", "--quiet"});
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_EQ(slurp(dir + "/merged.json"), slurp(dir + "/all.json"));
-  const CliResult m2 = run_cli({"merge", dir + "/s1.json", dir + "/s0.json", "--json", dir + "/merged2.json", "--quiet"});
+  const CliResult m2 =
+      run_cli({"merge", dir + "/s1.json", dir + "/s0.json", "--json", dir + "/merged2.json", "--quiet"});
   ASSERT_EQ(m2.exit_code, 0) << m2.err;
   EXPECT_EQ(slurp(dir + "/merged2.json"), slurp(dir + "/all.json"));
   // A shard cannot be selected from before the merge; one shard alone does not merge.
@@ -143,7 +150,8 @@ TEST(SweepCli, BudgetAndResume) {
   const std::string out = dir + "/run.json", ck = out + ".checkpoint";
   ASSERT_EQ(run_cli(cat(kQuarterGrid, {"--json", dir + "/ref.json", "--jobs", "2"})).exit_code, 0);
 
-  const CliResult b1 = run_cli(cat(kQuarterGrid, {"--json", out, "--csv", dir + "/run.csv", "--jobs", "2", "--budget", "2"}));
+  const CliResult b1 =
+      run_cli(cat(kQuarterGrid, {"--json", out, "--csv", dir + "/run.csv", "--jobs", "2", "--budget", "2"}));
   EXPECT_EQ(b1.exit_code, 4) << b1.err;
   EXPECT_TRUE(has(b1.err, "2 of 6 points done")) << b1.err;
   EXPECT_TRUE(has(b1.err, "--resume")) << b1.err;
@@ -165,10 +173,12 @@ TEST(SweepCli, BudgetAndResume) {
   EXPECT_FALSE(fs::exists(out));
   EXPECT_EQ(lines_of(slurp(ck)).size(), 3u);
 
-  const CliResult b2 = run_cli(cat(kQuarterGrid, {"--json", out, "--csv", dir + "/run.csv", "--resume", "--budget", "2"}));
+  const CliResult b2 =
+      run_cli(cat(kQuarterGrid, {"--json", out, "--csv", dir + "/run.csv", "--resume", "--budget", "2"}));
   EXPECT_EQ(b2.exit_code, 4) << b2.err;
   EXPECT_EQ(lines_of(slurp(ck)).size(), 5u);
-  const CliResult fin = run_cli(cat(kQuarterGrid, {"--json", out, "--csv", dir + "/run.csv", "--resume", "--jobs", "1"}));
+  const CliResult fin =
+      run_cli(cat(kQuarterGrid, {"--json", out, "--csv", dir + "/run.csv", "--resume", "--jobs", "1"}));
   EXPECT_EQ(fin.exit_code, 0) << fin.err;
   EXPECT_TRUE(has(fin.err, "2 new points")) << fin.err;
   EXPECT_EQ(slurp(out), slurp(dir + "/ref.json"));
@@ -184,8 +194,10 @@ TEST(SweepCli, BudgetAndResume) {
 // --preserve-status passes hydronet's exit code through.
 TEST(SweepCli, InterruptedRunResumes) {
   const std::string dir = fresh_dir("sweep_cli/interrupt");
-  const std::vector<std::string> grid = {"sweep", truck(), "--vary", "R_T=1e9:2e9:8", "--vary", "R_B=3e9:6e9:8",
-                                         "--metrics", "roll_angle,a_w,dlc.fl", "--no-progress", "--quiet"};
+  const std::vector<std::string> grid = {
+      "sweep",         truck(),         "--vary",    "R_T=1e9:2e9:8",
+      "--vary",        "R_B=3e9:6e9:8", "--metrics", "roll_angle,a_w,dlc.fl",
+      "--no-progress", "--quiet"};
   const std::string out = dir + "/run.json", ck = out + ".checkpoint";
   ASSERT_EQ(run_cli(cat(grid, {"--jobs", "2", "--json", dir + "/ref.json"})).exit_code, 0);
   int code = -1;
@@ -194,7 +206,8 @@ TEST(SweepCli, InterruptedRunResumes) {
   // On a loaded machine the signal may come before the sweep started (no
   // handler yet, no checkpoint): then try again with a longer timeout.
   for (const char* after : {"0.25", "0.5"}) {
-    std::string cmd = std::string("timeout --foreground --preserve-status -s INT ") + after + " '" + HYDRONET_CLI + "'";
+    std::string cmd =
+        std::string("timeout --foreground --preserve-status -s INT ") + after + " '" + HYDRONET_CLI + "'";
     for (const auto& a : grid) cmd += " '" + a + "'";
     cmd += " --jobs 1 --json '" + out + "' >'" + dir + "/int.out' 2>'" + dir + "/int.err'";
     const auto t0 = std::chrono::steady_clock::now();
@@ -221,7 +234,8 @@ TEST(SweepCli, InterruptedRunResumes) {
   const std::vector<std::string> lines = lines_of(slurp(ck));
   ASSERT_GE(lines.size(), 2u) << "no finished point in the checkpoint";
   EXPECT_LT(lines.size(), 65u);
-  std::printf("[ sweep    ] interrupted after %.2f s with %zu of 64 points in the checkpoint\n", secs, lines.size() - 1);
+  std::printf("[ sweep    ] interrupted after %.2f s with %zu of 64 points in the checkpoint\n", secs,
+              lines.size() - 1);
   const CliResult fin = run_cli(cat(grid, {"--jobs", "2", "--json", out, "--resume"}));
   ASSERT_EQ(fin.exit_code, 0) << fin.err;
   EXPECT_EQ(slurp(out), slurp(dir + "/ref.json"));
@@ -241,8 +255,8 @@ TEST(SweepCli, SelectMatchesHandCheck) {
   std::vector<double> sorted = roll;
   std::sort(sorted.begin(), sorted.end());
   const double x = sorted[3];
-  const CliResult r = run_cli({"select", dir + "/res.json", "--limit", "roll_angle<=" + num(x), "--group-by", "R_B",
-                               "--json", dir + "/sel.json"});
+  const CliResult r = run_cli({"select", dir + "/res.json", "--limit", "roll_angle<=" + num(x), "--group-by",
+                               "R_B", "--json", dir + "/sel.json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(has(r.out, "Best compromise")) << r.out;
   EXPECT_TRUE(has(r.out, "R_B=3e+09: ")) << r.out;
@@ -284,8 +298,10 @@ TEST(SweepCli, SelectMatchesHandCheck) {
         best = static_cast<long>(p);
       }
     }
-    if (best < 0) EXPECT_TRUE(G["best"].is_null());
-    else EXPECT_EQ(G["best"].get<long>(), best) << "group " << g;
+    if (best < 0)
+      EXPECT_TRUE(G["best"].is_null());
+    else
+      EXPECT_EQ(G["best"].get<long>(), best) << "group " << g;
   }
   EXPECT_EQ(feasible_total, 4u);
 
@@ -308,8 +324,8 @@ TEST(SweepCli, SelectMatchesHandCheck) {
 // the error on stdout and in the JSON, null metrics, the other point fine.
 TEST(SweepCli, FailedPointExitsThree) {
   const std::string dir = fresh_dir("sweep_cli/failed");
-  const CliResult r = run_cli({"sweep", truck(), "--vary", "P_W=1.5e6,3.5e6", "--metrics", "roll_angle", "--jobs", "1",
-                               "--no-progress", "--json", dir + "/f.json"});
+  const CliResult r = run_cli({"sweep", truck(), "--vary", "P_W=1.5e6,3.5e6", "--metrics", "roll_angle",
+                               "--jobs", "1", "--no-progress", "--json", dir + "/f.json"});
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_TRUE(has(r.out, "point 0 (P_W=1.5e+06) failed:")) << r.out;
   EXPECT_TRUE(has(r.out, "# 1 failed")) << r.out;
@@ -335,15 +351,22 @@ TEST(SweepCli, BadInputExitsTwoAndWritesNothing) {
   write_temp("sweep_cli/bad/notes.json", R"({"format": "something-else", "points": []})");
   expect_bad({"sweep", quarter(), "--vary", "R_BB=1e9,2e9"}, {"--vary R_BB=1e9,2e9", "did you mean 'R_B'"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--shard", "2/2"}, {"--shard 2/2", "0 <= I < N"});
-  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--group-by", "V_P"}, {"--group-by V_P", "not a variable of the sweep", "did you mean 'R_B'"});
-  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--limit", "sws.s<="}, {"--limit sws.s<=", "not a number"});
-  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--limit", "sws.s"}, {"--limit sws.s", "METRIC<=VALUE"});
-  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--limit", "sws.s>=1"}, {"--limit sws.s>=1", "only upper limits"});
+  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--group-by", "V_P"},
+             {"--group-by V_P", "not a variable of the sweep", "did you mean 'R_B'"});
+  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--limit", "sws.s<="},
+             {"--limit sws.s<=", "not a number"});
+  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--limit", "sws.s"},
+             {"--limit sws.s", "METRIC<=VALUE"});
+  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--limit", "sws.s>=1"},
+             {"--limit sws.s>=1", "only upper limits"});
   // Selection names are checked before any point is evaluated: no checkpoint is left.
-  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--limit", "sws.ss<=1"}, {"'sws.ss' is not a metric", "did you mean 'sws.s'"});
-  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--select-metrics", "dlc.ww"}, {"--select-metrics dlc.ww", "did you mean 'dlc.w'"});
+  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--limit", "sws.ss<=1"},
+             {"'sws.ss' is not a metric", "did you mean 'sws.s'"});
+  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--select-metrics", "dlc.ww"},
+             {"--select-metrics dlc.ww", "did you mean 'dlc.w'"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9:2e9:2.5"}, {"COUNT '2.5'"});
-  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--metrics", "sws.ss"}, {"--metrics sws.ss", "did you mean 'sws.s'"});
+  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--metrics", "sws.ss"},
+             {"--metrics sws.ss", "did you mean 'sws.s'"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--jobs", "-1"}, {"--jobs -1", "need 1 to 256"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--budget", "-2"}, {"--budget", "N >= 0"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--speed-kmh", "-5"}, {"--speed-kmh -5", "> 0"});
@@ -369,7 +392,9 @@ TEST(SweepCli, MergeRejectsForeignFiles) {
   EXPECT_TRUE(has(c.err, "/format")) << c.err;
   // Shards of two sweeps that differ in a --set.
   ASSERT_EQ(run_cli(cat(kQuarterGrid, {"--shard", "0/2", "--json", dir + "/a0.json"})).exit_code, 0);
-  ASSERT_EQ(run_cli(cat(kQuarterGrid, {"--shard", "1/2", "--set", "R_V=2e9", "--json", dir + "/b1.json"})).exit_code, 0);
+  ASSERT_EQ(run_cli(cat(kQuarterGrid, {"--shard", "1/2", "--set", "R_V=2e9", "--json", dir + "/b1.json"}))
+                .exit_code,
+            0);
   const CliResult d = run_cli({"merge", dir + "/a0.json", dir + "/b1.json", "--json", dir + "/m.json"});
   EXPECT_EQ(d.exit_code, 2);
   EXPECT_TRUE(has(d.err, dir + "/b1.json: not a shard of the same sweep")) << d.err;

@@ -23,11 +23,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include <hydronet/components/register.hpp>
-#include <hydronet/base/diagnostics.hpp>
 #include <hydronet/analysis/random_response.hpp>
 #include <hydronet/analysis/road.hpp>
 #include <hydronet/analysis/sweep.hpp>
+#include <hydronet/base/diagnostics.hpp>
+#include <hydronet/components/register.hpp>
 #include <hydronet/vehicle/system.hpp>
 #include "support/test_support.hpp"
 
@@ -110,7 +110,8 @@ TEST(SweepParse, RangesAndLists) {
   ASSERT_EQ(lin.values.size(), 4u);
   EXPECT_EQ(lin.values.front(), 0.1);
   EXPECT_EQ(lin.values.back(), 0.7);
-  for (std::size_t i = 1; i < lin.values.size(); ++i) EXPECT_NEAR(lin.values[i] - lin.values[i - 1], 0.2, 1e-15);
+  for (std::size_t i = 1; i < lin.values.size(); ++i)
+    EXPECT_NEAR(lin.values[i] - lin.values[i - 1], 0.2, 1e-15);
 
   // 0.3 .. 7.1 with 9 values: exp(log a + (log b - log a)) is not b to the bit here.
   const SweepVariable lg = parse_sweep_variable("V_P=0.3:7.1:9:log");
@@ -136,7 +137,8 @@ TEST(SweepParse, RangesAndLists) {
   EXPECT_THROW(parse_sweep_variable("R_T=1,2,1"), InputError);
   // Spaces around list items are allowed; linear ranges cannot overflow.
   EXPECT_EQ(parse_sweep_variable("R_T= 1e9 , 2e9").values, (std::vector<double>{1e9, 2e9}));
-  EXPECT_EQ(parse_sweep_variable("R_T=-1.7e308:1.7e308:3").values, (std::vector<double>{-1.7e308, 0.0, 1.7e308}));
+  EXPECT_EQ(parse_sweep_variable("R_T=-1.7e308:1.7e308:3").values,
+            (std::vector<double>{-1.7e308, 0.0, 1.7e308}));
 
   const SweepVariable list = parse_sweep_variable("P_W=3.5e6,2e6,-1,0.125");
   EXPECT_EQ(list.name, "P_W");
@@ -147,14 +149,19 @@ TEST(SweepParse, RangesAndLists) {
 // Every rule for bad text: the message quotes the text and states the rule.
 TEST(SweepParse, BadInputNamesTextAndRule) {
   auto parse = [](const std::string& t) { return [t] { (void)parse_sweep_variable(t); }; };
-  EXPECT_TRUE(throws_input_error(parse("R_T"), {"--vary R_T", "expected NAME=START:STOP:COUNT[:log] or NAME=V1,V2"}));
+  EXPECT_TRUE(
+      throws_input_error(parse("R_T"), {"--vary R_T", "expected NAME=START:STOP:COUNT[:log] or NAME=V1,V2"}));
   EXPECT_TRUE(throws_input_error(parse("=1,2"), {"--vary =1,2", "expected NAME="}));
-  EXPECT_TRUE(throws_input_error(parse("R_T=1:2:0"), {"--vary R_T=1:2:0", "COUNT '0'", "whole number from 1"}));
-  EXPECT_TRUE(throws_input_error(parse("R_T=1:2:2.5"), {"--vary R_T=1:2:2.5", "COUNT '2.5'", "whole number"}));
+  EXPECT_TRUE(
+      throws_input_error(parse("R_T=1:2:0"), {"--vary R_T=1:2:0", "COUNT '0'", "whole number from 1"}));
+  EXPECT_TRUE(
+      throws_input_error(parse("R_T=1:2:2.5"), {"--vary R_T=1:2:2.5", "COUNT '2.5'", "whole number"}));
   EXPECT_TRUE(throws_input_error(parse("R_T=1:2:-3"), {"COUNT '-3'"}));
-  EXPECT_TRUE(throws_input_error(parse("R_T=0:2:3:log"), {"--vary R_T=0:2:3:log", "log range needs START > 0"}));
+  EXPECT_TRUE(
+      throws_input_error(parse("R_T=0:2:3:log"), {"--vary R_T=0:2:3:log", "log range needs START > 0"}));
   EXPECT_TRUE(throws_input_error(parse("R_T=1:-2:3:log"), {"--vary R_T=1:-2:3:log", "STOP > 0"}));
-  EXPECT_TRUE(throws_input_error(parse("R_T=1:2:3:log:x"), {"--vary R_T=1:2:3:log:x", "START:STOP:COUNT:log"}));
+  EXPECT_TRUE(
+      throws_input_error(parse("R_T=1:2:3:log:x"), {"--vary R_T=1:2:3:log:x", "START:STOP:COUNT:log"}));
   EXPECT_TRUE(throws_input_error(parse("R_T=1:2"), {"--vary R_T=1:2", "a range is START:STOP:COUNT"}));
   EXPECT_TRUE(throws_input_error(parse("R_T=1:2:3:lin"), {"fourth field must be 'log', not 'lin'"}));
   EXPECT_TRUE(throws_input_error(parse("R_T=a:2:3"), {"--vary R_T=a:2:3", "START and STOP must be numbers"}));
@@ -189,7 +196,8 @@ TEST(SweepSpecOrder, NestedLoopLastFastest) {
 // to loading the system, setting the values by hand, building and random_response().
 TEST(SweepEvaluate, PointEqualsIndependentEvaluation) {
   const std::vector<std::string> keys = {"roll_angle", "a_w", "dlc.fl"};
-  const SweepEvaluator ev(spec_of(truck(), {"R_T=0.8e9,2e9", "speed_kmh=50,90"}, keys, {"R_B=5e9"}), default_registry());
+  const SweepEvaluator ev(spec_of(truck(), {"R_T=0.8e9,2e9", "speed_kmh=50,90"}, keys, {"R_B=5e9"}),
+                          default_registry());
   ASSERT_EQ(ev.num_points(), 4);
   ASSERT_EQ(ev.metrics().size(), 3u);
   for (std::size_t k = 0; k < keys.size(); ++k) EXPECT_EQ(ev.metrics()[k].key, keys[k]);
@@ -284,8 +292,7 @@ TEST(SweepShards, ParseAndContains) {
     if (s.contains(p)) in.push_back(p);
   EXPECT_EQ(in, (std::vector<long>{1, 4, 7}));
   for (const char* bad : {"3/3", "2/2", "-1/2", "0/0", "1.5/3", "a/2", "1", "1/"})
-    EXPECT_TRUE(throws_input_error([&] { (void)Shard::parse(bad); }, {std::string("--shard ") + bad}))
-        << bad;
+    EXPECT_TRUE(throws_input_error([&] { (void)Shard::parse(bad); }, {std::string("--shard ") + bad})) << bad;
 }
 
 // The union of shards 0/3, 1/3, 2/3 is the single run, byte for byte in JSON,
@@ -294,38 +301,51 @@ TEST(SweepShards, ParseAndContains) {
 TEST(SweepShards, MergeEqualsSingleRun) {
   const SweepSpec spec = spec_of(quarter(), {"R_B=1e9,2e9,4e9", "V_P=2e-4,4e-4"});
   const SweepEvaluator ev(spec, default_registry());
-  const SweepResult single = SweepResult::from(ev, Shard{}, run_sweep_points(ev, all_indices(6), SweepRunOptions{}));
+  const SweepResult single =
+      SweepResult::from(ev, Shard{}, run_sweep_points(ev, all_indices(6), SweepRunOptions{}));
   ASSERT_EQ(single.points.size(), 6u);
   std::vector<SweepResult> shards;
   for (int i = 0; i < 3; ++i) {
     const Shard sh{i, 3};
     const SweepResult r = SweepResult::from(ev, sh, run_shard(ev, sh));
     ASSERT_EQ(r.points.size(), 2u);
-    shards.push_back(SweepResult::from_json(json::parse(r.to_json().dump(1)), "s" + std::to_string(i) + ".json"));
+    shards.push_back(
+        SweepResult::from_json(json::parse(r.to_json().dump(1)), "s" + std::to_string(i) + ".json"));
   }
   const std::vector<std::string> files = {"s0.json", "s1.json", "s2.json"};
   const SweepResult merged = merge_sweep_results(shards, files);
   expect_same_points(merged.points, single.points);
   EXPECT_EQ(merged.to_json().dump(), single.to_json().dump());
-  const SweepResult merged2 = merge_sweep_results({shards[2], shards[0], shards[1]}, {"s2.json", "s0.json", "s1.json"});
+  const SweepResult merged2 =
+      merge_sweep_results({shards[2], shards[0], shards[1]}, {"s2.json", "s0.json", "s1.json"});
   EXPECT_EQ(merged2.to_json().dump(), single.to_json().dump());
 
-  EXPECT_TRUE(throws_input_error([&] { merge_sweep_results({shards[0], shards[2]}, {"s0.json", "s2.json"}); },
-                                 {"1/3", "missing"}));
   EXPECT_TRUE(throws_input_error(
-      [&] { merge_sweep_results({shards[0], shards[1], shards[1]}, {"s0.json", "s1.json", "s1b.json"}); },
+      [&] {
+        merge_sweep_results({shards[0], shards[2]}, {"s0.json", "s2.json"});
+      },
+      {"1/3", "missing"}));
+  EXPECT_TRUE(throws_input_error(
+      [&] {
+        merge_sweep_results({shards[0], shards[1], shards[1]}, {"s0.json", "s1.json", "s1b.json"});
+      },
       {"s1b.json", "shard 1", "s1.json"}));
   const SweepEvaluator other(spec_of(quarter(), {"R_B=1e9,2e9,4e9", "V_P=2e-4,4e-4"}, {}, {"R_V=2e9"}),
                              default_registry());
   EXPECT_NE(other.fingerprint(), ev.fingerprint());
   const SweepResult foreign = SweepResult::from(other, Shard{2, 3}, run_shard(other, Shard{2, 3}));
   EXPECT_TRUE(throws_input_error(
-      [&] { merge_sweep_results({shards[0], shards[1], foreign}, {"s0.json", "s1.json", "other2.json"}); },
+      [&] {
+        merge_sweep_results({shards[0], shards[1], foreign}, {"s0.json", "s1.json", "other2.json"});
+      },
       {"other2.json", "fingerprints differ", "s0.json"}));
   // Shards of another count.
   const SweepResult half = SweepResult::from(ev, Shard{1, 2}, run_shard(ev, Shard{1, 2}));
-  EXPECT_TRUE(throws_input_error([&] { merge_sweep_results({shards[0], half}, {"s0.json", "h1.json"}); },
-                                 {"h1.json", "/3"}));
+  EXPECT_TRUE(throws_input_error(
+      [&] {
+        merge_sweep_results({shards[0], half}, {"s0.json", "h1.json"});
+      },
+      {"h1.json", "/3"}));
   // A shard that lost a point (an unfinished run).
   std::vector<SweepResult> short_shards = shards;
   short_shards[1].points.pop_back();
@@ -348,7 +368,8 @@ TEST(SweepShards, FingerprintCoversFileContents) {
   EXPECT_EQ(fp1.size(), 64u);
   // The same files under another path (another checkout) have the same fingerprint,
   // so shards run there merge; the shipped copy differs only in where it lives.
-  EXPECT_EQ(SweepEvaluator(spec_of(source_path("netlists/systems/quarter_car_strut.json"), vary), default_registry())
+  EXPECT_EQ(SweepEvaluator(spec_of(source_path("netlists/systems/quarter_car_strut.json"), vary),
+                           default_registry())
                 .fingerprint(),
             fp1);
   std::string text;
@@ -412,7 +433,8 @@ TEST(SweepJson, RoundTripAndRejects) {
                                  {"bad.json", "/points/1", "index out of range"}));
   bad = doc;
   bad["points"][1]["index"] = -1;
-  EXPECT_TRUE(throws_input_error([&] { SweepResult::from_json(bad, "bad.json"); }, {"/points/1", "out of range"}));
+  EXPECT_TRUE(
+      throws_input_error([&] { SweepResult::from_json(bad, "bad.json"); }, {"/points/1", "out of range"}));
   bad = doc;
   bad["points"][4]["index"] = 1;
   EXPECT_TRUE(throws_input_error([&] { SweepResult::from_json(bad, "bad.json"); },
@@ -423,7 +445,8 @@ TEST(SweepJson, RoundTripAndRejects) {
                                  {"bad.json", "/points/0", "expected 3"}));
   bad = doc;
   bad["num_points"] = 7;
-  EXPECT_TRUE(throws_input_error([&] { SweepResult::from_json(bad, "bad.json"); }, {"bad.json", "/num_points"}));
+  EXPECT_TRUE(
+      throws_input_error([&] { SweepResult::from_json(bad, "bad.json"); }, {"bad.json", "/num_points"}));
   bad = doc;
   bad["shard"] = {{"index", 1}, {"count", 2}};  // point 0 is not in shard 1/2
   EXPECT_TRUE(throws_input_error([&] { SweepResult::from_json(bad, "bad.json"); }, {"/points/0", "shard"}));
@@ -481,15 +504,23 @@ TEST(SweepCheckpointFile, TornLineAndResume) {
   }
   EXPECT_EQ(lines, 6);
 
-  EXPECT_TRUE(throws_input_error([&] { SweepCheckpoint::read(path, "fp-2", shard, 2); }, {path, "different sweep"}));
-  EXPECT_TRUE(throws_input_error([&] { SweepCheckpoint::read(path, "fp-1", Shard{0, 2}, 2); },
-                                 {path, "shard 1/2, not 0/2"}));
-  EXPECT_TRUE(throws_input_error([&] { SweepCheckpoint::read(path, "fp-1", shard, 3); }, {path, "expected 3"}));
+  EXPECT_TRUE(
+      throws_input_error([&] { SweepCheckpoint::read(path, "fp-2", shard, 2); }, {path, "different sweep"}));
+  EXPECT_TRUE(throws_input_error(
+      [&] {
+        SweepCheckpoint::read(path, "fp-1", Shard{0, 2}, 2);
+      },
+      {path, "shard 1/2, not 0/2"}));
+  EXPECT_TRUE(
+      throws_input_error([&] { SweepCheckpoint::read(path, "fp-1", shard, 3); }, {path, "expected 3"}));
   // A torn header alone: read() finds nothing, and reopening writes a fresh header.
   const std::string torn = fs::path(path).parent_path().string() + "/torn.checkpoint";
   { std::ofstream(torn, std::ios::binary) << R"({"checkpoint": "hydronet-sw)"; }
   EXPECT_TRUE(SweepCheckpoint::read(torn, "fp-1", shard, 2).empty());
-  { SweepCheckpoint ck(torn, "fp-1", shard); ck.append(a); }
+  {
+    SweepCheckpoint ck(torn, "fp-1", shard);
+    ck.append(a);
+  }
   expect_same_points(SweepCheckpoint::read(torn, "fp-1", shard, 2), {a});
 }
 
@@ -597,8 +628,10 @@ TEST(SweepSelect, FeasibleSetEtaAndBest) {
                                  {"--limit rol_angle<=3", "did you mean 'roll_angle'"}));
   EXPECT_TRUE(throws_input_error([&] { select_points(r, selection({}, "R_BB")); },
                                  {"--group-by R_BB", "did you mean 'R_B'", "variables: R_T, R_B"}));
-  EXPECT_TRUE(throws_input_error([&] { select_points(r, selection({}, "", {"a_ww"})); }, {"did you mean 'a_w'"}));
-  EXPECT_TRUE(throws_input_error([&] { (void)SweepLimit::parse("roll_angle"); }, {"--limit roll_angle", "METRIC<=VALUE"}));
+  EXPECT_TRUE(
+      throws_input_error([&] { select_points(r, selection({}, "", {"a_ww"})); }, {"did you mean 'a_w'"}));
+  EXPECT_TRUE(throws_input_error([&] { (void)SweepLimit::parse("roll_angle"); },
+                                 {"--limit roll_angle", "METRIC<=VALUE"}));
   EXPECT_TRUE(throws_input_error([&] { (void)SweepLimit::parse("roll_angle<=x"); }, {"'x' is not a number"}));
   EXPECT_TRUE(throws_input_error([&] { (void)SweepLimit::parse("<=3"); }, {"--limit <=3"}));
   const SweepLimit l = SweepLimit::parse("a_w<=1.25e-3");
@@ -645,13 +678,20 @@ std::vector<std::string> keys(const std::vector<MetricInfo>& m) {
 // once; an unknown name is an InputError with a suggestion; on the quarter car
 // the default keeps what exists.
 TEST(SweepMetrics, Resolution) {
-  const std::vector<MetricInfo> avail = {
-      {"roll_angle", "rad"},  {"suspension_roll_angle", "rad"}, {"pitch_angle", "rad"},   {"heave_acceleration", "m s^-2"},
-      {"a_w", "m s^-2"},      {"sws.fl", "m"},                   {"sws.fr", "m"},          {"dlc.fl", "1"},
-      {"dlc.fr", "1"},        {"tyre_force.fl", "N"},            {"wheel_station_mode_displacement.roll", "m"}};
+  const std::vector<MetricInfo> avail = {{"roll_angle", "rad"},
+                                         {"suspension_roll_angle", "rad"},
+                                         {"pitch_angle", "rad"},
+                                         {"heave_acceleration", "m s^-2"},
+                                         {"a_w", "m s^-2"},
+                                         {"sws.fl", "m"},
+                                         {"sws.fr", "m"},
+                                         {"dlc.fl", "1"},
+                                         {"dlc.fr", "1"},
+                                         {"tyre_force.fl", "N"},
+                                         {"wheel_station_mode_displacement.roll", "m"}};
   EXPECT_EQ(keys(resolve_metrics(avail, {})),
-            (std::vector<std::string>{"roll_angle", "suspension_roll_angle", "pitch_angle", "heave_acceleration", "a_w",
-                                      "sws.fl", "sws.fr", "dlc.fl", "dlc.fr"}));
+            (std::vector<std::string>{"roll_angle", "suspension_roll_angle", "pitch_angle",
+                                      "heave_acceleration", "a_w", "sws.fl", "sws.fr", "dlc.fl", "dlc.fr"}));
   EXPECT_EQ(keys(resolve_metrics(avail, {"dlc.*"})), (std::vector<std::string>{"dlc.fl", "dlc.fr"}));
   EXPECT_EQ(keys(resolve_metrics(avail, {"a_w", "dlc.*", "a_w", "dlc.fr"})),
             (std::vector<std::string>{"a_w", "dlc.fl", "dlc.fr"}));
@@ -679,16 +719,19 @@ TEST(SweepMetrics, Resolution) {
   // The quarter car has no roll or pitch: the default is what it has.
   EXPECT_EQ(keys(SweepEvaluator(spec_of(quarter(), {}), default_registry()).metrics()),
             (std::vector<std::string>{"heave_acceleration", "sws.s", "dlc.w"}));
-  EXPECT_TRUE(throws_input_error([&] { SweepEvaluator(spec_of(quarter(), {}, {"roll_angle"}), default_registry()); },
-                                 {"--metrics roll_angle", "not a metric of this system"}));
+  EXPECT_TRUE(
+      throws_input_error([&] { SweepEvaluator(spec_of(quarter(), {}, {"roll_angle"}), default_registry()); },
+                         {"--metrics roll_angle", "not a metric of this system"}));
 }
 
 // Bad sweeps are refused when the evaluator is made, before any point runs.
 TEST(SweepEvaluate, RejectsBadSpec) {
   auto make = [](SweepSpec s) { return [s] { SweepEvaluator ev(s, default_registry()); }; };
-  EXPECT_TRUE(throws_input_error(make(spec_of(quarter(), {"R_BB=1,2"})), {"--vary R_BB=1,2", "did you mean 'R_B'"}));
+  EXPECT_TRUE(
+      throws_input_error(make(spec_of(quarter(), {"R_BB=1,2"})), {"--vary R_BB=1,2", "did you mean 'R_B'"}));
   EXPECT_TRUE(throws_input_error(make(spec_of(quarter(), {"R_B=1,2", "R_B=3"})), {"'R_B' is varied twice"}));
-  EXPECT_TRUE(throws_input_error(make(spec_of(quarter(), {"speed_kmh=50,0"})), {"--vary speed_kmh=50,0", "must be > 0"}));
+  EXPECT_TRUE(throws_input_error(make(spec_of(quarter(), {"speed_kmh=50,0"})),
+                                 {"--vary speed_kmh=50,0", "must be > 0"}));
   SweepSpec road = spec_of(quarter(), {});
   road.road = "iso8608:Z";
   EXPECT_THROW(SweepEvaluator(road, default_registry()), InputError);
