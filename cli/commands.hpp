@@ -10,18 +10,9 @@
 #include <vector>
 
 #include <hydronet/analysis/sweep.hpp>
+#include "cli/command.hpp"
 
 namespace hydronet::cli {
-
-// How `sweep` is split over processes: the default is one process; the MPI
-// driver (cli/mpi/hydronet_mpi.cpp) sets rank, size and a gather.
-struct Distribution {
-  int rank = 0, size = 1;
-  // Collective: every rank's points, on rank 0 (sorted by index); empty elsewhere.
-  std::function<std::vector<SweepPoint>(const std::vector<SweepPoint>&, std::size_t num_metrics)> gather;
-  // Collective: true on every rank when any rank passes true.
-  std::function<bool(bool)> any;
-};
 
 struct SweepOptions {
   std::vector<std::string> vary, limits, inputs;

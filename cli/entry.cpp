@@ -44,12 +44,19 @@ int main_entry(int argc, char** argv, Distribution distribution) {
   try {
     return commands.run();
   } catch (const hydronet::InputError& e) {
-    std::cerr << "hydronet: error: " << e.what() << "\n";
+    print_input_error(e);
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "hydronet: internal error: " << e.what() << "\n";
     return 1;
   }
+}
+
+void print_input_error(const InputError& e, std::initializer_list<FieldFlag> flags) {
+  std::string prefix;
+  for (const FieldFlag& f : flags)
+    if (!e.field().empty() && e.field() == f.field) prefix = std::string(f.flag) + ": ";
+  std::cerr << "hydronet: error: " << prefix << e.what() << "\n";
 }
 
 }  // namespace hydronet::cli

@@ -44,6 +44,12 @@ InputError::InputError(const Diagnostics& d) : std::runtime_error(d.str()), diag
 InputError::InputError(const std::string& single_message)
     : std::runtime_error(single_message), diags_{{"", "", "", single_message}} {}
 
+InputError InputError::for_field(std::string field, const std::string& message) {
+  InputError e(message);
+  e.field_ = std::move(field);
+  return e;
+}
+
 std::string format_number(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";

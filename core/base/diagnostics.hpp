@@ -46,10 +46,16 @@ class InputError : public std::runtime_error {
  public:
   explicit InputError(const Diagnostics& d);
   explicit InputError(const std::string& single_message);
+  // A bad value given as an argument of a library call, named by its field in
+  // the library's terms ("speed_kmh", "ports", "variables"); front ends map
+  // the field to their own spelling (the CLI to its flag).
+  static InputError for_field(std::string field, const std::string& message);
   const std::vector<Diagnostic>& diagnostics() const { return diags_; }
+  const std::string& field() const { return field_; }  // empty when not a call argument
 
  private:
   std::vector<Diagnostic> diags_;
+  std::string field_;
 };
 
 // Formats a double the way messages show values: shortest round-trip form.
