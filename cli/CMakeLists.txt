@@ -8,7 +8,8 @@ target_compile_definitions(hydronet_cli PRIVATE HYDRONET_SOURCE_DIR="${PROJECT_S
   HYDRONET_PYTHON="${Python3_EXECUTABLE}")
 add_executable(hydronet main.cpp)
 target_link_libraries(hydronet PRIVATE hydronet_cli hydronet_warnings)
-set_target_properties(hydronet PROPERTIES EXPORT_NAME cli)
+# build/hydronet, as the README and the docs write it.
+set_target_properties(hydronet PROPERTIES EXPORT_NAME cli RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 install(TARGETS hydronet EXPORT hydronetTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # hydronet_mpi: `sweep` split over MPI ranks, one result file on rank 0.
@@ -19,6 +20,7 @@ if(HYDRONET_MPI)
   if(MPI_CXX_FOUND)
     add_executable(hydronet_mpi mpi/hydronet_mpi.cpp)
     target_link_libraries(hydronet_mpi PRIVATE hydronet_cli MPI::MPI_CXX hydronet_warnings)
+    set_target_properties(hydronet_mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
     install(TARGETS hydronet_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
     message(STATUS "hydronet: MPI ${MPI_CXX_VERSION} found; building hydronet_mpi")
   else()
