@@ -16,6 +16,9 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 option(HYDRONET_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(HYDRONET_BUILD_TESTS "Build the test suite" ON)
 option(BUILD_SHARED_LIBS "Build the hydronet libraries as shared libraries" OFF)
+if(HYDRONET_BUILD_TESTS)
+  enable_testing()  # before the subdirectories that register tests of their own (python/)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
@@ -24,7 +27,7 @@ find_package(KLU REQUIRED)
 find_package(Threads REQUIRED)
 # Scripts (tests, plots) and the Python module use the interpreter CMake finds;
 # tools/setup.sh points it at Debian's python3, which its python3-* packages serve.
-find_package(Python3 COMPONENTS Interpreter REQUIRED)
+find_package(Python3 COMPONENTS Interpreter Development.Module REQUIRED)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -67,6 +70,12 @@ install(FILES core/hydronet.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hydronet
 # The command-line tool and the MPI driver, on top of everything.
 add_subdirectory(cli)
 
+# The Python module, also on top (needs pybind11-dev and python3-numpy).
+option(HYDRONET_PYTHON "Build the Python module hydronet" ON)
+if(HYDRONET_PYTHON)
+  add_subdirectory(python)
+endif()
+
 include(HydronetRegression)
 
 # The CMake package: find_package(hydronet) gives the library targets, the
@@ -82,8 +91,16 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hydronetConfig.cmake ${CMAKE_CURRENT_B
   cmake/HydronetRegression.cmake cmake/FindKLU.cmake DESTINATION ${HYDRONET_CMAKE_DIR})
 
 if(HYDRONET_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
+  # Install, then build examples/ as an outside project against the prefix
+  # and compare with the installed CLI and Python module.
+  if(HYDRONET_PYTHON)
+    add_test(NAME install.outside_project
+      COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/install/outside_project.py
+              ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${HYDRONET_PYTHON_INSTALL_DIR}
+              ${PROJECT_BINARY_DIR}/_outside_project)
+    set_tests_properties(install.outside_project PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  endif()
 endif()
 
 # Benchmarks: on when Google Benchmark is installed (tools/setup.sh installs it).

@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(hydronet_bench impedance_bench.cpp sweep_bench.cpp)
+add_executable(hydronet_bench impedance_bench.cpp his_impedance_bench.cpp sweep_bench.cpp)
 target_link_libraries(hydronet_bench PRIVATE hydronet::hydronet benchmark::benchmark benchmark::benchmark_main
   hydronet_warnings)
 target_compile_definitions(hydronet_bench PRIVATE HYDRONET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,491 @@
+// The Python module `hydronet` (pybind11): the library's calls with NumPy
+// arrays in and out. Every number comes from the same C++ functions the CLI
+// calls, so results are bit-identical to `hydronet ... --json`.
+//
+// Conventions kept from the C++ API: SI units, frequencies in Hz, complex
+// phasors; Z has shape (F, P, P) with Z[k, i, j] = p_i / q_j at freqs_hz[k].
+// Errors: hydronet::InputError -> hydronet.InputError (a ValueError) with the
+// message the CLI prints after "hydronet: error: ". Long calls release the GIL.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <exception>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <hydronet/hydronet.hpp>
+
+namespace py = pybind11;
+using namespace hydronet;
+
+namespace {
+
+using CArray = py::array_t<std::complex<double>>;
+using DArray = py::array_t<double>;
+
+// str or os.PathLike -> path string.
+std::string fspath(const py::object& path) {
+  return py::cast<std::string>(py::module_::import("os").attr("fspath")(path));
+}
+
+cplx s_at(double f_hz) { return cplx(0.0, 2.0 * M_PI * f_hz); }
+
+// Frequencies as the CLI accepts them: finite and > 0 Hz.
+std::vector<double> frequencies(const std::vector<double>& freqs_hz) {
+  if (freqs_hz.empty()) throw InputError::for_field("freqs_hz", "freqs_hz: give at least one frequency");
+  for (double f : freqs_hz)
+    if (!(f > 0.0) || !std::isfinite(f))
+      throw InputError::for_field("freqs_hz",
+                                  "freqs_hz: frequency " + format_number(f) +
+                                      " violates 0 < frequency < inf [Hz] (s = 0 is singular "
+                                      "for any compliance; negative frequencies are not defined)");
+  return freqs_hz;
+}
+
+// A SingularError names the unknown; the CLI prefixes the input file.
+template <class F>
+void solve_all(const std::string& file, F&& solve) {
+  try {
+    solve();
+  } catch (const SingularError& e) {
+    throw InputError(file + ": " + e.what());
+  }
+}
+
+py::dict parameters_dict(const ParameterTable& table) {
+  py::dict d;
+  for (const auto& [name, p] : table) d[py::str(name)] = p.value;
+  return d;
+}
+
+CArray complex_array(const std::vector<py::ssize_t>& shape) { return CArray(shape); }
+
+// ---------------------------------------------------------------------------
+// Netlist-level analyses
+
+CArray impedance(const Netlist& nl, const std::vector<std::string>& ports,
+                 const std::vector<double>& freqs_hz) {
+  const std::vector<double> freqs = frequencies(freqs_hz);
+  const auto nf = static_cast<py::ssize_t>(freqs.size());
+  std::vector<Eigen::MatrixXcd> z(freqs.size());
+  {
+    py::gil_scoped_release release;
+    const Network net = nl.build(default_registry());
+    PortImpedance pz(net, ports);
+    solve_all(nl.file(), [&] {
+      for (std::size_t k = 0; k < freqs.size(); ++k) pz.compute(s_at(freqs[k]), z[k]);
+    });
+  }
+  const auto np = static_cast<py::ssize_t>(ports.size());
+  CArray out = complex_array({nf, np, np});
+  auto a = out.mutable_unchecked<3>();
+  for (py::ssize_t k = 0; k < nf; ++k)
+    for (py::ssize_t i = 0; i < np; ++i)
+      for (py::ssize_t j = 0; j < np; ++j) a(k, i, j) = z[k](i, j);
+  return out;
+}
+
+CArray transfer(const Netlist& nl, const std::string& from, const std::vector<std::string>& to,
+                const std::vector<double>& freqs_hz) {
+  const std::vector<double> freqs = frequencies(freqs_hz);
+  const auto nf = static_cast<py::ssize_t>(freqs.size());
+  std::vector<Eigen::VectorXcd> h(freqs.size());
+  {
+    py::gil_scoped_release release;
+    const Network net = nl.build(default_registry());
+    TransferRatio tr(net, from, to);
+    solve_all(nl.file(), [&] {
+      for (std::size_t k = 0; k < freqs.size(); ++k) tr.compute(s_at(freqs[k]), h[k]);
+    });
+  }
+  const auto nt = static_cast<py::ssize_t>(to.size());
+  CArray out = complex_array({nf, nt});
+  auto a = out.mutable_unchecked<2>();
+  for (py::ssize_t k = 0; k < nf; ++k)
+    for (py::ssize_t i = 0; i < nt; ++i) a(k, i) = h[k](i);
+  return out;
+}
+
+// ---------------------------------------------------------------------------
+// System-level analyses
+
+// The outputs named (all when empty), in the vehicle's order; InputError on
+// an unknown name, with the candidates.
+std::vector<const OutputDef*> choose_outputs(const std::vector<OutputDef>& all,
+                                             const std::vector<std::string>& wanted) {
+  std::vector<const OutputDef*> chosen;
+  if (wanted.empty()) {
+    for (const auto& d : all) chosen.push_back(&d);
+    return chosen;
+  }
+  std::vector<std::string> names;
+  for (const auto& d : all) names.push_back(d.name);
+  Diagnostics diags;
+  for (const auto& name : wanted) {
+    const OutputDef* found = nullptr;
+    for (const auto& d : all)
+      if (d.name == name) found = &d;
+    if (!found)
+      diags.error("", "", "",
+                  "outputs: no output named '" + name + "'" + did_you_mean(name, names) +
+                      "; outputs: " + join(names));
+    else
+      chosen.push_back(found);
+  }
+  diags.throw_if_any();
+  return chosen;
+}
+
+std::vector<int> choose_roads(const VehicleModel& v, const std::vector<std::string>& wanted) {
+  if (v.road_inputs.empty()) throw InputError(v.file + ": the vehicle has no road inputs to respond to");
+  std::vector<std::string> names;
+  for (const auto& r : v.road_inputs) names.push_back(r.name);
+  std::vector<int> roads;
+  if (wanted.empty()) {
+    for (std::size_t r = 0; r < names.size(); ++r) roads.push_back(static_cast<int>(r));
+    return roads;
+  }
+  for (const auto& w : wanted) {
+    int found = -1;
+    for (std::size_t r = 0; r < names.size(); ++r)
+      if (names[r] == w) found = static_cast<int>(r);
+    if (found < 0)
+      throw InputError::for_field("inputs", "inputs: no road input named '" + w + "'" +
+                                                did_you_mean(w, names) + "; road inputs: " + join(names));
+    roads.push_back(found);
+  }
+  return roads;
+}
+
+py::dict frf(const System& sys, const std::vector<std::string>& outputs,
+             const std::vector<std::string>& inputs, const std::vector<double>& freqs_hz) {
+  const std::vector<double> freqs = frequencies(freqs_hz);
+  std::optional<SystemModel> model;
+  std::vector<OutputDef> all;
+  std::vector<const OutputDef*> chosen;
+  std::vector<int> roads;
+  std::vector<std::vector<Eigen::RowVectorXcd>> h(freqs.size());
+  {
+    py::gil_scoped_release release;
+    model.emplace(sys.build(default_registry()));
+    all = standard_outputs(model->vehicle);
+    chosen = choose_outputs(all, outputs);
+    roads = choose_roads(model->vehicle, inputs);
+    CoupledResponse resp(*model);
+    Eigen::MatrixXcd x;
+    solve_all(sys.file(), [&] {
+      for (std::size_t k = 0; k < freqs.size(); ++k) {
+        const cplx s = s_at(freqs[k]);
+        resp.compute(s, x);
+        for (const OutputDef* d : chosen) h[k].push_back(evaluate_output(*d, s, x));
+      }
+    });
+  }
+  const auto nf = static_cast<py::ssize_t>(freqs.size()), no = static_cast<py::ssize_t>(chosen.size()),
+             nr = static_cast<py::ssize_t>(roads.size());
+  CArray arr = complex_array({nf, no, nr});
+  auto a = arr.mutable_unchecked<3>();
+  for (py::ssize_t k = 0; k < nf; ++k)
+    for (py::ssize_t o = 0; o < no; ++o)
+      for (py::ssize_t r = 0; r < nr; ++r) a(k, o, r) = h[k][o][roads[r]];
+  py::list onames, units, rnames;
+  for (const OutputDef* d : chosen) {
+    onames.append(d->name);
+    units.append(d->unit + " per m");
+  }
+  for (int r : roads) rnames.append(model->vehicle.road_inputs[r].name);
+  py::dict out;
+  out["frequencies_hz"] = DArray(nf, freqs.data());
+  out["outputs"] = onames;
+  out["units"] = units;
+  out["inputs"] = rnames;
+  out["response"] = arr;
+  return out;
+}
+
+py::list modes(const System& sys_in, bool undamped, int segments) {
+  System sys = sys_in;
+  if (segments < 0 || segments > 1000)
+    throw InputError::for_field("segments",
+                                "segments = " + std::to_string(segments) + " violates 1 <= segments <= 1000");
+  if (segments > 0) sys.set_lumped_segments(segments);
+  std::vector<Mode> ms;
+  std::vector<std::string> dofs;
+  {
+    py::gil_scoped_release release;
+    BuildOptions bo;
+    bo.lossless = undamped;
+    const SystemModel model = sys.build(default_registry(), bo);
+    ModeOptions mo;
+    mo.undamped = undamped;
+    solve_all(sys.file(), [&] { ms = compute_modes(model, mo); });
+    dofs = model.vehicle.dofs;
+  }
+  py::list out;
+  for (const Mode& m : ms) {
+    py::dict d, shape;
+    d["frequency_hz"] = m.frequency_hz;
+    d["damping_ratio"] = m.damping_ratio;
+    d["eigenvalue"] = m.eigenvalue;
+    d["dominant_dof"] = m.dominant_dof;
+    for (std::size_t j = 0; j < dofs.size(); ++j) shape[py::str(dofs[j])] = m.shape[j];
+    d["shape"] = shape;
+    out.append(d);
+  }
+  return out;
+}
+
+template <int N>
+DArray stack(const std::vector<ModeStiffnessResult>& rs,
+             Eigen::Matrix<double, N, N> ModeStiffnessResult::*m) {
+  DArray out({static_cast<py::ssize_t>(rs.size()), py::ssize_t{N}, py::ssize_t{N}});
+  auto a = out.mutable_unchecked<3>();
+  for (std::size_t k = 0; k < rs.size(); ++k)
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) a(static_cast<py::ssize_t>(k), i, j) = (rs[k].*m)(i, j);
+  return out;
+}
+
+py::dict stiffness(const System& sys, const std::vector<double>& freqs_hz) {
+  const std::vector<double> freqs = frequencies(freqs_hz);
+  std::vector<ModeStiffnessResult> res;
+  {
+    py::gil_scoped_release release;
+    if (!sys.netlist()) throw InputError(sys.file() + ": the system has no netlist: nothing adds stiffness");
+    const SystemModel model = sys.build(default_registry());
+    solve_all(sys.file(), [&] { res = added_mode_stiffness(model, freqs); });
+  }
+  py::dict out;
+  out["frequencies_hz"] = DArray(static_cast<py::ssize_t>(freqs.size()), freqs.data());
+  out["body_order"] = std::vector<std::string>{"bounce", "pitch", "roll"};
+  out["body_stiffness"] = stack<3>(res, &ModeStiffnessResult::body_stiffness);
+  out["body_damping"] = stack<3>(res, &ModeStiffnessResult::body_damping);
+  if (!res.empty() && res.front().has_wheel_stations) {
+    out["wheel_station_order"] = std::vector<std::string>{"bounce", "pitch", "roll", "warp"};
+    out["wheel_station_stiffness"] = stack<4>(res, &ModeStiffnessResult::wheel_station_stiffness);
+    out["wheel_station_damping"] = stack<4>(res, &ModeStiffnessResult::wheel_station_damping);
+  }
+  return out;
+}
+
+py::dict response(const System& sys, std::optional<double> speed_kmh, const std::string& road,
+                  const std::string& coherence, double band_min_hz, double band_max_hz, double tolerance) {
+  RandomResponse r;
+  double speed = 0;
+  {
+    py::gil_scoped_release release;
+    const SystemModel m = sys.build(default_registry());
+    speed = speed_kmh ? *speed_kmh : m.operating_point.speed_kmh;
+    if (!(speed > 0) || !std::isfinite(speed))
+      throw InputError::for_field("speed_kmh",
+                                  "speed_kmh = " + format_number(speed) + ": the speed must be > 0");
+    const RoadInputs inputs(m.vehicle, RoadSpectrum::parse(road), speed / 3.6, parse_coherence(coherence));
+    RandomResponseOptions ro;
+    ro.f_min_hz = band_min_hz;
+    ro.f_max_hz = band_max_hz;
+    ro.tolerance = tolerance;
+    if (!(band_min_hz > 0 && band_min_hz < band_max_hz && std::isfinite(band_max_hz)))
+      throw InputError::for_field("band_hz", "band_hz: need 0 < low < high, both finite");
+    if (!(tolerance > 0 && tolerance < 1))
+      throw InputError::for_field("tolerance", "tolerance: need 0 < tolerance < 1");
+    solve_all(sys.file(), [&] { r = random_response(m, inputs, ro); });
+  }
+  py::dict out, rms, loads, psd;
+  for (const auto& [k, v] : r.rms) rms[py::str(k)] = v;
+  for (const auto& [k, v] : r.static_load) loads[py::str(k)] = v;
+  for (const auto& [k, v] : r.psd) psd[py::str(k)] = DArray(static_cast<py::ssize_t>(v.size()), v.data());
+  out["speed_kmh"] = speed;
+  out["rms"] = rms;
+  out["static_load"] = loads;
+  out["grid_points"] = r.grid_points;
+  out["converged"] = r.converged;
+  out["last_change"] = r.last_change;
+  out["psd_frequencies_hz"] = DArray(static_cast<py::ssize_t>(r.psd_freqs_hz.size()), r.psd_freqs_hz.data());
+  out["psd"] = psd;
+  return out;
+}
+
+// ---------------------------------------------------------------------------
+// Sweeps
+
+// vary: {name: "START:STOP:COUNT[:log]" | [v1, v2, ...]}, in the dict's order
+// (the last variable runs fastest, as on the CLI).
+std::vector<SweepVariable> sweep_variables(const py::dict& vary) {
+  std::vector<SweepVariable> vars;
+  for (const auto& [key, value] : vary) {
+    const std::string name = py::cast<std::string>(key);
+    std::string spec;
+    if (py::isinstance<py::str>(value)) {
+      spec = name + "=" + py::cast<std::string>(value);
+    } else {
+      std::vector<double> values;
+      try {
+        values = py::cast<std::vector<double>>(value);
+      } catch (const py::cast_error&) {
+        throw InputError::for_field(
+            "vary", "vary['" + name + "']: expected \"START:STOP:COUNT[:log]\" or a list of numbers");
+      }
+      spec = name + "=";
+      for (std::size_t i = 0; i < values.size(); ++i) spec += (i ? "," : "") + format_number(values[i]);
+    }
+    vars.push_back(parse_sweep_variable(spec));
+  }
+  return vars;
+}
+
+py::str sweep(const std::string& system, const py::dict& vary, const std::vector<std::string>& metrics,
+              int jobs, const std::vector<std::string>& sets, double speed_kmh, const std::string& road,
+              const std::string& coherence) {
+  SweepSpec spec;
+  spec.system = system;
+  spec.sets = sets;
+  spec.variables = sweep_variables(vary);
+  spec.metrics = metrics;
+  spec.road = road;
+  spec.coherence = coherence;
+  spec.speed_kmh = speed_kmh;
+  std::optional<SweepResult> result;
+  {
+    py::gil_scoped_release release;
+    const SweepEvaluator evaluator(spec, default_registry());
+    std::vector<long> indices(static_cast<std::size_t>(evaluator.num_points()));
+    for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<long>(i);
+    std::atomic<bool> cancel{false};
+    SweepRunOptions ro;
+    ro.jobs = jobs <= 0 ? std::max(1, static_cast<int>(std::thread::hardware_concurrency())) : jobs;
+    ro.cancel = &cancel;
+    // The workers run on their own thread; this one looks for Ctrl-C (which
+    // Python sees only on the main thread, with the GIL held).
+    std::vector<SweepPoint> points;
+    std::exception_ptr failure;
+    std::atomic<bool> done{false};
+    std::thread worker([&] {
+      try {
+        points = run_sweep_points(evaluator, indices, ro);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      done = true;
+    });
+    bool interrupted = false;
+    while (!done) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      py::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() != 0) {
+        cancel = true;
+        interrupted = true;
+        break;
+      }
+    }
+    worker.join();
+    if (interrupted) {
+      py::gil_scoped_acquire acquire;
+      throw py::error_already_set();
+    }
+    if (failure) std::rethrow_exception(failure);
+    result = SweepResult::from(evaluator, Shard{}, std::move(points));
+  }
+  return py::str(result->to_json().dump());
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_hydronet, m) {
+  m.doc() = "hydronet: hydraulic networks coupled to vehicles, in the frequency domain (C++ core).";
+  m.attr("__version__") = HYDRONET_VERSION_STRING;
+
+  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  input_error.doc() = py::str(
+      "Bad input (a ValueError): the message is what the CLI prints after 'hydronet: error: ', naming "
+      "the file, JSON pointer, component, value and the rule broken; one problem per line.");
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(input_error.ptr(), e.what());
+    }
+  });
+
+  py::class_<Netlist>(m, "Netlist",
+                      "A netlist file with its includes and parameters (docs/netlist-format.md).")
+      .def_static(
+          "load", [](const py::object& path) { return Netlist::load(fspath(path)); }, py::arg("path"),
+          "Reads a netlist and its includes. Raises InputError naming every problem found.")
+      .def("set", &Netlist::set, py::arg("name"), py::arg("value"),
+           "Overrides a named parameter [SI] (the CLI's --set NAME=VALUE).")
+      .def_property_readonly(
+          "parameters", [](const Netlist& nl) { return parameters_dict(nl.parameters()); },
+          "The named parameters and their values [SI], overrides applied.")
+      .def_property_readonly("file", &Netlist::file, "The netlist's path as given.")
+      .def_property_readonly("files", &Netlist::files, "Every file read: the netlist and its includes.")
+      .def_property_readonly("description", &Netlist::description, "The netlist's \"description\".")
+      .def(
+          "check",
+          [](const Netlist& nl) {
+            py::gil_scoped_release release;
+            (void)nl.build(default_registry());
+            (void)nl.fluid();
+          },
+          "Validates the netlist as `hydronet check` does; raises InputError with every problem.")
+      .def("__repr__", [](const Netlist& nl) { return "<hydronet.Netlist '" + nl.file() + "'>"; });
+
+  py::class_<System>(m, "System", "A vehicle, optionally with a netlist attached (docs/vehicle-format.md).")
+      .def_static(
+          "load", [](const py::object& path) { return System::load(fspath(path)); }, py::arg("path"),
+          "Reads a system file (or a vehicle file) with its vehicle and netlist. Raises InputError.")
+      .def("set", &System::set, py::arg("name"), py::arg("value"),
+           "Overrides a parameter of the netlist and/or the vehicle, whichever defines it [SI].")
+      .def_property_readonly(
+          "parameters",
+          [](const System& s) {
+            py::dict d = parameters_dict(s.vehicle().parameters());
+            if (s.netlist())
+              for (const auto& [k, v] : s.netlist()->parameters()) d[py::str(k)] = v.value;
+            return d;
+          },
+          "The vehicle's and the netlist's named parameters [SI].")
+      .def_property_readonly("file", &System::file, "The system's path as given.")
+      .def_property_readonly("files", &System::files,
+                             "Every file read: the system, the vehicle, the netlist and its includes.")
+      .def_property_readonly("has_netlist", &System::has_netlist, "Whether a netlist is attached.")
+      .def("__repr__", [](const System& s) { return "<hydronet.System '" + s.file() + "'>"; });
+
+  m.def("impedance", &impedance, py::arg("netlist"), py::arg("ports"), py::arg("freqs_hz"),
+        "Port impedance matrices Z [Pa s m^-3], complex array (F, P, P): p = Z q with q injected into the "
+        "network at the ports.");
+  m.def("transfer", &transfer, py::arg("netlist"), py::arg("from_node"), py::arg("to"), py::arg("freqs_hz"),
+        "Pressure transfer ratios p_to / p_from for a flow injected at from_node, complex array (F, T).");
+  m.def(
+      "frf",
+      [](const System& sys, const std::optional<std::vector<std::string>>& outputs,
+         const std::optional<std::vector<std::string>>& inputs, const std::vector<double>& freqs_hz) {
+        return frf(sys, outputs.value_or(std::vector<std::string>{}),
+                   inputs.value_or(std::vector<std::string>{}), freqs_hz);
+      },
+      py::arg("system"), py::arg("outputs"), py::arg("inputs"), py::arg("freqs_hz"),
+      "Frequency responses of named outputs per metre of each road input: a dict with 'response' "
+      "(complex array (F, O, I)), 'frequencies_hz', 'outputs', 'units', 'inputs'. None or []: all.");
+  m.def("modes", &modes, py::arg("system"), py::arg("undamped") = false, py::arg("segments") = 0,
+        "Natural frequencies [Hz], damping ratios, eigenvalues and shapes of the coupled lumped system, as "
+        "a list of dicts sorted by frequency. segments: lumped segments per distributed line (0: the "
+        "system's).");
+  m.def(
+      "stiffness", &stiffness, py::arg("system"), py::arg("freqs_hz"),
+      "Added mode stiffness [N/m, N m/rad] and damping [N s/m, N m s/rad] of the system's network: body "
+      "(F, 3, 3) [bounce, pitch, roll] and, with wheel stations, (F, 4, 4). Positive = the circuit stiffens "
+      "/ damps the mode.");
+  m.def("response", &response, py::arg("system"), py::arg("speed_kmh") = py::none(),
+        py::arg("road") = "gravel", py::arg("coherence") = "isotropic", py::arg("band_min_hz") = 0.5,
+        py::arg("band_max_hz") = 80.0, py::arg("tolerance") = 1e-3,
+        "Random-road response: a dict with 'rms' (keys of `hydronet response --json`), 'static_load' [N], "
+        "'psd_frequencies_hz' and 'psd' (one-sided PSDs, NumPy arrays), 'grid_points', 'converged'.");
+  m.def("_sweep", &sweep, py::arg("system"), py::arg("vary"), py::arg("metrics"), py::arg("jobs"),
+        py::arg("sets"), py::arg("speed_kmh"), py::arg("road"), py::arg("coherence"));
+}
