@@ -37,15 +37,9 @@ class CommandSet {
   std::vector<std::pair<CLI::App*, Run>> commands_;
 };
 
-// How `sweep` is split over processes: the default is one process; the MPI
-// driver (cli/mpi/hydronet_mpi.cpp) sets rank, size and a gather.
-struct Distribution {
-  int rank = 0, size = 1;
-  // Collective: every rank's points, on rank 0 (sorted by index); empty elsewhere.
-  std::function<std::vector<SweepPoint>(const std::vector<SweepPoint>&, std::size_t num_metrics)> gather;
-  // Collective: true on every rank when any rank passes true.
-  std::function<bool(bool)> any;
-};
+// How `sweep` is split over processes: the library's interface (rank, size,
+// gather, any; core/analysis/sweep/runner.hpp), set by the MPI driver.
+using Distribution = SweepDistribution;
 
 // The library names a value given as a call argument by its field
 // ("speed_kmh", "ports"); the CLI shows the flag the user typed.

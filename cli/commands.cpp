@@ -54,7 +54,7 @@ Commands::Commands(CLI::App& app) {
   add_design_commands(app);
   add_response_command(app);
   add_regress_command(app);
-  add_sweep_commands(app);
+  add_sweep_commands(app, sweep_commands_, distribution_);
 }
 
 int Commands::run() {
@@ -68,10 +68,7 @@ int Commands::run() {
   if (*design_) return run_design();
   if (*response_) return run_response();
   if (*regress_) return run_regress();
-  if (*sweep_) return run_sweep();
-  if (*merge_) return run_merge();
-  if (*select_) return run_select();
-  return 2;
+  return sweep_commands_.run_parsed();  // 2 when none was given
 }
 
 int Commands::run_impedance() {

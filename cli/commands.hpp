@@ -14,17 +14,6 @@
 
 namespace hydronet::cli {
 
-struct SweepOptions {
-  std::vector<std::string> vary, limits, inputs;
-  std::string metrics, select_metrics, group_by;
-  std::string road = "gravel", coherence = "isotropic";
-  double speed_kmh = 0, f_min_hz = 0.5, f_max_hz = 80.0, tolerance = 1e-3;
-  int jobs = 0;  // 0: every core
-  long budget = -1;
-  std::string shard, checkpoint, csv, plot_dir;
-  bool resume = false, quiet = false, progress = false, no_progress = false;
-};
-
 struct FrequencyOptions {
   std::string list;   // --freq-hz
   std::string sweep;  // --sweep-hz
@@ -42,6 +31,9 @@ struct ResponseOptions {
 
 // The whole command line; `distribution` splits `sweep` over MPI ranks.
 int main_entry(int argc, char** argv, Distribution distribution);
+
+// sweep, merge and select (sweep_command.cpp); `distribution` must outlive `commands`.
+void add_sweep_commands(CLI::App& app, CommandSet& commands, const Distribution& distribution);
 
 class Commands {
  public:
@@ -64,11 +56,6 @@ class Commands {
   int run_response();
   void add_regress_command(CLI::App& app);  // regress_command.cpp
   int run_regress();
-  void add_sweep_commands(CLI::App& app);  // sweep_command.cpp
-  int run_sweep();
-  int run_merge();
-  int run_select();
-  int finish_sweep(SweepResult& result, const std::string& label, const std::string& time_note);
 
   CLI::App* impedance_ = nullptr;
   CLI::App* transfer_ = nullptr;
@@ -80,11 +67,8 @@ class Commands {
   CLI::App* design_ = nullptr;
   CLI::App* response_ = nullptr;
   CLI::App* regress_ = nullptr;
-  CLI::App* sweep_ = nullptr;
-  CLI::App* merge_ = nullptr;
-  CLI::App* select_ = nullptr;
-  SweepOptions sweep_opts_;
   Distribution distribution_;
+  CommandSet sweep_commands_;  // sweep, merge, select
   std::vector<std::string> golden_files_;
   bool update_ = false;
   ResponseOptions response_opts_;

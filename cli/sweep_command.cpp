@@ -15,14 +15,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <set>
-#include <thread>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include <hydronet/analysis/sweep.hpp>
 #include <hydronet/base/json_io.hpp>
 #include <hydronet/components/register.hpp>
 #include "cli/cli_util.hpp"
-#include "cli/commands.hpp"
+#include "cli/command.hpp"
 
 namespace hydronet::cli {
 
@@ -139,7 +140,73 @@ void run_plot(const std::string& json_path, const std::string& dir) {
                      "); is python3-matplotlib installed? (tools/setup.sh)");
 }
 
-void add_selection_options(CLI::App* c, SweepOptions& o) {
+// Output and selection options shared by sweep, merge and select.
+struct OutputOptions {
+  std::string json, csv, plot_dir;
+  bool quiet = false;
+};
+
+struct SelectionOptions {
+  std::vector<std::string> limits;
+  std::string group_by, select_metrics;
+};
+
+struct SweepCommandOptions {
+  std::string system;
+  std::vector<std::string> vary, sets;
+  std::string metrics;
+  std::string road = "gravel", coherence = "isotropic";
+  double speed_kmh = 0, f_min_hz = 0.5, f_max_hz = 80.0, tolerance = 1e-3;
+  int jobs = 0;  // 0: every core
+  long budget = -1;
+  std::string shard, checkpoint;
+  bool resume = false, progress = false, no_progress = false;
+  OutputOptions out;
+  SelectionOptions select;
+};
+
+struct MergeOptions {
+  std::vector<std::string> inputs;
+  OutputOptions out;
+  SelectionOptions select;
+};
+
+struct SelectOptions {
+  std::string input;
+  OutputOptions out;
+  SelectionOptions select;
+};
+
+// The library names call arguments by field; the user typed these flags.
+int report(const InputError& e) {
+  print_input_error(e, {{"variables", "--vary"},
+                        {"metrics", "--metrics"},
+                        {"speed_kmh", "--speed-kmh"},
+                        {"band_hz", "--band-hz / --band-max-hz"},
+                        {"tolerance", "--tolerance"},
+                        {"jobs", "--jobs"},
+                        {"budget", "--budget"},
+                        {"shard", "--shard"},
+                        {"resume", "--resume"},
+                        {"limits", "--limit"},
+                        {"group_by", "--group-by"},
+                        {"selection_metrics", "--select-metrics"}});
+  return 2;
+}
+
+// Runs `f`, printing an InputError with the flag of its field (exit 2).
+template <class F>
+CommandSet::Run reporting(F f) {
+  return [f]() {
+    try {
+      return f();
+    } catch (const InputError& e) {
+      return report(e);
+    }
+  };
+}
+
+void add_selection_options(CLI::App* c, SelectionOptions& o) {
   c->add_option("--limit", o.limits, "Upper limit METRIC<=VALUE defining the feasible set (repeatable)");
   c->add_option("--group-by", o.group_by,
                 "Select the best compromise separately for each value of this variable");
@@ -147,8 +214,8 @@ void add_selection_options(CLI::App* c, SweepOptions& o) {
                 "Indexes normalised for the best compromise, M1,M2,... (default: every metric of the sweep)");
 }
 
-void add_output_options(CLI::App* c, std::string& json_out, SweepOptions& o) {
-  c->add_option("--json", json_out, "Write the result (format hydronet-sweep/1) to FILE");
+void add_output_options(CLI::App* c, OutputOptions& o) {
+  c->add_option("--json", o.json, "Write the result (format hydronet-sweep/1) to FILE");
   c->add_option("--csv", o.csv, "Write one CSV row per point to FILE");
   c->add_option("--plot", o.plot_dir,
                 "Draw the design-study figures (PNG and SVG) into DIR (tools/plot_sweep.py)");
@@ -156,7 +223,7 @@ void add_output_options(CLI::App* c, std::string& json_out, SweepOptions& o) {
               "Print the header, the summary and the best compromise, not the table of metrics");
 }
 
-SelectionSpec selection_spec(const SweepOptions& o) {
+SelectionSpec selection_spec(const SelectionOptions& o) {
   SelectionSpec s;
   for (const auto& l : o.limits) s.limits.push_back(SweepLimit::parse(l));
   s.group_by = o.group_by;
@@ -164,55 +231,71 @@ SelectionSpec selection_spec(const SweepOptions& o) {
   return s;
 }
 
-}  // namespace
-
-void Commands::add_sweep_commands(CLI::App& app) {
-  SweepOptions& o = sweep_opts_;
-  sweep_ = app.add_subcommand(
-      "sweep", "Full-factorial parameter sweep of the random-road indexes (threads, shards, resume)");
-  sweep_->add_option("SYSTEM", system_, "System JSON file")->required();
-  sweep_->add_option(
-      "--vary", o.vary,
-      "NAME=START:STOP:COUNT[:log] or NAME=V1,V2,... (repeatable; NAME a parameter or speed_kmh)");
-  sweep_->add_option("--set", sets_, "Fixed override NAME=VALUE applied before the variables (repeatable)");
-  sweep_->add_option(
-      "--metrics", o.metrics,
-      "Metrics M1,M2,... ('all', keys of `response --json`, prefixes like dlc.*; default Table 1)");
-  sweep_->add_option("--speed-kmh", o.speed_kmh,
-                     "Forward speed [km/h] (default: the system's operating point)");
-  sweep_->add_option("--road", o.road, "gravel | iso8608:A..H | table:FILE (default gravel)");
-  sweep_->add_option("--coherence", o.coherence, "Left/right track coherence: isotropic | full | none");
-  sweep_->add_option("--band-hz", o.f_min_hz, "Lower end of the RMS band [Hz] (default 0.5)");
-  sweep_->add_option("--band-max-hz", o.f_max_hz, "Upper end of the RMS band [Hz] (default 80)");
-  sweep_->add_option("--tolerance", o.tolerance,
-                     "Relative RMS convergence of the frequency grid (default 1e-3)");
-  sweep_->add_option("--jobs,-j", o.jobs, "Worker threads (default: every core)");
-  sweep_->add_option("--shard", o.shard,
-                     "Evaluate only the points p with p % N == I (I/N, for batch schedulers)");
-  sweep_->add_option("--checkpoint", o.checkpoint,
-                     "Checkpoint file (default: the --json or --csv file + .checkpoint)");
-  sweep_->add_flag("--resume", o.resume, "Continue an interrupted run from its checkpoint");
-  sweep_->add_option("--budget", o.budget, "Evaluate at most N new points, keep the checkpoint (exit 4)");
-  sweep_->add_flag("--progress", o.progress, "Draw the progress bar even when stderr is not a terminal");
-  sweep_->add_flag("--no-progress", o.no_progress, "Never draw the progress bar");
-  add_output_options(sweep_, json_out_, o);
-  add_selection_options(sweep_, o);
-
-  merge_ = app.add_subcommand("merge", "Join the shards of one sweep (--shard I/N) into one result");
-  merge_->add_option("FILES", o.inputs, "Shard results (hydronet-sweep/1 JSON)")->required();
-  add_output_options(merge_, json_out_, o);
-  add_selection_options(merge_, o);
-
-  select_ = app.add_subcommand(
-      "select", "Feasible set and best compromise (normalised radar factor) of a sweep result");
-  select_->add_option("FILE", system_, "Sweep result (hydronet-sweep/1 JSON)")->required();
-  add_output_options(select_, json_out_, o);
-  add_selection_options(select_, o);
+// The range of every metric and where its minimum is.
+void print_metric_ranges(const SweepResult& r) {
+  std::printf("\n%-36s %12s %12s  %s\n", "metric", "min", "max", "minimum at");
+  for (std::size_t k = 0; k < r.metrics.size(); ++k) {
+    double lo = INFINITY, hi = -INFINITY;
+    long at = -1;
+    for (const auto& p : r.points) {
+      if (!p.ok()) continue;
+      if (p.metrics[k] < lo) {
+        lo = p.metrics[k];
+        at = p.index;
+      }
+      hi = std::max(hi, p.metrics[k]);
+    }
+    if (at < 0) continue;
+    const std::string name = r.metrics[k].key + " [" + r.metrics[k].unit + "]";
+    std::printf("%-36s %12.5e %12.5e  %s\n", name.c_str(), lo, hi, point_label(r, at).c_str());
+  }
 }
 
-int Commands::finish_sweep(SweepResult& r, const std::string& label, const std::string& time_note) {
-  const SweepOptions& o = sweep_opts_;
-  const SelectionSpec ss = selection_spec(o);
+void print_selection(const SweepResult& r) {
+  const Selection& s = *r.selection;
+  std::printf(
+      "\nBest compromise: the feasible point with the largest mean eta = (max - x)/(max - min) over %zu "
+      "indexes\n",
+      s.metrics.size());
+  for (const auto& l : s.spec.limits) std::printf("  limit %s <= %g\n", l.metric.c_str(), l.upper);
+  for (const SelectionGroup& g : s.groups) {
+    const std::string head = g.has_value ? s.spec.group_by + "=" + short_number(g.value) + ": " : "";
+    if (g.best < 0) {
+      std::printf("  %sno feasible point\n", head.c_str());
+      continue;
+    }
+    const auto& eta = g.eta.at(g.best);
+    double mean = 0;
+    for (double e : eta) mean += e / static_cast<double>(eta.size());
+    std::printf("  %s%zu feasible; best point %ld (%s), mean eta %.3f\n", head.c_str(), g.feasible.size(),
+                g.best, point_label(r, g.best).c_str(), mean);
+  }
+}
+
+// JSON, CSV and plots: all or nothing (a failed plot leaves no result behind).
+void write_result(const SweepResult& r, const OutputOptions& o) {
+  std::string json_path = o.json;
+  if (json_path.empty() && !o.plot_dir.empty())
+    json_path = (std::filesystem::path(o.plot_dir) / "sweep.json").string();
+  if (!o.plot_dir.empty()) make_output_dir(o.plot_dir, "--plot");
+  const std::string text =
+      json_path.empty() ? ""
+                        : r.to_json().dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  write_outputs({{json_path, text}, {o.csv, o.csv.empty() ? "" : r.to_csv()}});
+  if (o.plot_dir.empty()) return;
+  try {
+    run_plot(json_path, o.plot_dir);
+  } catch (const InputError&) {
+    for (const std::string& f : {json_path, o.csv})
+      if (!f.empty()) std::remove(f.c_str());
+    throw;
+  }
+}
+
+// Selection, the summary on stdout, the output files; 3 when points failed.
+int finish_sweep(SweepResult& r, const OutputOptions& o, const SelectionOptions& so, const std::string& label,
+                 const std::string& time_note) {
+  const SelectionSpec ss = selection_spec(so);
   if (!ss.empty()) r.selection = select_points(r, ss);
   long failed = 0, unconverged = 0;
   for (const auto& p : r.points) {
@@ -237,211 +320,178 @@ int Commands::finish_sweep(SweepResult& r, const std::string& label, const std::
     for (const auto& p : r.points)
       if (!p.ok())
         std::printf("point %ld (%s) failed: %s\n", p.index, point_label(r, p.index).c_str(), p.error.c_str());
-    // The range of every metric and where its minimum is.
-    std::printf("\n%-36s %12s %12s  %s\n", "metric", "min", "max", "minimum at");
-    for (std::size_t k = 0; k < r.metrics.size(); ++k) {
-      double lo = INFINITY, hi = -INFINITY;
-      long at = -1;
-      for (const auto& p : r.points) {
-        if (!p.ok()) continue;
-        if (p.metrics[k] < lo) {
-          lo = p.metrics[k];
-          at = p.index;
-        }
-        hi = std::max(hi, p.metrics[k]);
-      }
-      if (at < 0) continue;
-      const std::string name = r.metrics[k].key + " [" + r.metrics[k].unit + "]";
-      std::printf("%-36s %12.5e %12.5e  %s\n", name.c_str(), lo, hi, point_label(r, at).c_str());
-    }
+    print_metric_ranges(r);
   }
-  {
-    if (r.selection) {
-      const Selection& s = *r.selection;
-      std::printf(
-          "\nBest compromise: the feasible point with the largest mean eta = (max - x)/(max - min) over %zu "
-          "indexes\n",
-          s.metrics.size());
-      for (const auto& l : s.spec.limits) std::printf("  limit %s <= %g\n", l.metric.c_str(), l.upper);
-      for (const SelectionGroup& g : s.groups) {
-        const std::string head = g.has_value ? s.spec.group_by + "=" + short_number(g.value) + ": " : "";
-        if (g.best < 0) {
-          std::printf("  %sno feasible point\n", head.c_str());
-          continue;
-        }
-        const auto& eta = g.eta.at(g.best);
-        double mean = 0;
-        for (double e : eta) mean += e / static_cast<double>(eta.size());
-        std::printf("  %s%zu feasible; best point %ld (%s), mean eta %.3f\n", head.c_str(), g.feasible.size(),
-                    g.best, point_label(r, g.best).c_str(), mean);
-      }
-    }
-  }
-  std::string json_path = json_out_;
-  if (json_path.empty() && !o.plot_dir.empty())
-    json_path = (std::filesystem::path(o.plot_dir) / "sweep.json").string();
-  if (!o.plot_dir.empty()) make_output_dir(o.plot_dir, "--plot");
-  const std::string text =
-      json_path.empty() ? ""
-                        : r.to_json().dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-  write_outputs({{json_path, text}, {o.csv, o.csv.empty() ? "" : r.to_csv()}});
-  if (!o.plot_dir.empty()) {
-    try {
-      run_plot(json_path, o.plot_dir);
-    } catch (const InputError&) {
-      // All or nothing: a failed plot leaves no result behind (a sweep keeps its checkpoint).
-      for (const std::string& f : {json_path, o.csv})
-        if (!f.empty()) std::remove(f.c_str());
-      throw;
-    }
-  }
+  if (r.selection) print_selection(r);
+  write_result(r, o);
   return failed > 0 ? 3 : 0;
 }
 
-int Commands::run_sweep() {
-  SweepOptions& o = sweep_opts_;
-  const Distribution& dist = distribution_;
+SweepSpec sweep_spec(const SweepCommandOptions& o, bool speed_given) {
   SweepSpec spec;
-  spec.system = system_;
-  spec.sets = sets_;
+  spec.system = o.system;
+  spec.sets = o.sets;
   for (const auto& v : o.vary) spec.variables.push_back(parse_sweep_variable(v));
   spec.metrics = split_list(o.metrics);
   spec.road = o.road;
   spec.coherence = o.coherence;
-  if (sweep_->get_option("--speed-kmh")->count() > 0 && !(o.speed_kmh > 0 && std::isfinite(o.speed_kmh)))
-    throw InputError("--speed-kmh " + format_number(o.speed_kmh) + ": the speed must be > 0 km/h");
-  spec.speed_kmh = o.speed_kmh;
+  if (speed_given) spec.speed_kmh = o.speed_kmh;
   spec.f_min_hz = o.f_min_hz;
   spec.f_max_hz = o.f_max_hz;
   spec.tolerance = o.tolerance;
-  if (o.jobs < 0 || o.jobs > kMaxSweepJobs)
-    throw InputError("--jobs " + std::to_string(o.jobs) + ": need 1 to " + std::to_string(kMaxSweepJobs) +
-                     " (0: every core)");
-  if (o.budget < -1) throw InputError("--budget: need N >= 0");
-  (void)selection_spec(o);  // parse --limit before the work
-  Shard shard;
-  if (!o.shard.empty()) shard = Shard::parse(o.shard);
-  if (dist.size > 1) {
-    if (!o.shard.empty()) throw InputError("--shard: the MPI driver shards by rank already");
-    shard = {dist.rank, dist.size};
-  }
+  return spec;
+}
+
+// Explicit, or beside the first output (DIR/sweep.json with --plot alone).
+std::string checkpoint_name(const SweepCommandOptions& o) {
+  if (!o.checkpoint.empty()) return o.checkpoint;
+  if (!o.out.json.empty()) return o.out.json + ".checkpoint";
+  if (!o.out.csv.empty()) return o.out.csv + ".checkpoint";
+  if (!o.out.plot_dir.empty())
+    return (std::filesystem::path(o.out.plot_dir) / "sweep.json.checkpoint").string();
+  return "";
+}
+
+std::string rate_note(long points, double seconds, int jobs, const std::string& tail) {
+  char note[256];
+  std::snprintf(note, sizeof note, "%ld new points in %.2f s on %d thread%s (%.1f points/s)%s", points,
+                seconds, jobs, jobs == 1 ? "" : "s",
+                seconds > 0 ? static_cast<double>(points) / seconds : 0.0, tail.c_str());
+  return note;
+}
+
+int run_sweep(const SweepCommandOptions& o, bool speed_given, const Distribution& dist) {
+  const SweepSpec spec = sweep_spec(o, speed_given);
+  (void)selection_spec(o.select);  // parse --limit before the work
+  SweepRunnerOptions ro;
+  ro.jobs = o.jobs;
+  ro.budget = o.budget;
+  if (!o.shard.empty()) ro.shard = Shard::parse(o.shard);
+  ro.distribution = dist;
+  ro.resume = o.resume;
+  ro.checkpoint = checkpoint_name(o);
+  if (o.resume && ro.checkpoint.empty())
+    throw InputError("--resume: give --json, --csv or --checkpoint so that the checkpoint has a name");
+  ro.cancel = &g_interrupted;
   const SweepEvaluator ev(spec, default_registry());
   // Selection names (--limit, --group-by, --select-metrics) are checked before any work.
-  check_selection(ev, selection_spec(o));
-
+  check_selection(ev, selection_spec(o.select));
   // The plot directory may hold the outputs and so the checkpoint.
-  if (!o.plot_dir.empty()) make_output_dir(o.plot_dir, "--plot");
-  // Checkpoint: explicit, or beside the first output (DIR/sweep.json with --plot
-  // alone); one per rank under MPI.
-  std::string ck = o.checkpoint;
-  if (ck.empty() && !json_out_.empty()) ck = json_out_ + ".checkpoint";
-  if (ck.empty() && !o.csv.empty()) ck = o.csv + ".checkpoint";
-  if (ck.empty() && !o.plot_dir.empty())
-    ck = (std::filesystem::path(o.plot_dir) / "sweep.json.checkpoint").string();
-  if (!ck.empty() && dist.size > 1) ck += ".rank" + std::to_string(dist.rank);
-  if (o.resume && ck.empty())
-    throw InputError("--resume: give --json, --csv or --checkpoint so that the checkpoint has a name");
-  std::vector<SweepPoint> points;
-  std::error_code ec;
-  if (!ck.empty() && std::filesystem::exists(ck, ec)) {
-    if (!o.resume)
-      throw InputError(ck +
-                       ": a checkpoint of an unfinished run exists; continue it with --resume, or delete it");
-    points = SweepCheckpoint::read(ck, ev.fingerprint(), shard, ev.metrics().size(), ev.num_points());
-  } else if (o.resume && dist.rank == 0) {
-    std::fprintf(stderr, "hydronet: note: no checkpoint %s; starting from the beginning\n", ck.c_str());
-  }
-  std::set<long> have;
-  for (const auto& p : points) have.insert(p.index);
-  std::vector<long> todo;
-  long in_shard = 0;
-  for (long i = 0; i < ev.num_points(); ++i) {
-    if (!shard.contains(i)) continue;
-    ++in_shard;
-    if (!have.count(i)) todo.push_back(i);
-  }
-  if (in_shard == 0)
-    std::fprintf(stderr, "hydronet: note: shard %d/%d holds none of the %ld points\n", shard.index,
-                 shard.count, ev.num_points());
+  if (!o.out.plot_dir.empty()) make_output_dir(o.out.plot_dir, "--plot");
 
-  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::unique_ptr<Progress> progress;
+  ro.on_progress = [&](long, long) { progress->step(); };
+  SweepRunner runner(ev, ro);
+  if (o.resume && !runner.resumed_from_checkpoint() && dist.rank == 0)
+    std::fprintf(stderr, "hydronet: note: no checkpoint %s; starting from the beginning\n",
+                 runner.checkpoint().c_str());
+  if (runner.in_shard() == 0)
+    std::fprintf(stderr, "hydronet: note: shard %d/%d holds none of the %ld points\n", runner.shard().index,
+                 runner.shard().count, ev.num_points());
   const bool bar = !o.no_progress && (o.progress || isatty(fileno(stderr))) && dist.rank == 0;
-  Progress progress(bar, in_shard, in_shard - static_cast<long>(todo.size()));
-  std::unique_ptr<SweepCheckpoint> checkpoint;
-  if (!ck.empty()) checkpoint = std::make_unique<SweepCheckpoint>(ck, ev.fingerprint(), shard);
-  SweepRunOptions ro;
-  ro.jobs = jobs;
-  ro.budget = o.budget;
-  ro.cancel = &g_interrupted;
-  ro.on_point = [&](const SweepPoint& p) {
-    if (checkpoint) checkpoint->append(p);
-    progress.step();
-  };
-  std::vector<SweepPoint> fresh;
+  progress = std::make_unique<Progress>(bar, runner.in_shard(), runner.done());
+  SweepStatus status;
   {
     SignalGuard guard;
-    fresh = run_sweep_points(ev, todo, ro);
+    status = runner.evaluate();
   }
-  progress.end();
-  checkpoint.reset();
-  const double seconds = progress.seconds();
-  const long n_new = static_cast<long>(fresh.size());
-  points.insert(points.end(), fresh.begin(), fresh.end());
-  sort_by_index(points);
-  char note[256];
-  std::snprintf(note, sizeof note, "%ld new points in %.2f s on %d thread%s (%.1f points/s)%s", n_new,
-                seconds, jobs, jobs == 1 ? "" : "s", seconds > 0 ? static_cast<double>(n_new) / seconds : 0.0,
-                dist.size > 1
-                    ? (", rank " + std::to_string(dist.rank) + " of " + std::to_string(dist.size)).c_str()
-                    : "");
-  std::fprintf(stderr, "hydronet: sweep: %s\n", note);
-
-  // Finished when every point still to do was done (the checkpoint's points are in the shard, in range).
-  const bool unfinished = fresh.size() < todo.size();
-  const bool any_unfinished = dist.any ? dist.any(unfinished) : unfinished;
-  if (any_unfinished) {
-    if (unfinished)
+  progress->end();
+  const int jobs = runner.jobs();
+  std::string note = rate_note(
+      runner.evaluated(), progress->seconds(), jobs,
+      dist.size > 1 ? ", rank " + std::to_string(dist.rank) + " of " + std::to_string(dist.size) : "");
+  std::fprintf(stderr, "hydronet: sweep: %s\n", note.c_str());
+  if (status != SweepStatus::finished) {
+    if (runner.done() < runner.in_shard())
       std::fprintf(
           stderr,
-          "hydronet: sweep: %zu of %ld points done; the finished points are in %s; continue with --resume\n",
-          points.size(), in_shard,
-          ck.empty() ? "(no checkpoint: give --json, --csv or --checkpoint)" : ck.c_str());
-    return g_interrupted ? 130 : 4;
+          "hydronet: sweep: %ld of %ld points done; the finished points are in %s; continue with --resume\n",
+          runner.done(), runner.in_shard(),
+          runner.checkpoint().empty() ? "(no checkpoint: give --json, --csv or --checkpoint)"
+                                      : runner.checkpoint().c_str());
+    return status == SweepStatus::cancelled || g_interrupted ? 130 : 4;
   }
-  if (dist.size > 1) {
-    std::vector<SweepPoint> all = dist.gather(points, ev.metrics().size());
-    if (dist.rank != 0) {
-      // Keep the checkpoint until rank 0 has written the result.
-      const bool written = dist.any(false);
-      if (written && !ck.empty()) std::filesystem::remove(ck, ec);
-      return 0;
+  int code = 0;
+  (void)runner.finish([&](SweepResult& r) {
+    if (dist.size > 1) {
+      const double t = progress->seconds();  // until every rank is done
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "%zu points on %d ranks x %d thread%s in %.2f s (%.1f points/s)",
+                    r.points.size(), dist.size, jobs, jobs == 1 ? "" : "s", t,
+                    t > 0 ? static_cast<double>(r.points.size()) / t : 0.0);
+      note = buf;
     }
-    points = std::move(all);
-    shard = {0, 1};
-    const double t = progress.seconds();  // until every rank is done
-    std::snprintf(note, sizeof note, "%zu points on %d ranks x %d thread%s in %.2f s (%.1f points/s)",
-                  points.size(), dist.size, jobs, jobs == 1 ? "" : "s", t,
-                  t > 0 ? static_cast<double>(points.size()) / t : 0.0);
-  }
-  SweepResult result = SweepResult::from(ev, shard, std::move(points));
-  const int code = finish_sweep(result, "sweep", note);  // throws: the checkpoints stay
-  if (dist.size > 1) (void)dist.any(true);               // the other ranks may drop theirs
-  if (!ck.empty()) std::filesystem::remove(ck, ec);
+    code = finish_sweep(r, o.out, o.select, "sweep", note);  // throws: the checkpoints stay
+  });
   return code;
 }
 
-int Commands::run_merge() {
+int run_merge(const MergeOptions& o) {
   std::vector<SweepResult> shards;
-  for (const auto& f : sweep_opts_.inputs) shards.push_back(SweepResult::from_json(read_json_file(f), f));
-  SweepResult merged = merge_sweep_results(shards, sweep_opts_.inputs);
-  return finish_sweep(merged, "merged sweep", "");
+  for (const auto& f : o.inputs) shards.push_back(SweepResult::from_json(read_json_file(f), f));
+  SweepResult merged = merge_sweep_results(shards, o.inputs);
+  return finish_sweep(merged, o.out, o.select, "merged sweep", "");
 }
 
-int Commands::run_select() {
-  SweepResult r = SweepResult::from_json(read_json_file(system_), system_);
+int run_select(const SelectOptions& o) {
+  SweepResult r = SweepResult::from_json(read_json_file(o.input), o.input);
   if (r.shard.count > 1)
-    throw InputError(system_ + ": a shard holds part of the sweep; merge the shards first (hydronet merge)");
-  return finish_sweep(r, "selection", "");
+    throw InputError(o.input + ": a shard holds part of the sweep; merge the shards first (hydronet merge)");
+  return finish_sweep(r, o.out, o.select, "selection", "");
+}
+
+CLI::App* add_sweep(CLI::App& app, SweepCommandOptions& o) {
+  CLI::App* c = app.add_subcommand(
+      "sweep", "Full-factorial parameter sweep of the random-road indexes (threads, shards, resume)");
+  c->add_option("SYSTEM", o.system, "System JSON file")->required();
+  c->add_option("--vary", o.vary,
+                "NAME=START:STOP:COUNT[:log] or NAME=V1,V2,... (repeatable; NAME a parameter or speed_kmh)");
+  c->add_option("--set", o.sets, "Fixed override NAME=VALUE applied before the variables (repeatable)");
+  c->add_option("--metrics", o.metrics,
+                "Metrics M1,M2,... ('all', keys of `response --json`, prefixes like dlc.*; default Table 1)");
+  c->add_option("--speed-kmh", o.speed_kmh, "Forward speed [km/h] (default: the system's operating point)");
+  c->add_option("--road", o.road, "gravel | iso8608:A..H | table:FILE (default gravel)");
+  c->add_option("--coherence", o.coherence, "Left/right track coherence: isotropic | full | none");
+  c->add_option("--band-hz", o.f_min_hz, "Lower end of the RMS band [Hz] (default 0.5)");
+  c->add_option("--band-max-hz", o.f_max_hz, "Upper end of the RMS band [Hz] (default 80)");
+  c->add_option("--tolerance", o.tolerance, "Relative RMS convergence of the frequency grid (default 1e-3)");
+  c->add_option("--jobs,-j", o.jobs, "Worker threads (default: every core)");
+  c->add_option("--shard", o.shard, "Evaluate only the points p with p % N == I (I/N, for batch schedulers)");
+  c->add_option("--checkpoint", o.checkpoint,
+                "Checkpoint file (default: the --json or --csv file + .checkpoint)");
+  c->add_flag("--resume", o.resume, "Continue an interrupted run from its checkpoint");
+  c->add_option("--budget", o.budget, "Evaluate at most N new points, keep the checkpoint (exit 4)");
+  c->add_flag("--progress", o.progress, "Draw the progress bar even when stderr is not a terminal");
+  c->add_flag("--no-progress", o.no_progress, "Never draw the progress bar");
+  add_output_options(c, o.out);
+  add_selection_options(c, o.select);
+  return c;
+}
+
+}  // namespace
+
+void add_sweep_commands(CLI::App& app, CommandSet& commands, const Distribution& distribution) {
+  auto sweep = std::make_shared<SweepCommandOptions>();
+  CLI::App* s = add_sweep(app, *sweep);
+  const Distribution* dist = &distribution;
+  commands.add(s, reporting([sweep, s, dist] {
+                 return run_sweep(*sweep, s->get_option("--speed-kmh")->count() > 0, *dist);
+               }));
+
+  auto merge = std::make_shared<MergeOptions>();
+  CLI::App* m = app.add_subcommand("merge", "Join the shards of one sweep (--shard I/N) into one result");
+  m->add_option("FILES", merge->inputs, "Shard results (hydronet-sweep/1 JSON)")->required();
+  add_output_options(m, merge->out);
+  add_selection_options(m, merge->select);
+  commands.add(m, reporting([merge] { return run_merge(*merge); }));
+
+  auto select = std::make_shared<SelectOptions>();
+  CLI::App* c = app.add_subcommand(
+      "select", "Feasible set and best compromise (normalised radar factor) of a sweep result");
+  c->add_option("FILE", select->input, "Sweep result (hydronet-sweep/1 JSON)")->required();
+  add_output_options(c, select->out);
+  add_selection_options(c, select->select);
+  commands.add(c, reporting([select] { return run_select(*select); }));
 }
 
 }  // namespace hydronet::cli

@@ -15,23 +15,19 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include <hydronet/base/diagnostics.hpp>
+#include <hydronet/analysis/sweep.hpp>
 #include "cli/commands.hpp"
 
 namespace {
 
 using hydronet::SweepPoint;
 
+// Every rank's points as checkpoint lines, concatenated on rank 0.
 std::vector<SweepPoint> gather(const std::vector<SweepPoint>& local, std::size_t num_metrics) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
-  std::string text;
-  for (const auto& p : local)
-    text +=
-        hydronet::sweep_point_json(p).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  const std::string text = hydronet::sweep_points_to_lines(local);
   int len = static_cast<int>(text.size());
   std::vector<int> lens(static_cast<std::size_t>(size)), offsets(static_cast<std::size_t>(size));
   MPI_Gather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
@@ -44,17 +40,8 @@ std::vector<SweepPoint> gather(const std::vector<SweepPoint>& local, std::size_t
   std::string all(rank == 0 ? static_cast<std::size_t>(total) : 0, '\0');
   MPI_Gatherv(text.data(), len, MPI_CHAR, all.data(), lens.data(), offsets.data(), MPI_CHAR, 0,
               MPI_COMM_WORLD);
-  std::vector<SweepPoint> out;
-  if (rank != 0) return out;
-  std::size_t start = 0;
-  while (start < all.size()) {
-    const std::size_t end = all.find('\n', start);
-    out.push_back(hydronet::sweep_point_from_json(nlohmann::json::parse(all.substr(start, end - start)),
-                                                  num_metrics, "MPI gather"));
-    start = end + 1;
-  }
-  hydronet::sort_by_index(out);
-  return out;
+  if (rank != 0) return {};
+  return hydronet::sweep_points_from_lines(all, num_metrics, "MPI gather");
 }
 
 bool any(bool mine) {

@@ -1,6 +1,6 @@
 # analysis: roads, ISO 2631, random response, mode stiffness, design rules, sweeps, regression.
 hydronet_library(analysis
   SOURCES design.cpp iso2631.cpp mode_stiffness.cpp random_response.cpp regression.cpp road.cpp
-          sweep.cpp
+          sweep/evaluator.cpp sweep/grid.cpp sweep/result_io.cpp sweep/runner.cpp sweep/selection.cpp
   LINKS hydronet::vehicle)
 hydronet_header_root(analysis ${CMAKE_CURRENT_SOURCE_DIR})

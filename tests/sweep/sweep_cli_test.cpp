@@ -168,8 +168,7 @@ TEST(SweepCli, BudgetAndResume) {
 
   const CliResult again = run_cli(cat(kQuarterGrid, {"--json", out, "--csv", dir + "/run.csv"}));
   EXPECT_EQ(again.exit_code, 2);
-  EXPECT_TRUE(has(again.err, ck)) << again.err;
-  EXPECT_TRUE(has(again.err, "--resume")) << again.err;
+  EXPECT_TRUE(has(again.err, "--resume: " + ck + ": a checkpoint of an unfinished run exists")) << again.err;
   EXPECT_FALSE(fs::exists(out));
   EXPECT_EQ(lines_of(slurp(ck)).size(), 3u);
 
@@ -349,27 +348,31 @@ TEST(SweepCli, BadInputExitsTwoAndWritesNothing) {
     EXPECT_EQ(files_in(dir), std::vector<std::string>{"notes.json"}) << r.err;
   };
   write_temp("sweep_cli/bad/notes.json", R"({"format": "something-else", "points": []})");
-  expect_bad({"sweep", quarter(), "--vary", "R_BB=1e9,2e9"}, {"--vary R_BB=1e9,2e9", "did you mean 'R_B'"});
-  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--shard", "2/2"}, {"--shard 2/2", "0 <= I < N"});
+  expect_bad({"sweep", quarter(), "--vary", "R_BB=1e9,2e9"},
+             {"--vary: R_BB=1e9,2e9: ", "did you mean 'R_B'"});
+  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--shard", "2/2"},
+             {"--shard: 2/2: need whole numbers 0 <= I < N"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--group-by", "V_P"},
-             {"--group-by V_P", "not a variable of the sweep", "did you mean 'R_B'"});
+             {"--group-by: V_P: not a variable of the sweep", "did you mean 'R_B'"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--limit", "sws.s<="},
-             {"--limit sws.s<=", "not a number"});
+             {"--limit: sws.s<=: '' is not a number"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--limit", "sws.s"},
-             {"--limit sws.s", "METRIC<=VALUE"});
+             {"--limit: sws.s: expected METRIC<=VALUE"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--limit", "sws.s>=1"},
-             {"--limit sws.s>=1", "only upper limits"});
+             {"--limit: sws.s>=1: only upper limits"});
   // Selection names are checked before any point is evaluated: no checkpoint is left.
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--limit", "sws.ss<=1"},
-             {"'sws.ss' is not a metric", "did you mean 'sws.s'"});
+             {"--limit: sws.ss<=1: 'sws.ss' is not a metric", "did you mean 'sws.s'"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--select-metrics", "dlc.ww"},
-             {"--select-metrics dlc.ww", "did you mean 'dlc.w'"});
-  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9:2e9:2.5"}, {"COUNT '2.5'"});
+             {"--select-metrics: dlc.ww: not a metric", "did you mean 'dlc.w'"});
+  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9:2e9:2.5"}, {"--vary: R_B=1e9:2e9:2.5: COUNT '2.5'"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--metrics", "sws.ss"},
-             {"--metrics sws.ss", "did you mean 'sws.s'"});
-  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--jobs", "-1"}, {"--jobs -1", "need 1 to 256"});
-  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--budget", "-2"}, {"--budget", "N >= 0"});
-  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--speed-kmh", "-5"}, {"--speed-kmh -5", "> 0"});
+             {"--metrics: sws.ss: not a metric", "did you mean 'sws.s'"});
+  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--jobs", "-1"},
+             {"--jobs: -1: need 1 to 256 (0: every core)"});
+  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--budget", "-2"}, {"--budget: need N >= 0"});
+  expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--speed-kmh", "-5"},
+             {"--speed-kmh: -5: the speed must be > 0 km/h"});
   // --resume needs a checkpoint name.
   const CliResult r = run_cli({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--resume", "--quiet"});
   EXPECT_EQ(r.exit_code, 2);
@@ -454,7 +457,7 @@ TEST(SweepCliRobustness, BadBandsThreadsAndPlotDirectories) {
   }
   const CliResult j = run_cli(cat(kQuarterGrid, {"--jobs", "1000"}));
   EXPECT_EQ(j.exit_code, 2) << j.err;
-  EXPECT_TRUE(has(j.err, "--jobs 1000: need 1 to 256")) << j.err;
+  EXPECT_TRUE(has(j.err, "--jobs: 1000: need 1 to 256")) << j.err;
   // A plot directory that cannot be created: exit 2 with the option named, not exit 1.
   const std::string file = dir + "/plain_file";
   std::ofstream(file) << "x";

@@ -68,6 +68,28 @@ void expect_same_points(const std::vector<SweepPoint>& a, const std::vector<Swee
   }
 }
 
+// Success when f() throws an InputError for argument `field` whose what()
+// contains every one of `parts` and names no command-line flag.
+template <class F>
+::testing::AssertionResult throws_field_error(F f, const std::string& field,
+                                              const std::vector<std::string>& parts) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (e.field() != field)
+      return ::testing::AssertionFailure()
+             << "field '" << e.field() << "', expected '" << field << "': " << what;
+    if (what.find("--") != std::string::npos)
+      return ::testing::AssertionFailure() << "message names a flag:\n  " << what;
+    for (const auto& p : parts)
+      if (what.find(p) == std::string::npos)
+        return ::testing::AssertionFailure() << "message lacks '" << p << "':\n  " << what;
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure() << "no InputError";
+}
+
 // Success when f() throws an InputError whose what() contains every one of `parts`.
 template <class F>
 ::testing::AssertionResult throws_input_error(F f, const std::vector<std::string>& parts) {
@@ -149,23 +171,25 @@ TEST(SweepParse, RangesAndLists) {
 // Every rule for bad text: the message quotes the text and states the rule.
 TEST(SweepParse, BadInputNamesTextAndRule) {
   auto parse = [](const std::string& t) { return [t] { (void)parse_sweep_variable(t); }; };
-  EXPECT_TRUE(
-      throws_input_error(parse("R_T"), {"--vary R_T", "expected NAME=START:STOP:COUNT[:log] or NAME=V1,V2"}));
-  EXPECT_TRUE(throws_input_error(parse("=1,2"), {"--vary =1,2", "expected NAME="}));
-  EXPECT_TRUE(
-      throws_input_error(parse("R_T=1:2:0"), {"--vary R_T=1:2:0", "COUNT '0'", "whole number from 1"}));
-  EXPECT_TRUE(
-      throws_input_error(parse("R_T=1:2:2.5"), {"--vary R_T=1:2:2.5", "COUNT '2.5'", "whole number"}));
+  EXPECT_TRUE(throws_field_error(parse("R_T"), "variables",
+                                 {"R_T: ", "expected NAME=START:STOP:COUNT[:log] or NAME=V1,V2"}));
+  EXPECT_TRUE(throws_field_error(parse("=1,2"), "variables", {"=1,2: ", "expected NAME="}));
+  EXPECT_TRUE(throws_field_error(parse("R_T=1:2:0"), "variables",
+                                 {"R_T=1:2:0: ", "COUNT '0'", "whole number from 1"}));
+  EXPECT_TRUE(throws_field_error(parse("R_T=1:2:2.5"), "variables",
+                                 {"R_T=1:2:2.5: ", "COUNT '2.5'", "whole number"}));
   EXPECT_TRUE(throws_input_error(parse("R_T=1:2:-3"), {"COUNT '-3'"}));
+  EXPECT_TRUE(throws_field_error(parse("R_T=0:2:3:log"), "variables",
+                                 {"R_T=0:2:3:log: ", "log range needs START > 0"}));
+  EXPECT_TRUE(throws_field_error(parse("R_T=1:-2:3:log"), "variables", {"R_T=1:-2:3:log: ", "STOP > 0"}));
+  EXPECT_TRUE(throws_field_error(parse("R_T=1:2:3:log:x"), "variables",
+                                 {"R_T=1:2:3:log:x: ", "START:STOP:COUNT:log"}));
   EXPECT_TRUE(
-      throws_input_error(parse("R_T=0:2:3:log"), {"--vary R_T=0:2:3:log", "log range needs START > 0"}));
-  EXPECT_TRUE(throws_input_error(parse("R_T=1:-2:3:log"), {"--vary R_T=1:-2:3:log", "STOP > 0"}));
-  EXPECT_TRUE(
-      throws_input_error(parse("R_T=1:2:3:log:x"), {"--vary R_T=1:2:3:log:x", "START:STOP:COUNT:log"}));
-  EXPECT_TRUE(throws_input_error(parse("R_T=1:2"), {"--vary R_T=1:2", "a range is START:STOP:COUNT"}));
+      throws_field_error(parse("R_T=1:2"), "variables", {"R_T=1:2: ", "a range is START:STOP:COUNT"}));
   EXPECT_TRUE(throws_input_error(parse("R_T=1:2:3:lin"), {"fourth field must be 'log', not 'lin'"}));
-  EXPECT_TRUE(throws_input_error(parse("R_T=a:2:3"), {"--vary R_T=a:2:3", "START and STOP must be numbers"}));
-  EXPECT_TRUE(throws_input_error(parse("R_T=1,x,3"), {"--vary R_T=1,x,3", "'x' is not a number"}));
+  EXPECT_TRUE(
+      throws_field_error(parse("R_T=a:2:3"), "variables", {"R_T=a:2:3: ", "START and STOP must be numbers"}));
+  EXPECT_TRUE(throws_field_error(parse("R_T=1,x,3"), "variables", {"R_T=1,x,3: ", "'x' is not a number"}));
   EXPECT_TRUE(throws_input_error(parse("R_T=1,,3"), {"'' is not a number"}));
   EXPECT_TRUE(throws_input_error(parse("R_T=1,inf"), {"'inf' is not a number"}));
 }
@@ -292,7 +316,8 @@ TEST(SweepShards, ParseAndContains) {
     if (s.contains(p)) in.push_back(p);
   EXPECT_EQ(in, (std::vector<long>{1, 4, 7}));
   for (const char* bad : {"3/3", "2/2", "-1/2", "0/0", "1.5/3", "a/2", "1", "1/"})
-    EXPECT_TRUE(throws_input_error([&] { (void)Shard::parse(bad); }, {std::string("--shard ") + bad})) << bad;
+    EXPECT_TRUE(throws_field_error([&] { (void)Shard::parse(bad); }, "shard", {std::string(bad) + ": "}))
+        << bad;
 }
 
 // The union of shards 0/3, 1/3, 2/3 is the single run, byte for byte in JSON,
@@ -624,16 +649,16 @@ TEST(SweepSelect, FeasibleSetEtaAndBest) {
     EXPECT_EQ(u.groups[2].feasible, std::vector<long>{5});
     EXPECT_EQ(u.groups[2].best, 5);
   }
-  EXPECT_TRUE(throws_input_error([&] { select_points(r, selection({"rol_angle<=3"})); },
-                                 {"--limit rol_angle<=3", "did you mean 'roll_angle'"}));
-  EXPECT_TRUE(throws_input_error([&] { select_points(r, selection({}, "R_BB")); },
-                                 {"--group-by R_BB", "did you mean 'R_B'", "variables: R_T, R_B"}));
-  EXPECT_TRUE(
-      throws_input_error([&] { select_points(r, selection({}, "", {"a_ww"})); }, {"did you mean 'a_w'"}));
-  EXPECT_TRUE(throws_input_error([&] { (void)SweepLimit::parse("roll_angle"); },
-                                 {"--limit roll_angle", "METRIC<=VALUE"}));
+  EXPECT_TRUE(throws_field_error([&] { select_points(r, selection({"rol_angle<=3"})); }, "limits",
+                                 {"rol_angle<=3: ", "did you mean 'roll_angle'"}));
+  EXPECT_TRUE(throws_field_error([&] { select_points(r, selection({}, "R_BB")); }, "group_by",
+                                 {"R_BB: ", "did you mean 'R_B'", "variables: R_T, R_B"}));
+  EXPECT_TRUE(throws_field_error([&] { select_points(r, selection({}, "", {"a_ww"})); }, "selection_metrics",
+                                 {"a_ww: ", "did you mean 'a_w'"}));
+  EXPECT_TRUE(throws_field_error([&] { (void)SweepLimit::parse("roll_angle"); }, "limits",
+                                 {"roll_angle: ", "METRIC<=VALUE"}));
   EXPECT_TRUE(throws_input_error([&] { (void)SweepLimit::parse("roll_angle<=x"); }, {"'x' is not a number"}));
-  EXPECT_TRUE(throws_input_error([&] { (void)SweepLimit::parse("<=3"); }, {"--limit <=3"}));
+  EXPECT_TRUE(throws_field_error([&] { (void)SweepLimit::parse("<=3"); }, "limits", {"<=3: "}));
   const SweepLimit l = SweepLimit::parse("a_w<=1.25e-3");
   EXPECT_EQ(l.metric, "a_w");
   EXPECT_EQ(l.upper, 1.25e-3);
@@ -697,9 +722,9 @@ TEST(SweepMetrics, Resolution) {
             (std::vector<std::string>{"a_w", "dlc.fl", "dlc.fr"}));
   EXPECT_EQ(keys(resolve_metrics(avail, {"all"})), keys(avail));
   EXPECT_EQ(resolve_metrics(avail, {"tyre_force.fl"})[0].unit, "N");
-  EXPECT_TRUE(throws_input_error([&] { resolve_metrics(avail, {"dlc.fll"}); },
-                                 {"--metrics dlc.fll", "did you mean 'dlc.fl'", "dlc.*"}));
-  EXPECT_TRUE(throws_input_error([&] { resolve_metrics(avail, {"a_w", "xyz.*"}); }, {"--metrics xyz.*"}));
+  EXPECT_TRUE(throws_field_error([&] { resolve_metrics(avail, {"dlc.fll"}); }, "metrics",
+                                 {"dlc.fll: ", "did you mean 'dlc.fl'", "dlc.*"}));
+  EXPECT_TRUE(throws_field_error([&] { resolve_metrics(avail, {"a_w", "xyz.*"}); }, "metrics", {"xyz.*: "}));
 
   // The truck: the default equals the Table-1 keys picked out of its list by hand.
   const SweepEvaluator tr(spec_of(truck(), {}), default_registry());
@@ -720,24 +745,32 @@ TEST(SweepMetrics, Resolution) {
   EXPECT_EQ(keys(SweepEvaluator(spec_of(quarter(), {}), default_registry()).metrics()),
             (std::vector<std::string>{"heave_acceleration", "sws.s", "dlc.w"}));
   EXPECT_TRUE(
-      throws_input_error([&] { SweepEvaluator(spec_of(quarter(), {}, {"roll_angle"}), default_registry()); },
-                         {"--metrics roll_angle", "not a metric of this system"}));
+      throws_field_error([&] { SweepEvaluator(spec_of(quarter(), {}, {"roll_angle"}), default_registry()); },
+                         "metrics", {"roll_angle: ", "not a metric of this system"}));
 }
 
 // Bad sweeps are refused when the evaluator is made, before any point runs.
 TEST(SweepEvaluate, RejectsBadSpec) {
   auto make = [](SweepSpec s) { return [s] { SweepEvaluator ev(s, default_registry()); }; };
-  EXPECT_TRUE(
-      throws_input_error(make(spec_of(quarter(), {"R_BB=1,2"})), {"--vary R_BB=1,2", "did you mean 'R_B'"}));
+  EXPECT_TRUE(throws_field_error(make(spec_of(quarter(), {"R_BB=1,2"})), "variables",
+                                 {"R_BB=1,2: ", "did you mean 'R_B'"}));
   EXPECT_TRUE(throws_input_error(make(spec_of(quarter(), {"R_B=1,2", "R_B=3"})), {"'R_B' is varied twice"}));
-  EXPECT_TRUE(throws_input_error(make(spec_of(quarter(), {"speed_kmh=50,0"})),
-                                 {"--vary speed_kmh=50,0", "must be > 0"}));
+  EXPECT_TRUE(throws_field_error(make(spec_of(quarter(), {"speed_kmh=50,0"})), "variables",
+                                 {"speed_kmh=50,0: ", "must be > 0"}));
   SweepSpec road = spec_of(quarter(), {});
   road.road = "iso8608:Z";
   EXPECT_THROW(SweepEvaluator(road, default_registry()), InputError);
   SweepSpec band = spec_of(quarter(), {});
   band.f_max_hz = 0.1;
-  EXPECT_TRUE(throws_input_error(make(band), {"0 < LOW < HIGH"}));
+  EXPECT_TRUE(throws_field_error(make(band), "band_hz", {"0 < LOW < HIGH"}));
+  SweepSpec slow = spec_of(quarter(), {});
+  slow.speed_kmh = -5;
+  EXPECT_TRUE(throws_field_error(make(slow), "speed_kmh", {"-5: the speed must be > 0 km/h"}));
+  slow.speed_kmh = 0.0;  // no longer "the operating point": that is no value
+  EXPECT_TRUE(throws_field_error(make(slow), "speed_kmh", {"0: the speed must be > 0 km/h"}));
+  SweepSpec tol = spec_of(quarter(), {});
+  tol.tolerance = 1;
+  EXPECT_TRUE(throws_field_error(make(tol), "tolerance", {"need 0 < TOL < 1"}));
 }
 
 }  // namespace
