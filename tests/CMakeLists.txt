@@ -68,7 +68,7 @@ target_compile_definitions(hydronet_alloc_tests PRIVATE HYDRONET_SOURCE_DIR="${P
 gtest_discover_tests(hydronet_alloc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 add_test(NAME examples.design_sweep
   COMMAND example_design_sweep ${PROJECT_SOURCE_DIR}/netlists/systems/tri_axle_his.json)
-set_tests_properties(examples.design_sweep PROPERTIES PASS_REGULAR_EXPRESSION "best compromise R_A = ")
+set_tests_properties(examples.design_sweep PROPERTIES PASS_REGULAR_EXPRESSION "resumed result equals the uninterrupted run.*best compromise R_A = ")
 
 # The layers only look down (docs/architecture.md): the include graph, and a
 # planted upward include that the check must report.
