@@ -4,13 +4,19 @@
 //      for byte in JSON and CSV; the checkpoint goes once the result is stored;
 //  (b) the budget stops a run after N new points, and runs resume until done;
 //  (c) a store that fails keeps the checkpoint; a resume then evaluates nothing;
-//  (d) bad options are refused by field (jobs, budget, resume, shard).
+//  (d) bad options are refused by field (jobs, budget, resume, shard);
+//  (e) two ranks of an in-process distribution (threads standing in for MPI
+//      ranks) give the single-process result on rank 0, resume per rank, and
+//      drop every rank's checkpoint once rank 0 has stored the result.
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <condition_variable>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <hydronet/analysis/sweep.hpp>
@@ -217,6 +223,96 @@ TEST(SweepRunner, ShardResult) {
   EXPECT_EQ(out.result.points[1].index, 5);
   EXPECT_EQ(out.result.shard.count, 4);
   EXPECT_EQ(sweep_point_json(out.result.points[1]), sweep_point_json(reference().points[5]));
+}
+
+// Ranks as threads: exchange() is a collective that hands every rank's value to every rank.
+class ThreadWorld {
+ public:
+  explicit ThreadWorld(int size) : size_(size), slots_(static_cast<std::size_t>(size)) {}
+  std::vector<std::string> exchange(int rank, std::string value) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const long round = round_;
+    slots_[static_cast<std::size_t>(rank)] = std::move(value);
+    if (++arrived_ == size_) {
+      result_ = slots_;
+      arrived_ = 0;
+      ++round_;
+      cv_.notify_all();
+    } else {
+      cv_.wait(lock, [&] { return round_ != round; });
+    }
+    return result_;
+  }
+  SweepDistribution rank(int r) {
+    SweepDistribution d;
+    d.rank = r;
+    d.size = size_;
+    d.gather = [this, r](const std::vector<SweepPoint>& mine, std::size_t num_metrics) {
+      const std::vector<std::string> all = exchange(r, sweep_points_to_lines(mine));
+      std::string text;
+      for (const auto& t : all) text += t;
+      return r == 0 ? sweep_points_from_lines(text, num_metrics, "thread gather") : std::vector<SweepPoint>{};
+    };
+    d.any = [this, r](bool mine) {
+      bool any = false;
+      for (const auto& v : exchange(r, mine ? "1" : "0")) any = any || v == "1";
+      return any;
+    };
+    return d;
+  }
+
+ private:
+  int size_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<std::string> slots_, result_;
+  int arrived_ = 0;
+  long round_ = 0;
+};
+
+TEST(SweepRunner, TwoRanksGiveTheSingleProcessResult) {
+  const SweepEvaluator ev = quarter_sweep();
+  const std::string ck = fresh_dir("sweep_runner/ranks") + "/run.checkpoint";
+  ThreadWorld world(2);
+  SweepStatus status[2];
+  SweepResult result[2];
+  long done[2] = {0, 0};
+  auto rank_run = [&](int r, long budget, bool resume) {
+    SweepRunnerOptions o;
+    o.jobs = 1;
+    o.budget = budget;
+    o.resume = resume;
+    o.checkpoint = ck;
+    o.distribution = world.rank(r);
+    SweepRunner run(ev, o);
+    EXPECT_EQ(run.checkpoint(), ck + ".rank" + std::to_string(r));
+    EXPECT_EQ(run.shard().index, r);
+    EXPECT_EQ(run.in_shard(), 3);
+    status[r] = run.evaluate();
+    done[r] = run.done();
+    if (status[r] == SweepStatus::finished) result[r] = run.finish({});
+  };
+  auto both = [&](long budget0, long budget1, bool resume) {
+    std::thread t1([&] { rank_run(1, budget1, resume); });
+    rank_run(0, budget0, resume);
+    t1.join();
+  };
+  // Rank 1 stops by its budget: both ranks are unfinished, both keep their checkpoints.
+  both(-1, 1, false);
+  EXPECT_EQ(status[0], SweepStatus::over_budget);
+  EXPECT_EQ(status[1], SweepStatus::over_budget);
+  EXPECT_EQ(done[0], 3);
+  EXPECT_EQ(done[1], 1);
+  EXPECT_TRUE(fs::exists(ck + ".rank0"));
+  EXPECT_TRUE(fs::exists(ck + ".rank1"));
+  // Resumed: rank 0 has the whole result, rank 1 an empty one; no checkpoint is left.
+  both(-1, -1, true);
+  ASSERT_EQ(status[0], SweepStatus::finished);
+  ASSERT_EQ(status[1], SweepStatus::finished);
+  EXPECT_EQ(json_bytes(result[0]), json_bytes(reference()));
+  EXPECT_TRUE(result[1].points.empty());
+  EXPECT_FALSE(fs::exists(ck + ".rank0"));
+  EXPECT_FALSE(fs::exists(ck + ".rank1"));
 }
 
 }  // namespace
