@@ -341,8 +341,9 @@ std::vector<SweepVariable> sweep_variables(const py::dict& vary) {
 }
 
 py::str sweep(const std::string& system, const py::dict& vary, const std::vector<std::string>& metrics,
-              int jobs, const std::vector<std::string>& sets, double speed_kmh, const std::string& road,
-              const std::string& coherence) {
+              int jobs, const std::vector<std::string>& sets, std::optional<double> speed_kmh,
+              const std::string& road, const std::string& coherence, const std::string& checkpoint,
+              bool resume) {
   SweepSpec spec;
   spec.system = system;
   spec.sets = sets;
@@ -355,20 +356,21 @@ py::str sweep(const std::string& system, const py::dict& vary, const std::vector
   {
     py::gil_scoped_release release;
     const SweepEvaluator evaluator(spec, default_registry());
-    std::vector<long> indices(static_cast<std::size_t>(evaluator.num_points()));
-    for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<long>(i);
     std::atomic<bool> cancel{false};
-    SweepRunOptions ro;
-    ro.jobs = jobs <= 0 ? std::max(1, static_cast<int>(std::thread::hardware_concurrency())) : jobs;
+    SweepRunnerOptions ro;
+    ro.jobs = jobs;  // 0: every core
     ro.cancel = &cancel;
-    // The workers run on their own thread; this one looks for Ctrl-C (which
-    // Python sees only on the main thread, with the GIL held).
-    std::vector<SweepPoint> points;
+    ro.checkpoint = checkpoint;
+    ro.resume = resume;
+    SweepRunner runner(evaluator, ro);
+    // The runner works on its own thread; this one looks for Ctrl-C, which
+    // Python sees only on the main thread with the GIL held.
+    SweepStatus status = SweepStatus::finished;
     std::exception_ptr failure;
     std::atomic<bool> done{false};
     std::thread worker([&] {
       try {
-        points = run_sweep_points(evaluator, indices, ro);
+        status = runner.evaluate();
       } catch (...) {
         failure = std::current_exception();
       }
@@ -378,10 +380,9 @@ py::str sweep(const std::string& system, const py::dict& vary, const std::vector
     while (!done) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       py::gil_scoped_acquire acquire;
-      if (PyErr_CheckSignals() != 0) {
-        cancel = true;
+      if (!interrupted && PyErr_CheckSignals() != 0) {
+        cancel = true;  // the workers finish their current points; the checkpoint is kept
         interrupted = true;
-        break;
       }
     }
     worker.join();
@@ -390,7 +391,8 @@ py::str sweep(const std::string& system, const py::dict& vary, const std::vector
       throw py::error_already_set();
     }
     if (failure) std::rethrow_exception(failure);
-    result = SweepResult::from(evaluator, Shard{}, std::move(points));
+    if (status != SweepStatus::finished) throw InputError("sweep: stopped before every point was evaluated");
+    result = runner.finish({});
   }
   return py::str(result->to_json().dump());
 }
@@ -487,5 +489,6 @@ PYBIND11_MODULE(_hydronet, m) {
         "Random-road response: a dict with 'rms' (keys of `hydronet response --json`), 'static_load' [N], "
         "'psd_frequencies_hz' and 'psd' (one-sided PSDs, NumPy arrays), 'grid_points', 'converged'.");
   m.def("_sweep", &sweep, py::arg("system"), py::arg("vary"), py::arg("metrics"), py::arg("jobs"),
-        py::arg("sets"), py::arg("speed_kmh"), py::arg("road"), py::arg("coherence"));
+        py::arg("sets"), py::arg("speed_kmh"), py::arg("road"), py::arg("coherence"), py::arg("checkpoint"),
+        py::arg("resume"));
 }

@@ -28,7 +28,7 @@ def _number(value):
 
 
 def sweep(system, vary, metrics=None, jobs=0, sets=None, speed_kmh=None, road="gravel",
-          coherence="isotropic"):
+          coherence="isotropic", checkpoint=None, resume=False):
     """Full-factorial design sweep of a system file (the CLI's `hydronet sweep`).
 
     - system: path of a system file (or a System: its file is used; give overrides in `sets`)
@@ -38,6 +38,9 @@ def sweep(system, vary, metrics=None, jobs=0, sets=None, speed_kmh=None, road="g
     - sets: {name: value} fixed overrides applied before the variables
     - speed_kmh: forward speed [km/h] (None: the system's operating point)
     - road, coherence: as the CLI's --road and --coherence
+    - checkpoint: a file every finished point is appended to (None: none); kept when the sweep
+      is interrupted, removed when it finishes
+    - resume: continue from `checkpoint` (the result equals that of an uninterrupted run)
 
     Returns a SweepResult (NumPy arrays; .to_pandas() where pandas is installed).
     Ctrl-C stops the sweep cleanly (KeyboardInterrupt).
@@ -45,5 +48,6 @@ def sweep(system, vary, metrics=None, jobs=0, sets=None, speed_kmh=None, road="g
     path = system.file if isinstance(system, System) else _os.fspath(system)
     set_list = [f"{k}={_number(v)}" for k, v in (sets or {}).items()]
     text = _sweep_impl(path, dict(vary), list(metrics or []), int(jobs), set_list,
-                       0.0 if speed_kmh is None else float(speed_kmh), road, coherence)
+                       None if speed_kmh is None else float(speed_kmh), road, coherence,
+                       "" if checkpoint is None else _os.fspath(checkpoint), bool(resume))
     return SweepResult.from_json(text)

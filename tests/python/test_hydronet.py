@@ -189,13 +189,15 @@ def test_sweep_two_threads_equals_cli_one_job(tmp_path):
     assert same_bits(r.column("a_w"), d["a_w"])
 
 
-def test_sweep_interrupted_by_ctrl_c():
+def test_sweep_interrupted_by_ctrl_c_then_resumed(tmp_path):
+    ckpt = str(tmp_path / "ckpt.jsonl")
+    vary = {"R_T": "0.1e9:10e9:60:log"}
     code = f"""
 import os, signal, threading, time, hydronet
 threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT)).start()
 t = time.time()
 try:
-    hydronet.sweep({TRUCK_HIS!r}, {{"R_T": "0.1e9:10e9:400:log"}}, jobs=2)
+    hydronet.sweep({TRUCK_HIS!r}, {vary!r}, metrics=["roll_angle"], jobs=2, checkpoint={ckpt!r})
     print("finished")
 except KeyboardInterrupt:
     print("interrupted after %.1f s" % (time.time() - t))
@@ -205,6 +207,12 @@ except KeyboardInterrupt:
     assert p.returncode == 0, p.stderr
     assert p.stdout.startswith("interrupted after"), p.stdout + p.stderr
     assert float(p.stdout.split()[2]) < 10.0
+    kept = len(open(ckpt).read().splitlines()) - 1  # a header, then one line per point
+    assert 0 < kept < 60
+    resumed = hydronet.sweep(TRUCK_HIS, vary, metrics=["roll_angle"], jobs=2, checkpoint=ckpt, resume=True)
+    whole = hydronet.sweep(TRUCK_HIS, vary, metrics=["roll_angle"], jobs=1)
+    assert same_bits(resumed.results, whole.results)
+    assert not os.path.exists(ckpt)
 
 
 # ---- the GIL --------------------------------------------------------------
