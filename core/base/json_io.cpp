@@ -1,9 +1,16 @@
 #include <hydronet/base/json_io.hpp>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -24,38 +31,11 @@ std::string json_pointer_escape(const std::string& key) {
 
 namespace {
 
-// Tracks the JSON Pointer of the parser's position from the callback events,
-// to name duplicate keys.
-struct PathTracker {
-  struct Frame {
-    bool is_array = false;
-    long index = -1;
-    std::string key;
-    std::vector<std::string> keys;
-  };
-  std::vector<Frame> stack;
-  std::vector<std::string> duplicates;
-
-  std::string pointer() const {
-    std::string p;
-    for (const auto& f : stack) {
-      if (f.is_array) {
-        if (f.index >= 0) p += "/" + std::to_string(f.index);
-      } else if (!f.key.empty() || !f.keys.empty()) {
-        p += "/" + json_pointer_escape(f.key);
-      }
-    }
-    return p;
-  }
-  void element() {
-    if (!stack.empty() && stack.back().is_array) ++stack.back().index;
-  }
-};
+using json = nlohmann::json;
 
 // Deeper nesting than any netlist needs; nlohmann-json's dump() and copies
 // recurse, so unbounded nesting would overflow the stack.
 constexpr std::size_t kMaxNesting = 200;
-struct TooDeep {};
 
 // "line:col" of a 1-based byte position (nlohmann-json's error position).
 std::string line_col(const std::string& text, std::size_t byte) {
@@ -72,93 +52,131 @@ std::string line_col(const std::string& text, std::size_t byte) {
   return std::to_string(line) + ":" + std::to_string(col);
 }
 
-// A SAX pass that only records where parsing fails (for errors such as number
-// overflow, whose exception carries no position).
-struct ErrorPosition : nlohmann::json_sax<nlohmann::json> {
-  std::size_t position = 0;  // 1-based byte of the offending token's start
-  bool null() override { return true; }
-  bool boolean(bool) override { return true; }
-  bool number_integer(number_integer_t) override { return true; }
-  bool number_unsigned(number_unsigned_t) override { return true; }
-  bool number_float(number_float_t, const string_t&) override { return true; }
-  bool string(string_t&) override { return true; }
-  bool binary(binary_t&) override { return true; }
-  bool start_object(std::size_t) override { return true; }
-  bool key(string_t&) override { return true; }
-  bool end_object() override { return true; }
-  bool start_array(std::size_t) override { return true; }
-  bool end_array() override { return true; }
-  bool parse_error(std::size_t pos, const std::string& token, const nlohmann::detail::exception&) override {
-    position = pos >= token.size() ? pos - token.size() + 1 : pos;
+// One SAX pass that builds the document (through nlohmann-json's own DOM
+// builder), tracks the JSON Pointer of the position, reports duplicate keys
+// and stops at the nesting limit or the first error, remembering where.
+// Linear in the input: each object keeps the set of its keys seen so far
+// (a balanced tree, so no input can make the check quadratic).
+class CheckedDomBuilder {
+ public:
+  using number_integer_t = json::number_integer_t;
+  using number_unsigned_t = json::number_unsigned_t;
+  using number_float_t = json::number_float_t;
+  using string_t = json::string_t;
+  using binary_t = json::binary_t;
+
+  explicit CheckedDomBuilder(json& root) : dom_(root, true) {}
+
+  bool null() { return element() && dom_.null(); }
+  bool boolean(bool v) { return element() && dom_.boolean(v); }
+  bool number_integer(number_integer_t v) { return element() && dom_.number_integer(v); }
+  bool number_unsigned(number_unsigned_t v) { return element() && dom_.number_unsigned(v); }
+  bool number_float(number_float_t v, const string_t& s) { return element() && dom_.number_float(v, s); }
+  bool string(string_t& v) { return element() && dom_.string(v); }
+  bool binary(binary_t& v) { return element() && dom_.binary(v); }
+  bool start_object(std::size_t n) { return open(false) && dom_.start_object(n); }
+  bool start_array(std::size_t n) { return open(true) && dom_.start_array(n); }
+  bool end_object() {
+    frames_.pop_back();
+    return dom_.end_object();
+  }
+  bool end_array() {
+    frames_.pop_back();
+    return dom_.end_array();
+  }
+  bool key(string_t& k) {
+    Frame& f = frames_.back();
+    f.key = k;
+    if (!f.keys.insert(k).second) duplicates_.push_back(pointer());
+    return dom_.key(k);
+  }
+  bool parse_error(std::size_t pos, const std::string& token, const nlohmann::detail::exception& e) {
+    error_ = e.what();
+    error_id_ = e.id;
+    // Syntax errors carry their byte; for others (number overflow) the start of the token.
+    error_byte_ = e.id < 200 ? pos : (pos >= token.size() ? pos - token.size() + 1 : pos);
     return false;
   }
+
+  bool too_deep() const { return too_deep_; }
+  bool failed() const { return error_id_ != 0; }
+  int error_id() const { return error_id_; }
+  const std::string& error() const { return error_; }
+  std::size_t error_byte() const { return error_byte_; }
+  const std::vector<std::string>& duplicates() const { return duplicates_; }
+
+  // The JSON Pointer of the current position ("/components/3/params/length").
+  std::string pointer() const {
+    std::string p;
+    for (const auto& f : frames_) {
+      if (f.is_array) {
+        if (f.index >= 0) p += "/" + std::to_string(f.index);
+      } else if (!f.key.empty() || !f.keys.empty()) {
+        p += "/" + json_pointer_escape(f.key);
+      }
+    }
+    return p;
+  }
+
+ private:
+  struct Frame {
+    bool is_array = false;
+    long index = -1;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  bool element() {
+    if (!frames_.empty() && frames_.back().is_array) ++frames_.back().index;
+    return true;
+  }
+  bool open(bool is_array) {
+    element();
+    frames_.push_back({is_array, -1, {}, {}});
+    if (frames_.size() > kMaxNesting) {
+      too_deep_ = true;
+      return false;
+    }
+    return true;
+  }
+
+  // nlohmann-json's DOM builder (sets parents for JSON_DIAGNOSTICS); its
+  // error path is never used: parse_error above stops the parse first.
+  nlohmann::detail::json_sax_dom_parser<json> dom_;
+  std::vector<Frame> frames_;
+  std::vector<std::string> duplicates_;
+  bool too_deep_ = false;
+  int error_id_ = 0;
+  std::string error_;
+  std::size_t error_byte_ = 0;
 };
 
 }  // namespace
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& file_label) {
-  PathTracker t;
-  using json = nlohmann::json;
-  auto cb = [&t](int, json::parse_event_t ev, json& j) {
-    switch (ev) {
-      case json::parse_event_t::object_start:
-        t.element();
-        t.stack.push_back({});
-        if (t.stack.size() > kMaxNesting) throw TooDeep{};
-        break;
-      case json::parse_event_t::array_start:
-        t.element();
-        t.stack.push_back({true, -1, "", {}});
-        if (t.stack.size() > kMaxNesting) throw TooDeep{};
-        break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        if (!t.stack.empty()) t.stack.pop_back();
-        break;
-      case json::parse_event_t::key: {
-        auto& f = t.stack.back();
-        const std::string k = j.get<std::string>();
-        for (const auto& seen : f.keys)
-          if (seen == k) {
-            f.key = k;
-            t.duplicates.push_back(t.pointer());
-          }
-        f.keys.push_back(k);
-        f.key = k;
-        break;
-      }
-      case json::parse_event_t::value:
-        t.element();
-        break;
-    }
-    return true;
-  };
   json doc;
-  try {
-    doc = json::parse(text, cb);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    const auto pos = what.find("syntax error");
-    if (pos != std::string::npos) what = what.substr(pos);
-    throw InputError(file_label + ":" + line_col(text, e.byte) + ": invalid JSON: " + what);
-  } catch (const TooDeep&) {
-    std::string where = t.pointer();
+  CheckedDomBuilder sax(doc);
+  const bool ok = json::sax_parse(text, &sax, json::input_format_t::json, true, false);
+  if (sax.too_deep()) {
+    std::string where = sax.pointer();
     if (where.size() > 60) where = where.substr(0, 57) + "...";
     throw InputError(file_label + ": " + where + ": invalid netlist: arrays and objects nested " +
                      "deeper than " + std::to_string(kMaxNesting) + " levels");
-  } catch (const json::exception& e) {
-    // E.g. out_of_range 406 "number overflow parsing '1e400'": find where.
-    ErrorPosition ep;
-    json::sax_parse(text, &ep);
-    std::string what = e.what();
-    const auto pos = what.find("] ");
-    if (pos != std::string::npos) what = what.substr(pos + 2);
-    throw InputError(file_label + ":" + line_col(text, ep.position) + ": invalid JSON: " + what +
-                     (e.id == 406 ? " (a number must be within +-1.8e308)" : ""));
   }
-  if (!t.duplicates.empty()) {
+  if (sax.failed() || !ok) {
+    std::string what = sax.error();
+    if (sax.error_id() < 200) {  // parse_error: "syntax error while parsing ..."
+      const auto pos = what.find("syntax error");
+      if (pos != std::string::npos) what = what.substr(pos);
+    } else {  // e.g. out_of_range 406 "number overflow parsing '1e400'"
+      const auto pos = what.find("] ");
+      if (pos != std::string::npos) what = what.substr(pos + 2);
+      if (sax.error_id() == 406) what += " (a number must be within +-1.8e308)";
+    }
+    throw InputError(file_label + ":" + line_col(text, sax.error_byte()) + ": invalid JSON: " + what);
+  }
+  if (!sax.duplicates().empty()) {
     Diagnostics d;
-    for (const auto& p : t.duplicates)
+    for (const auto& p : sax.duplicates())
       d.error(file_label, p, "", "duplicate key: JSON keeps only one of them; remove the other");
     d.throw_if_any();
   }
@@ -166,31 +184,113 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file_
 }
 
 nlohmann::json read_json_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a JSON file");
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw InputError(path + ": cannot open file");
+  if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not a JSON file");
+  // A device, FIFO or socket may never end (/dev/zero) or be read only once.
+  if (!S_ISREG(st.st_mode)) throw InputError(path + ": is not a regular file (a device, FIFO or socket)");
+  if (static_cast<unsigned long long>(st.st_size) > kMaxInputFileBytes)
+    throw InputError(path + ": is " + std::to_string(st.st_size) + " bytes, more than the limit of " +
+                     std::to_string(kMaxInputFileBytes) + " bytes on an input file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read file");
-  return parse_json_text(ss.str(), path);
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad() || in.gcount() != static_cast<std::streamsize>(text.size()))
+    throw InputError(path + ": cannot read file");
+  return parse_json_text(text, path);
 }
 
-void write_file_atomic(const std::string& path, const std::string& contents) {
-  const std::string tmp = path + ".tmp-hydronet";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write file");
-    out << contents;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(path + ": cannot write file");
-    }
+namespace {
+
+// Writes all of `data` to `fd`; false on any error (errno set).
+bool write_all(int fd, const std::string& data) {
+  std::size_t done = 0;
+  while (done < data.size()) {
+    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write file");
+  return true;
+}
+
+std::string cannot_write(const std::string& path) {
+  return path + ": cannot write file (" + std::strerror(errno) + ")";
+}
+
+// The file a path finally names: symbolic links followed (a link's target is
+// replaced, never the link itself).
+std::string resolve_links(const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path p = path;
+  std::error_code ec;
+  for (int hops = 0; hops < 40 && fs::is_symlink(fs::symlink_status(p, ec)); ++hops) {
+    const fs::path to = fs::read_symlink(p, ec);
+    if (ec) break;
+    p = to.is_absolute() ? to : p.parent_path() / to;
+  }
+  return p.string();
+}
+
+}  // namespace
+
+void write_file_atomic(const std::string& path, const std::string& contents) {
+  if (path == "-") {  // standard output
+    std::fflush(stdout);
+    if (!write_all(STDOUT_FILENO, contents)) throw InputError("-: cannot write standard output");
+    return;
+  }
+  const std::string target = resolve_links(path);
+  struct stat st {};
+  const bool exists = ::stat(target.c_str(), &st) == 0;
+  if (exists && S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory");
+  if (exists && !S_ISREG(st.st_mode)) {
+    // A device or FIFO (/dev/stdout, /dev/null, a pipe): written in place,
+    // never renamed over.
+    const int fd = ::open(target.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) throw InputError(cannot_write(path));
+    const bool ok = write_all(fd, contents);
+    const int saved = errno;
+    ::close(fd);
+    errno = saved;
+    if (!ok) throw InputError(cannot_write(path));
+    return;
+  }
+  // A regular file: a unique temporary beside it, written and flushed to the
+  // disk, then renamed over the target and the directory flushed, so that the
+  // target is the old file or the whole new one, even after a power cut.
+  namespace fs = std::filesystem;
+  const fs::path tp = target;
+  const std::string dir = tp.has_parent_path() ? tp.parent_path().string() : ".";
+  std::string tmp = dir + "/." + tp.filename().string() + ".hydronet-XXXXXX";
+  const int fd = ::mkstemp(tmp.data());
+  if (fd < 0) throw InputError(cannot_write(path));
+  mode_t mode = 0;
+  if (exists) {
+    mode = st.st_mode & 07777;
+  } else {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode = 0666 & ~mask;
+  }
+  const bool ok = ::fchmod(fd, mode) == 0 && write_all(fd, contents) && ::fsync(fd) == 0;
+  const int saved = errno;
+  if (::close(fd) != 0 || !ok) {
+    ::unlink(tmp.c_str());
+    errno = saved;
+    throw InputError(cannot_write(path));
+  }
+  if (::rename(tmp.c_str(), target.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    errno = e;
+    throw InputError(cannot_write(path));
+  }
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
   }
 }
 

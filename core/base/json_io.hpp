@@ -3,8 +3,10 @@
 // nlohmann-json keeps no positions after parsing and silently keeps the last of
 // duplicate keys; read_json_file() reports syntax errors with line and column
 // and duplicate keys with their JSON Pointer.
-// write_file_atomic() writes to a temporary file beside the target and renames
-// it, so a failed run never leaves a half-written output file.
+// write_file_atomic() writes a regular file through a unique temporary beside
+// it (fsync, rename, fsync of the directory), so a failed run or a power cut
+// never leaves a half-written output file; "-" is standard output, and a
+// device or FIFO is written in place; a symbolic link's target is replaced.
 #pragma once
 
 #include <string>
@@ -15,7 +17,12 @@
 
 namespace hydronet {
 
-// Throws InputError on a missing/unreadable file, a syntax error or a duplicate key.
+// Input files larger than this are refused (a netlist of a million components is ~150 MB).
+constexpr unsigned long long kMaxInputFileBytes = 1ull << 31;
+
+// Throws InputError on a missing/unreadable file, a file that is not a regular
+// file (a device such as /dev/zero, a FIFO), one over kMaxInputFileBytes, a
+// syntax error or a duplicate key. One pass, linear in the file's size.
 nlohmann::json read_json_file(const std::string& path);
 nlohmann::json parse_json_text(const std::string& text, const std::string& file_label);
 

@@ -250,7 +250,7 @@ TEST(CliImpedance, SingularNetworkFailsNamingTheFileAndLeavesNoOutput) {
   expect_input_error(r, "cli_singular.json: the network is singular at f = 1 Hz");
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(csv));
-  EXPECT_FALSE(fs::exists(out + ".tmp-hydronet"));
+  EXPECT_FALSE(leftover_temporary(out));
 }
 
 TEST(CliImpedance, FloatingNetworkFailsNamingTheNodesAndLeavesNoOutput) {

@@ -92,7 +92,7 @@ TEST_P(InvalidCorpus, CliAnalysisFailsAndLeavesNoOutputFile) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out)) << out;
-  EXPECT_FALSE(fs::exists(out + ".tmp-hydronet")) << out;
+  EXPECT_FALSE(leftover_temporary(out)) << out;
 }
 
 TEST_P(InvalidCorpus, LibraryThrowsInputErrorWithTheSameDiagnostics) {

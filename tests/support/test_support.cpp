@@ -118,4 +118,15 @@ double rel_err(std::complex<double> a, std::complex<double> b, double floor) {
   return std::abs(a - b) / std::max(std::abs(b), floor);
 }
 
+bool leftover_temporary(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p = path;
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  const std::string prefix = "." + p.filename().string() + ".hydronet-";
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().filename().string().rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
 }  // namespace hydronet::test

@@ -46,4 +46,8 @@ std::complex<double> port_z(const Network& net, const std::string& node, std::co
 // max |a - b| / max(|b|, floor)
 double rel_err(std::complex<double> a, std::complex<double> b, double floor = 0.0);
 
+// True when a temporary of an atomic write of `path` is left beside it
+// (".NAME.hydronet-XXXXXX", core/base/json_io.cpp).
+bool leftover_temporary(const std::string& path);
+
 }  // namespace hydronet::test
