@@ -5,15 +5,30 @@
 #include <fstream>
 #include <sstream>
 
+#include <hydronet/base/constants.hpp>
+
 namespace hydronet {
+
+namespace {
+// ISO 8608:2016, the classes' geometric-mean displacement PSD: G_d(n) =
+// G_d(n0) (n/n0)^-w, w = 2, G_d(n0) = 4^(k+1) 1e-6 m^3 for class k = 1 (A) .. 8 (H).
+constexpr double iso8608_n0_cycle_per_m = 0.1;       // reference spatial frequency n0
+constexpr double iso8608_gd_unit_m3 = 1e-6;          // G_d(n0) of class k is 4^(k+1) of these
+constexpr double iso8608_waviness = 2.0;             // w [1]
+constexpr double iso8608_n_min_cycle_per_m = 0.011;  // the standard's band of n
+constexpr double iso8608_n_max_cycle_per_m = 2.83;
+// Wong, Theory of Ground Vehicles, "highway with gravel": S(n) = C n^-w, n in cycle/m.
+constexpr double gravel_coefficient_m3 = 4.4e-6;
+constexpr double gravel_waviness = 2.1;
+}  // namespace
 
 RoadSpectrum RoadSpectrum::parse(const std::string& spec) {
   RoadSpectrum r;
   r.name_ = spec;
   if (spec == "gravel") {
     r.kind_ = Kind::Power;
-    r.coefficient_ = 4.4e-6;
-    r.waviness_ = 2.1;
+    r.coefficient_ = gravel_coefficient_m3;
+    r.waviness_ = gravel_waviness;
     r.n_ref_ = 1.0;
     r.description_ =
         "gravel road: Wong's 'highway with gravel' fit S(n) = 4.4e-6 n^-2.1 m^3 (the paper's measured PSD is "
@@ -23,11 +38,11 @@ RoadSpectrum RoadSpectrum::parse(const std::string& spec) {
   if (spec.rfind("iso8608:", 0) == 0 && spec.size() == 9 && spec[8] >= 'A' && spec[8] <= 'H') {
     const int k = spec[8] - 'A' + 1;
     r.kind_ = Kind::Power;
-    r.coefficient_ = std::pow(4.0, k + 1) * 1e-6;
-    r.waviness_ = 2.0;
-    r.n_ref_ = 0.1;
-    r.n_min_ = 0.011;
-    r.n_max_ = 2.83;
+    r.coefficient_ = std::pow(4.0, k + 1) * iso8608_gd_unit_m3;
+    r.waviness_ = iso8608_waviness;
+    r.n_ref_ = iso8608_n0_cycle_per_m;
+    r.n_min_ = iso8608_n_min_cycle_per_m;
+    r.n_max_ = iso8608_n_max_cycle_per_m;
     r.description_ = std::string("ISO 8608 class ") + spec[8] +
                      ": G_d(0.1) = " + format_number(r.coefficient_) +
                      " m^3 (geometric mean), w = 2, 0.011-2.83 cycle/m";
@@ -98,7 +113,7 @@ const char* coherence_name(Coherence c) {
 }
 
 double isotropic_coherence(double n, double b, double w) {
-  const double z = 2.0 * M_PI * n * b;
+  const double z = two_pi * n * b;
   if (z < 1e-12) return 1.0;
   if (z > 700.0) return 0.0;  // z^nu K_nu(z) ~ e^-z: below 1e-300 (and cyl_bessel_k would throw)
   const double nu = 0.5 * w;
@@ -148,7 +163,7 @@ void RoadInputs::spectral_matrix(double f_hz, Eigen::MatrixXcd& s) const {
   if (s.rows() != n || s.cols() != n) s.resize(n, n);
   const double g = spectrum_.temporal_psd(f_hz, speed_);
   const double gamma01 = track_coherence(f_hz);
-  const double w = 2.0 * M_PI * f_hz;
+  const double w = two_pi * f_hz;
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < n; ++k) {
       const double gamma = track_of_[i] == track_of_[k] ? 1.0 : gamma01;

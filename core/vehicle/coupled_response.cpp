@@ -5,6 +5,8 @@
 #include <cmath>
 #include <map>
 
+#include <hydronet/base/constants.hpp>
+
 namespace hydronet {
 
 CoupledResponse::CoupledResponse(const SystemModel& system) : sys_(system) {
@@ -45,7 +47,7 @@ void check_finite(const Eigen::MatrixXcd& x, cplx s) {
   // shows up as non-finite values.
   if (!x.allFinite())
     throw SingularError(
-        "the vehicle's dynamic stiffness is singular at f = " + format_number(std::abs(s) / (2 * M_PI)) +
+        "the vehicle's dynamic stiffness is singular at f = " + format_number(std::abs(s) / two_pi) +
         " Hz (a DOF that no spring, damper, mass or strut acts on?)");
 }
 }  // namespace
@@ -156,7 +158,7 @@ void MonolithicResponse::compute(cplx s, Eigen::MatrixXcd& x) {
   const FactorStatus st = solver_->factor(values_.data());
   if (!st.ok)
     throw SingularError("the coupled vehicle-network system is singular at f = " +
-                        format_number(std::abs(s) / (2 * M_PI)) + " Hz");
+                        format_number(std::abs(s) / two_pi) + " Hz");
   const int nt = pattern_.n;
   const int nr = static_cast<int>(v.road_inputs.size());
   std::fill(rhs_.begin(), rhs_.end(), cplx(0.0));
