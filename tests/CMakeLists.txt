@@ -1,18 +1,35 @@
-# One GoogleTest executable for the whole suite; every tests/**/*_test.cpp is in it.
+# Test executables, chosen by file name (globbed: a new file is picked up by
+# the right one at the next build):
+#   hydronet_cli_tests    tests that run the hydronet executable: every file
+#                         under tests/cli/ and every tests/**/*_cli_test.cpp.
+#                         Only these see test::run_cli (HYDRONET_CLI defined).
+#   hydronet_tests        library tests: every other tests/**/*_test.cpp. They
+#                         call the library only; a run_cli call does not compile.
+#   hydronet_alloc_tests  tests/alloc/ (malloc interposed for the whole process).
+# A file that needs both a library check and a CLI check is two files:
+# NAME_test.cpp and NAME_cli_test.cpp (shared helpers in a header beside them).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB_RECURSE HYDRONET_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-list(FILTER HYDRONET_TEST_SOURCES EXCLUDE REGEX "/alloc/")  # its own executable, below
-add_executable(hydronet_tests ${HYDRONET_TEST_SOURCES} support/test_support.cpp)
-target_link_libraries(hydronet_tests PRIVATE hydronet::hydronet GTest::gtest GTest::gtest_main
-  hydronet_warnings)
-target_include_directories(hydronet_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(hydronet_tests PRIVATE
-  HYDRONET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  HYDRONET_CLI="$<TARGET_FILE:hydronet>")
-add_dependencies(hydronet_tests hydronet)
-gtest_discover_tests(hydronet_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+file(GLOB_RECURSE HYDRONET_LIBRARY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+file(GLOB_RECURSE HYDRONET_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_cli_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+list(REMOVE_DUPLICATES HYDRONET_CLI_TEST_SOURCES)
+list(REMOVE_ITEM HYDRONET_LIBRARY_TEST_SOURCES ${HYDRONET_CLI_TEST_SOURCES})
+list(FILTER HYDRONET_LIBRARY_TEST_SOURCES EXCLUDE REGEX "/alloc/")  # its own executable, below
+
+function(hydronet_add_gtest_executable target)
+  add_executable(${target} ${ARGN} support/test_support.cpp)
+  target_link_libraries(${target} PRIVATE hydronet::hydronet GTest::gtest GTest::gtest_main hydronet_warnings)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE HYDRONET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+hydronet_add_gtest_executable(hydronet_tests ${HYDRONET_LIBRARY_TEST_SOURCES})
+hydronet_add_gtest_executable(hydronet_cli_tests ${HYDRONET_CLI_TEST_SOURCES})
+target_compile_definitions(hydronet_cli_tests PRIVATE HYDRONET_CLI="$<TARGET_FILE:hydronet>")
+add_dependencies(hydronet_cli_tests hydronet)
 
 # Every shipped netlist validates against the generated JSON Schema.
 file(GLOB HYDRONET_SHIPPED_NETLISTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/netlists/circuits/*.json
@@ -74,3 +91,13 @@ set_tests_properties(examples.design_sweep PROPERTIES PASS_REGULAR_EXPRESSION "b
 # planted upward include that the check must report.
 add_test(NAME layers.include_graph COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR})
 add_test(NAME layers.planted_violation COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py --self-test)
+
+# Style: every tracked C++ file as clang-format writes it, and a mis-formatted
+# snippet that the check must report.
+find_program(HYDRONET_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(HYDRONET_CLANG_FORMAT)
+  add_test(NAME style.clang_format COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
+  add_test(NAME style.clang_format_self_test COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh --self-test)
+  set_tests_properties(style.clang_format style.clang_format_self_test PROPERTIES
+    ENVIRONMENT "CLANG_FORMAT=${HYDRONET_CLANG_FORMAT}")
+endif()

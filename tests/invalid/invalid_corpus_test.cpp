@@ -5,94 +5,32 @@
 // tests/invalid/includes/ and are not cases themselves.
 //
 // Each case is checked twice:
-//  * CLI: `hydronet check FILE` exits 2, prints every expected line on stderr,
-//    never "internal error"; `hydronet impedance FILE ... --json OUT` also
-//    exits 2 and leaves no OUT behind.
-//  * library: Netlist::load + build(default_registry()) throws InputError
-//    whose text holds the same lines, and the CLI prints the same diagnostics.
+//  * library (here): Netlist::load + build(default_registry()) throws
+//    InputError whose text holds the expected lines, one diagnostic per line;
+//  * CLI (invalid_corpus_cli_test.cpp): `hydronet check FILE` exits 2 and
+//    prints the same diagnostics; `hydronet impedance FILE ... --json OUT`
+//    also exits 2 and leaves no OUT behind.
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <hydronet/base/diagnostics.hpp>
 #include <hydronet/components/register.hpp>
 #include <hydronet/network/netlist.hpp>
+#include "invalid/invalid_corpus.hpp"
 #include "support/test_support.hpp"
 
 namespace hydronet::test {
 namespace {
 
-namespace fs = std::filesystem;
-
-std::string corpus_dir() { return source_path("tests/invalid"); }
-
-std::vector<std::string> case_names() {
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(corpus_dir(), ec))
-    if (e.is_regular_file() && e.path().extension() == ".json") names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty()) out.push_back(line);
-  return out;
-}
-
-std::vector<std::string> expected_lines(const std::string& name) {
-  std::ifstream in(corpus_dir() + "/" + name + ".expected");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return lines_of(ss.str());
-}
-
-// True when `needle` lies within a single line of `text`.
-bool in_one_line(const std::string& text, const std::string& needle) {
-  for (const auto& line : lines_of(text))
-    if (line.find(needle) != std::string::npos) return true;
-  return false;
-}
-
-class InvalidCorpus : public ::testing::TestWithParam<std::string> {
- protected:
-  std::string path() const { return corpus_dir() + "/" + GetParam() + ".json"; }
-};
+using namespace invalid_corpus;
 
 TEST_P(InvalidCorpus, HasExpectations) {
   const auto expected = expected_lines(GetParam());
   EXPECT_FALSE(expected.empty()) << GetParam() << ".expected is missing or empty";
-}
-
-TEST_P(InvalidCorpus, CliCheckReportsEveryExpectedDiagnostic) {
-  const CliResult r = run_cli({"check", path()});
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
-  EXPECT_EQ(r.out.find(": OK"), std::string::npos) << r.out;
-  EXPECT_NE(r.err.find("hydronet: error: "), std::string::npos) << r.err;
-  for (const auto& line : expected_lines(GetParam()))
-    EXPECT_TRUE(in_one_line(r.err, line)) << "missing: " << line << "\nstderr:\n" << r.err;
-}
-
-TEST_P(InvalidCorpus, CliAnalysisFailsAndLeavesNoOutputFile) {
-  const std::string out = write_temp("invalid_corpus/" + GetParam() + ".out.json", "");
-  fs::remove(out);
-  const CliResult r =
-      run_cli({"impedance", path(), "--ports", "chamber", "--freq-hz", "1,10", "--json", out});
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(out)) << out;
-  EXPECT_FALSE(fs::exists(out + ".tmp-hydronet")) << out;
 }
 
 TEST_P(InvalidCorpus, LibraryThrowsInputErrorWithTheSameDiagnostics) {
@@ -113,19 +51,8 @@ TEST_P(InvalidCorpus, LibraryThrowsInputErrorWithTheSameDiagnostics) {
   ASSERT_FALSE(diags.empty());
   for (const auto& line : expected_lines(GetParam()))
     EXPECT_TRUE(in_one_line(what, line)) << "missing: " << line << "\nwhat():\n" << what;
-  // One diagnostic is one line, and the CLI prints exactly these.
-  const CliResult r = run_cli({"check", path()});
-  for (const auto& d : diags) {
-    EXPECT_EQ(d.str().find('\n'), std::string::npos) << d.str();
-    EXPECT_NE(r.err.find(d.str()), std::string::npos) << d.str() << "\nstderr:\n" << r.err;
-  }
-}
-
-std::string case_label(const ::testing::TestParamInfo<std::string>& info) {
-  std::string s = info.param;
-  for (char& c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return s;
+  // One diagnostic is one line (the CLI prints exactly these: the CLI test).
+  for (const auto& d : diags) EXPECT_EQ(d.str().find('\n'), std::string::npos) << d.str();
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, InvalidCorpus, ::testing::ValuesIn(case_names()), case_label);

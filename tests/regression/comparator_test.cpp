@@ -1,19 +1,16 @@
-// The golden-result comparator and the regress workflow. Oracles: the
-// tolerance rule |a - b| <= absolute + relative max(|b|, zero_floor) evaluated
-// by hand at the boundary, sha256sum's digests, and golden files edited on purpose.
+// The golden-result comparator. Oracles: the tolerance rule |a - b| <=
+// absolute + relative max(|b|, zero_floor) evaluated by hand at the boundary and
+// sha256sum's digests. The regress workflow through the CLI:
+// regress_workflow_cli_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 
 #include <nlohmann/json.hpp>
 
 #include <hydronet/analysis/regression.hpp>
 #include <hydronet/base/sha256.hpp>
-#include <hydronet/components/register.hpp>
-#include "support/test_support.hpp"
 
 namespace hydronet {
 namespace {
@@ -105,56 +102,6 @@ TEST(RegressionComparator, Sha256MatchesKnownDigests) {
   EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
   EXPECT_EQ(sha256_hex(std::string(1000, 'a')),
             "41edece42d63e8d9bf515a9ba6932e1c20cbc9f5a5d134645adb5db1b9737ea3");
-}
-
-// A golden workflow in a scratch folder: write with --update, pass, edit an
-// expected value beyond its tolerance (fail, exit 3), change the netlist
-// without changing its physics (stale, exit 4).
-TEST(RegressionWorkflow, UpdatePassFailStale) {
-  namespace fs = std::filesystem;
-  const std::string net = test::write_temp("golden_wf/net.json", R"({
-    "fluid": {"density": 870, "kinematic_viscosity": 3.2e-5, "bulk_modulus": 1.1e9},
-    "components": [{"name": "v", "type": "Valve", "ports": {"a": "p", "b": "tank"}, "params": {"loss_coefficient": 2e9}}]})");
-  const std::string golden = test::write_temp("golden_wf/net.golden.json", R"({"cases": [
-    {"name": "valve", "analysis": "impedance", "input": "net.json",
-     "options": {"ports": ["p"], "freq_hz": [1, 10]}, "tolerance": {"relative": 1e-9}}]})");
-  auto r = test::run_cli({"regress", "--update", golden});
-  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  json doc = json::parse(std::ifstream(golden));
-  ASSERT_NEAR(doc["cases"][0]["expected"]["impedance"][0][0][0][0].get<double>(), 2e9, 2e9 * 1e-12);  // Z = R
-  EXPECT_EQ(doc["cases"][0]["inputs_sha256"]["net.json"].get<std::string>(), sha256_file(net));
-  r = test::run_cli({"regress", golden});
-  EXPECT_EQ(r.exit_code, 0) << r.out;
-  // An expected value outside its tolerance: a failure of physics, exit 3.
-  doc["cases"][0]["expected"]["impedance"][1][0][0][0] = 2e9 * (1 + 2e-9);
-  std::ofstream(golden) << doc.dump();
-  r = test::run_cli({"regress", golden});
-  EXPECT_EQ(r.exit_code, 3) << r.out;
-  EXPECT_NE(r.out.find("FAIL"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("f = 10 Hz, Z(p,p)"), std::string::npos) << r.out;
-  // Back in tolerance, but the netlist file changed (a description added): stale, exit 4.
-  doc["cases"][0]["expected"]["impedance"][1][0][0][0] =
-      json::parse(std::ifstream(golden))["cases"][0]["expected"]["impedance"][0][0][0][0];
-  std::ofstream(golden) << doc.dump();
-  std::string text;
-  {
-    std::ifstream in(net);
-    text.assign(std::istreambuf_iterator<char>(in), {});
-  }
-  std::ofstream(net) << text.substr(0, text.find('{') + 1) << "\"description\": \"edited\","
-                     << text.substr(text.find('{') + 1);
-  r = test::run_cli({"regress", golden});
-  EXPECT_EQ(r.exit_code, 4) << r.out;
-  EXPECT_NE(r.out.find("STALE"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("input changed since the golden values were written: net.json"), std::string::npos)
-      << r.out;
-  // Bad input: exit 2.
-  const std::string bad = test::write_temp(
-      "golden_wf/bad.golden.json",
-      R"({"cases": [{"name": "x", "analysis": "impedance", "input": "net.json", "expectd": {}}]})");
-  r = test::run_cli({"regress", bad});
-  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
-  EXPECT_NE(r.err.find("expectd: unknown key (did you mean 'expected'?)"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -40,17 +40,6 @@ std::string temp_dir() {
   return dir;
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'')
-      out += "'\\''";
-    else
-      out += c;
-  }
-  return out + "'";
-}
-
 }  // namespace
 
 std::string slurp(const std::string& path) {
@@ -75,6 +64,21 @@ std::string write_temp(const std::string& name, const std::string& text) {
   return path;
 }
 
+#ifdef HYDRONET_CLI
+namespace {
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
+  }
+  return out + "'";
+}
+
+}  // namespace
+
 CliResult run_cli(const std::vector<std::string>& args) {
   static int counter = 0;
   const std::string base = temp_dir() + "/cli" + std::to_string(counter++);
@@ -88,6 +92,7 @@ CliResult run_cli(const std::vector<std::string>& args) {
   r.err = slurp(base + ".err");
   return r;
 }
+#endif
 
 std::string num(double v) {
   char buf[32];

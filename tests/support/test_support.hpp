@@ -19,6 +19,9 @@ std::string source_path(const std::string& relative);
 // "fluid": a standard oil (rho 870, nu 3.2e-5, beta 1.1e9) is added.
 Network build_text(const std::string& json_text, const std::vector<std::string>& sets = {});
 
+#ifdef HYDRONET_CLI
+// Only in the CLI test executable (tests/CMakeLists.txt): a library test that
+// runs the hydronet executable does not compile; name it *_cli_test.cpp.
 struct CliResult {
   int exit_code = -1;
   std::string out;
@@ -26,6 +29,7 @@ struct CliResult {
 };
 // Runs the hydronet executable with the given arguments (each shell-quoted).
 CliResult run_cli(const std::vector<std::string>& args);
+#endif
 
 // Writes text to a fresh file under the test temp dir; returns its path.
 std::string write_temp(const std::string& name, const std::string& text);
