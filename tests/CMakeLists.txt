@@ -101,3 +101,12 @@ if(HYDRONET_CLANG_FORMAT)
   set_tests_properties(style.clang_format style.clang_format_self_test PROPERTIES
     ENVIRONMENT "CLANG_FORMAT=${HYDRONET_CLANG_FORMAT}")
 endif()
+
+# clang-tidy over the whole library (tools/tidy.sh) as a ctest, off by default:
+# about 7 CPU-minutes (14 minutes on a shared 2-core machine), so .ci/run checks
+# core/base and core/network only. -DHYDRONET_TIDY_TEST=ON before a merge.
+option(HYDRONET_TIDY_TEST "ctest style.clang_tidy: clang-tidy over core/ and components/" OFF)
+if(HYDRONET_TIDY_TEST)
+  add_test(NAME style.clang_tidy COMMAND ${PROJECT_SOURCE_DIR}/tools/tidy.sh)
+  set_tests_properties(style.clang_tidy PROPERTIES ENVIRONMENT "BUILD_DIR=${PROJECT_BINARY_DIR}" TIMEOUT 3600)
+endif()
