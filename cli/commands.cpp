@@ -17,6 +17,7 @@
 #include <hydronet/network/ac_solver.hpp>
 #include <hydronet/network/netlist.hpp>
 #include <hydronet/network/reference_docs.hpp>
+#include <hydronet/vehicle/vehicle.hpp>
 
 namespace hydronet::cli {
 
@@ -49,7 +50,11 @@ Commands::Commands(CLI::App& app) {
   components_ = app.add_subcommand("components", "List component types, or print the generated reference");
   auto* md = components_->add_flag("--markdown", markdown_, "Print docs/components.md");
   auto* sc = components_->add_flag("--schema", schema_, "Print docs/netlist.schema.json");
-  md->excludes(sc);
+  auto* vs = components_->add_flag("--vehicle-schema", "Print docs/vehicle.schema.json");
+  auto* ss = components_->add_flag("--system-schema", "Print docs/system.schema.json");
+  md->excludes(sc)->excludes(vs)->excludes(ss);
+  sc->excludes(vs)->excludes(ss);
+  vs->excludes(ss);
   add_system_commands(app);
   add_design_commands(app);
   add_response_command(app);
@@ -222,6 +227,14 @@ int Commands::run_components() {
   }
   if (schema_) {
     std::cout << netlist_schema(reg).dump(2) << "\n";
+    return 0;
+  }
+  if (components_->count("--vehicle-schema")) {
+    std::cout << vehicle_schema().dump(2) << "\n";
+    return 0;
+  }
+  if (components_->count("--system-schema")) {
+    std::cout << system_schema().dump(2) << "\n";
     return 0;
   }
   for (const auto& kv : reg.types()) std::printf("%-16s %s\n", kv.first.c_str(), kv.second.summary.c_str());

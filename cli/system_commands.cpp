@@ -240,7 +240,7 @@ int Commands::run_stiffness() {
   solve_all(system_, [&] { res = added_mode_stiffness(model, freqs); });
   // The same projection in the paper's lumped incompressible limit, beside its closed forms.
   BuildOptions limit_opts;
-  limit_opts.incompressible_limit = true;
+  limit_opts.rigid_fluid = true;
   const SystemModel limit = sys.build(default_registry(), limit_opts);
   std::vector<ModeStiffnessResult> lim;
   solve_all(system_, [&] { lim = added_mode_stiffness(limit, freqs); });

@@ -1,28 +1,41 @@
 #include <hydronet/components/register.hpp>
 
-#include <hydronet/components/hydraulic/hydraulic.hpp>
-#include <hydronet/components/transducers/transducers.hpp>
+#include <cstring>
 
 namespace hydronet {
 
-void register_hydraulic_components(Registry& registry) {
-  registry.add(accumulator_type());
-  registry.add(flow_source_type());
-  registry.add(inertance_type());
-  registry.add(orifice_type());
-  registry.add(pipe_type());
-  registry.add(pressure_source_type());
-  registry.add(valve_type());
-  registry.add(volume_type());
+// Each listed file defines its type's declaration.
+#define HYDRONET_COMPONENT(group, stem) ComponentType stem##_type();
+#include <component_list.inc>
+#undef HYDRONET_COMPONENT
+
+namespace {
+
+// Adds the listed types of one group (the source folder: "hydraulic", ...).
+void register_group(Registry& registry, const char* wanted) {
+#define HYDRONET_COMPONENT(group, stem) \
+  if (std::strcmp(#group, wanted) == 0) registry.add(stem##_type());
+#include <component_list.inc>
+#undef HYDRONET_COMPONENT
 }
 
-void register_transducer_components(Registry& registry) { registry.add(cylinder_type()); }
+// Every listed type, whatever its folder.
+void register_all(Registry& registry) {
+#define HYDRONET_COMPONENT(group, stem) registry.add(stem##_type());
+#include <component_list.inc>
+#undef HYDRONET_COMPONENT
+}
+
+}  // namespace
+
+void register_hydraulic_components(Registry& registry) { register_group(registry, "hydraulic"); }
+
+void register_transducer_components(Registry& registry) { register_group(registry, "transducers"); }
 
 const Registry& default_registry() {
   static const Registry registry = [] {
     Registry r;
-    register_hydraulic_components(r);
-    register_transducer_components(r);
+    register_all(r);
     return r;
   }();
   return registry;

@@ -20,6 +20,16 @@ file(GLOB HYDRONET_SHIPPED_NETLISTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/netl
 add_test(NAME schema.shipped_netlists
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_schema.py
           ${PROJECT_SOURCE_DIR}/docs/netlist.schema.json ${HYDRONET_SHIPPED_NETLISTS})
+# The same for vehicle and system files (schemas generated from the body-kind
+# declarations; tests/core/reference_docs_test.cpp checks they are current).
+file(GLOB HYDRONET_SHIPPED_VEHICLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/netlists/vehicles/*.json)
+file(GLOB HYDRONET_SHIPPED_SYSTEMS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/netlists/systems/*.json)
+add_test(NAME schema.shipped_vehicles
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_schema.py
+          ${PROJECT_SOURCE_DIR}/docs/vehicle.schema.json ${HYDRONET_SHIPPED_VEHICLES})
+add_test(NAME schema.shipped_systems
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_schema.py
+          ${PROJECT_SOURCE_DIR}/docs/system.schema.json ${HYDRONET_SHIPPED_SYSTEMS})
 
 # The examples run as a user would run them.
 add_test(NAME examples.port_impedance

@@ -1,16 +1,20 @@
-// FlowSource — ideal flow source for test rigs.
-//
-//    a o--->(  Q  )--->o b      delivers the phasor flow Q [m^3 s^-1] out of
-//                               port b into node b, drawing it from node a
-//
-// Excitation only: with sources zeroed (impedance analyses) it is an open circuit.
+// FlowSource — ideal flow source for test rigs. Model and signs: kEquations
+// below (also docs/components.md).
 #include <cmath>
 
-#include <hydronet/components/hydraulic/hydraulic.hpp>
+#include <hydronet/network/registry.hpp>
 
 namespace hydronet {
 
 namespace {
+
+constexpr const char* kEquations = R"(
+   a o--->(  Q  )--->o b      Q = flow e^(j phase) [m^3 s^-1]
+
+Injects the phasor flow Q into node b and draws it from node a. Excitation
+only: with sources zeroed (port impedance) it is an open circuit.
+)";
+
 class FlowSource final : public LumpedComponent {
  public:
   FlowSource(std::string name, cplx flow) : LumpedComponent("FlowSource", std::move(name)), q_(flow) {}
@@ -28,28 +32,22 @@ class FlowSource final : public LumpedComponent {
 
  private:
   cplx q_;
-  int a_ = -1, b_ = -1;
+  int a_ = -1, b_ = -1;  // right-hand-side rows of the ports (no matrix entries)
 };
+
 }  // namespace
 
 ComponentType flow_source_type() {
-  ComponentType t;
-  t.name = "FlowSource";
-  t.summary = "Ideal flow source (test rigs): flow Q from a through the source into b";
-  t.equations =
-      "Injects Q = flow e^(j phase) into node b and draws it from node a. Open circuit "
-      "when sources are zeroed (port impedance).";
-  t.ports = {{"a", Domain::Hydraulic, "node the flow is drawn from (often tank)"},
-             {"b", Domain::Hydraulic, "node the flow is delivered to"}};
-  t.params = {
-      ParamSpec::real("flow", "m^3 s^-1", "Flow amplitude Q"),
-      ParamSpec::real("phase_deg", "deg", "Phase of the flow phasor").with_default(0.0),
-  };
-  t.create = [](ComponentContext& ctx) -> std::unique_ptr<Component> {
-    const double ph = ctx.params().real("phase_deg") * M_PI / 180.0;
-    return std::make_unique<FlowSource>(ctx.name(), std::polar(ctx.params().real("flow"), ph));
-  };
-  return t;
+  TypeDecl t("FlowSource", "Ideal flow source (test rigs): flow Q from a through the source into b",
+             kEquations);
+  t.port("a", Domain::Hydraulic, "node the flow is drawn from (often tank)")
+      .port("b", Domain::Hydraulic, "node the flow is delivered to");
+  const Param<double> flow = t.real("flow", "m^3 s^-1", "Flow amplitude Q");
+  const Param<double> phase = t.real("phase_deg", "deg", "Phase of the flow phasor").with_default(0.0);
+  return t.done([=](ComponentContext& ctx) -> std::unique_ptr<Component> {
+    const double ph = ctx.params()[phase] * M_PI / 180.0;
+    return std::make_unique<FlowSource>(ctx.name(), std::polar(ctx.params()[flow], ph));
+  });
 }
 
 }  // namespace hydronet

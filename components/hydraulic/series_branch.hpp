@@ -18,27 +18,23 @@ class SeriesBranch : public LumpedComponent {
   double inertance() const { return l_; }   // L [kg m^-4] = [Pa s^2 m^-3]
 
   void setup(SetupContext& ctx) override {
-    const int a = ctx.port(0), b = ctx.port(1);
-    q_ = ctx.add_unknown("q", UnknownKind::Flow);
-    e_aq_ = ctx.entry(a, q_);
-    e_bq_ = ctx.entry(b, q_);
-    e_qa_ = ctx.entry(q_, a);
-    e_qb_ = ctx.entry(q_, b);
-    e_qq_ = ctx.entry(q_, q_);
+    const int q = ctx.add_unknown("q", UnknownKind::Flow);
+    e_.reserve(ctx, {ctx.port(0), ctx.port(1), q}, {{kA, kQ}, {kB, kQ}, {kQ, kA}, {kQ, kB}, {kQ, kQ}});
   }
   bool stamp_gc(GCStamp& out) const override {
-    out.g(e_aq_, 1.0);
-    out.g(e_bq_, -1.0);
-    out.g(e_qa_, 1.0);
-    out.g(e_qb_, -1.0);
-    out.g(e_qq_, -r_);
-    out.c(e_qq_, -l_);
+    out.g(e_(kA, kQ), 1.0);
+    out.g(e_(kB, kQ), -1.0);
+    out.g(e_(kQ, kA), 1.0);
+    out.g(e_(kQ, kB), -1.0);
+    out.g(e_(kQ, kQ), -r_);
+    out.c(e_(kQ, kQ), -l_);
     return true;
   }
 
  private:
+  enum : std::size_t { kA, kB, kQ };  // local unknowns: ports a, b, then the flow q
   double r_, l_;
-  int q_ = -1, e_aq_ = -1, e_bq_ = -1, e_qa_ = -1, e_qb_ = -1, e_qq_ = -1;
+  LocalEntries<3> e_;
 };
 
 }  // namespace hydronet

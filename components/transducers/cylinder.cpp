@@ -1,33 +1,37 @@
 // Cylinder — double-acting hydraulic cylinder between a body and an axle.
-//
-//        body
-//   ======[ head ]======        strut compression delta [m]: positive when
-//   |   top chamber    |        the strut shortens (body toward axle)
-//   |==== piston ======|        force f [N]: positive when it pushes body and
-//   |  bottom chamber  |        axle apart (resists compression)
-//   ======[  rod   ]====        top = the chamber that SHRINKS on compression:
-//          axle                 dV_top = -S_top delta, dV_bottom = +S_bottom delta
-//
-//   q_top    = s (V_top/beta) p_top       - s S_top delta    + G_L (p_top - p_bottom)
-//   q_bottom = s (V_bottom/beta) p_bottom + s S_bottom delta + G_L (p_bottom - p_top)
-//   f        = S_top p_top - S_bottom p_bottom + s c_f delta
-// q = flow INTO the cylinder at each hydraulic port [m^3 s^-1]; p gauge [Pa];
-// G_L cross-piston leakage [m^3 s^-1 Pa^-1]; c_f friction damping [N s m^-1].
-// installation "rod_down": the rod leaves through the bottom, so the top
-// chamber is the full bore; "rod_up": the top chamber is the annulus.
-// (Ding et al. 2016 eq. 7; modelling-notes 1.8.) The mechanical port is a
-// node of the Mechanical domain: its row is the force balance.
+// Model and signs: kEquations below (also docs/components.md).
 #include <cmath>
 
-#include <hydronet/components/transducers/transducers.hpp>
+#include <hydronet/network/registry.hpp>
 
 namespace hydronet {
 
 namespace {
-class Cylinder final : public LumpedComponent, public StrutActuator {
+
+constexpr const char* kEquations = R"(
+       body
+  ======[ head ]======        strut compression delta [m]: positive when
+  |   top chamber    |        the strut shortens (body toward axle)
+  |==== piston ======|        force f [N]: positive when it pushes body and
+  |  bottom chamber  |        axle apart (resists compression)
+  ======[  rod   ]====        top = the chamber that SHRINKS on compression:
+         axle                 dV_top = -S_top delta, dV_bottom = +S_bottom delta
+
+  q_top    = s (V_top/beta) p_top       - s S_top delta    + G_L (p_top - p_bottom)
+  q_bottom = s (V_bottom/beta) p_bottom + s S_bottom delta + G_L (p_bottom - p_top)
+  f        = S_top p_top - S_bottom p_bottom + s c_f delta
+q = flow INTO the cylinder at each hydraulic port [m^3 s^-1]; p gauge [Pa];
+G_L cross-piston leakage [m^3 s^-1 Pa^-1]; c_f friction damping [N s m^-1].
+Areas: area_top and area_bottom, or bore_diameter, rod_diameter and
+installation: "rod_down": the rod leaves through the bottom, so the top
+chamber is the full bore; "rod_up": the top chamber is the annulus.
+(Ding et al. 2016 eq. 7; modelling-notes 1.8.) The mechanical port is a node
+of the Mechanical domain: its row is the force balance. rigid_fluid: no
+chamber compliance.
+)";
+
+class Cylinder final : public LumpedComponent {
  public:
-  double area_top() const override { return st_; }
-  double area_bottom() const override { return sb_; }
   Cylinder(std::string name, double s_top, double s_bottom, double c_top, double c_bottom, double leak,
            double friction)
       : LumpedComponent("Cylinder", std::move(name)),
@@ -37,138 +41,122 @@ class Cylinder final : public LumpedComponent, public StrutActuator {
         cb_(c_bottom),
         gl_(leak),
         cf_(friction) {}
-  void setup(SetupContext& ctx) override {
-    const int t = ctx.port(0), b = ctx.port(1), d = ctx.port(2);
-    tt_ = ctx.entry(t, t);
-    bb_ = ctx.entry(b, b);
-    tb_ = ctx.entry(t, b);
-    bt_ = ctx.entry(b, t);
-    td_ = ctx.entry(t, d);
-    bd_ = ctx.entry(b, d);
-    dt_ = ctx.entry(d, t);
-    db_ = ctx.entry(d, b);
-    dd_ = ctx.entry(d, d);
-  }
+  void setup(SetupContext& ctx) override { e_.reserve_all(ctx, {ctx.port(kT), ctx.port(kB), ctx.port(kD)}); }
   bool stamp_gc(GCStamp& out) const override {
-    out.c(tt_, ct_);
-    out.c(bb_, cb_);
-    out.g(tt_, gl_);
-    out.g(bb_, gl_);
-    out.g(tb_, -gl_);
-    out.g(bt_, -gl_);
-    out.c(td_, -st_);
-    out.c(bd_, sb_);
-    out.g(dt_, st_);
-    out.g(db_, -sb_);
-    out.c(dd_, cf_);
+    out.c(e_(kT, kT), ct_);
+    out.c(e_(kB, kB), cb_);
+    out.g(e_(kT, kT), gl_);
+    out.g(e_(kB, kB), gl_);
+    out.g(e_(kT, kB), -gl_);
+    out.g(e_(kB, kT), -gl_);
+    out.c(e_(kT, kD), -st_);
+    out.c(e_(kB, kD), sb_);
+    out.g(e_(kD, kT), st_);
+    out.g(e_(kD, kB), -sb_);
+    out.c(e_(kD, kD), cf_);
     return true;
   }
   Topology topology() const override { return {true, ct_ > 0.0 || cb_ > 0.0}; }
+  std::vector<PistonArea> piston_areas(std::size_t port) const override {
+    if (port != kD) return {};
+    return {{kT, st_}, {kB, -sb_}};
+  }
 
  private:
+  enum : std::size_t { kT, kB, kD };  // ports in declaration order: top, bottom, strut
   double st_, sb_, ct_, cb_, gl_, cf_;
-  int tt_ = -1, bb_ = -1, tb_ = -1, bt_ = -1, td_ = -1, bd_ = -1, dt_ = -1, db_ = -1, dd_ = -1;
+  LocalEntries<3> e_;
 };
-}  // namespace
 
-bool cylinder_areas(const ParamValues& p, double& s_top, double& s_bottom, std::string& problem,
-                    std::string& param) {
-  const bool by_area = p.given("area_top") || p.given("area_bottom");
-  const bool by_bore = p.given("bore_diameter") || p.given("rod_diameter") || p.given("installation");
+struct CylinderParams {
+  Param<double> area_top, area_bottom, bore, rod;
+  Param<std::string> installation;
+  Param<double> dead_top, dead_bottom, bulk_modulus, leakage, friction;
+};
+
+// Chamber areas S_top, S_bottom [m^2] from either form of the parameters;
+// false after reporting the problem.
+bool cylinder_areas(const CylinderParams& d, ComponentContext& ctx, double& s_top, double& s_bottom) {
+  const ParamValues& p = ctx.params();
+  const std::string areas = d.area_top.name() + " and " + d.area_bottom.name();
+  const std::string bore = d.bore.name() + ", " + d.rod.name() + " and " + d.installation.name();
+  const bool by_area = p.given(d.area_top) || p.given(d.area_bottom);
+  const bool by_bore = p.given(d.bore) || p.given(d.rod) || p.given(d.installation);
   if (by_area == by_bore) {
-    param = "";
-    problem = by_area ? "give either area_top and area_bottom, or bore_diameter, rod_diameter and "
-                        "installation, not both"
-                      : "give area_top and area_bottom, or bore_diameter, rod_diameter and installation";
+    ctx.error("", by_area ? "give either " + areas + ", or " + bore + ", not both"
+                          : "give " + areas + ", or " + bore);
     return false;
   }
   if (by_area) {
-    if (!p.given("area_top") || !p.given("area_bottom")) {
-      param = "";
-      problem = "give both area_top and area_bottom";
+    if (!p.given(d.area_top) || !p.given(d.area_bottom)) {
+      ctx.error("", "give both " + areas);
       return false;
     }
-    s_top = p.real("area_top");
-    s_bottom = p.real("area_bottom");
+    s_top = p[d.area_top];
+    s_bottom = p[d.area_bottom];
     return true;
   }
-  if (!p.given("bore_diameter") || !p.given("rod_diameter") || !p.given("installation")) {
-    param = "";
-    problem = "give all of bore_diameter, rod_diameter and installation";
+  if (!p.given(d.bore) || !p.given(d.rod) || !p.given(d.installation)) {
+    ctx.error("", "give all of " + bore);
     return false;
   }
-  const double d = p.real("bore_diameter"), r = p.real("rod_diameter");
-  if (!(r < d)) {
-    param = "rod_diameter";
-    problem =
-        p.show("rod_diameter") + " violates rod_diameter < bore_diameter (" + p.show("bore_diameter") + ")";
+  const double dia = p[d.bore], r = p[d.rod];
+  if (!(r < dia)) {
+    ctx.error(d.rod, p.show(d.rod) + " violates " + d.rod.name() + " < " + d.bore.name() + " (" +
+                         p.show(d.bore) + ")");
     return false;
   }
-  const double full = M_PI * d * d / 4.0, annulus = M_PI * (d * d - r * r) / 4.0;
-  const bool rod_down = p.choice("installation") == "rod_down";
+  const double full = M_PI * dia * dia / 4.0, annulus = M_PI * (dia * dia - r * r) / 4.0;
+  const bool rod_down = p[d.installation] == "rod_down";
   s_top = rod_down ? full : annulus;
   s_bottom = rod_down ? annulus : full;
   return true;
 }
 
+std::unique_ptr<Component> make_cylinder(const CylinderParams& d, ComponentContext& ctx) {
+  double st = 0, sb = 0;
+  if (!cylinder_areas(d, ctx, st, sb)) return nullptr;
+  const ParamValues& p = ctx.params();
+  const double beta = p.given(d.bulk_modulus) ? p[d.bulk_modulus] : ctx.fluid().effective_bulk_modulus();
+  const double keep = ctx.options().rigid_fluid ? 0.0 : 1.0;
+  const bool lossless = ctx.options().lossless;
+  return std::make_unique<Cylinder>(ctx.name(), st, sb, keep * p[d.dead_top] / beta,
+                                    keep * p[d.dead_bottom] / beta, lossless ? 0.0 : p[d.leakage],
+                                    lossless ? 0.0 : p[d.friction]);
+}
+
+}  // namespace
+
 ComponentType cylinder_type() {
-  ComponentType t;
-  t.name = "Cylinder";
-  t.summary = "Double-acting cylinder: hydraulic ports top, bottom; mechanical port strut";
-  t.equations =
-      "q_top = s(V_top/beta) p_top - s S_top delta + G_L(p_top - p_bottom); "
-      "q_bottom = s(V_bottom/beta) p_bottom + s S_bottom delta + G_L(p_bottom - p_top); "
-      "f = S_top p_top - S_bottom p_bottom + s c_f delta. delta: strut compression (positive when it "
-      "shortens); f pushes body and axle apart; top is the chamber that shrinks on compression. "
-      "rod_down: top = full bore, bottom = annulus; rod_up: the reverse.";
-  t.ports = {{"top", Domain::Hydraulic, "chamber that shrinks on compression"},
-             {"bottom", Domain::Hydraulic, "chamber that grows on compression"},
-             {"strut", Domain::Mechanical, "strut: compression delta [m], force f [N]"}};
-  t.params = {
-      ParamSpec::real("area_top", "m^2", "Piston area of the top chamber S_top").optional().greater_than(0),
-      ParamSpec::real("area_bottom", "m^2", "Piston area of the bottom chamber S_bottom")
-          .optional()
-          .greater_than(0),
-      ParamSpec::real("bore_diameter", "m", "Bore (with rod_diameter and installation)")
-          .optional()
-          .greater_than(0),
-      ParamSpec::real("rod_diameter", "m", "Rod diameter").optional().greater_than(0),
-      ParamSpec::choice("installation", {"rod_up", "rod_down"},
-                        "rod_down: top = full bore; rod_up: top = annulus")
-          .optional(),
-      ParamSpec::real("dead_volume_top", "m^3", "Fluid volume of the top chamber at the operating point")
-          .with_default(0.0)
-          .at_least(0),
-      ParamSpec::real("dead_volume_bottom", "m^3", "Fluid volume of the bottom chamber")
-          .with_default(0.0)
-          .at_least(0),
-      ParamSpec::real("bulk_modulus", "Pa", "Bulk modulus of the chamber fluid (default: the fluid's)")
-          .optional()
-          .greater_than(0),
-      ParamSpec::real("leakage_coefficient", "m^3 s^-1 Pa^-1", "Cross-piston leakage conductance G_L")
-          .with_default(0.0)
-          .at_least(0),
-      ParamSpec::real("friction_damping", "N s m^-1", "Viscous seal friction c_f")
-          .with_default(0.0)
-          .at_least(0),
-  };
-  t.create = [](ComponentContext& ctx) -> std::unique_ptr<Component> {
-    const ParamValues& p = ctx.params();
-    double st = 0, sb = 0;
-    std::string problem, param;
-    if (!cylinder_areas(p, st, sb, problem, param)) {
-      ctx.error(param, problem);
-      return nullptr;
-    }
-    const double beta =
-        p.given("bulk_modulus") ? p.real("bulk_modulus") : ctx.fluid().effective_bulk_modulus();
-    const double keep = ctx.options().incompressible_limit ? 0.0 : 1.0;
-    return std::make_unique<Cylinder>(ctx.name(), st, sb, keep * p.real("dead_volume_top") / beta,
-                                      keep * p.real("dead_volume_bottom") / beta,
-                                      ctx.options().lossless ? 0.0 : p.real("leakage_coefficient"),
-                                      ctx.options().lossless ? 0.0 : p.real("friction_damping"));
-  };
-  return t;
+  TypeDecl t("Cylinder", "Double-acting cylinder: hydraulic ports top, bottom; mechanical port strut",
+             kEquations);
+  t.port("top", Domain::Hydraulic, "chamber that shrinks on compression")
+      .port("bottom", Domain::Hydraulic, "chamber that grows on compression")
+      .port("strut", Domain::Mechanical, "strut: compression delta [m], force f [N]");
+  CylinderParams d;
+  d.area_top = t.real("area_top", "m^2", "Piston area of the top chamber S_top").optional().greater_than(0);
+  d.area_bottom =
+      t.real("area_bottom", "m^2", "Piston area of the bottom chamber S_bottom").optional().greater_than(0);
+  d.bore =
+      t.real("bore_diameter", "m", "Bore (with rod_diameter and installation)").optional().greater_than(0);
+  d.rod = t.real("rod_diameter", "m", "Rod diameter").optional().greater_than(0);
+  d.installation =
+      t.choice("installation", {"rod_up", "rod_down"}, "rod_down: top = full bore; rod_up: top = annulus")
+          .optional();
+  d.dead_top = t.real("dead_volume_top", "m^3", "Fluid volume of the top chamber at the operating point")
+                   .with_default(0.0)
+                   .at_least(0);
+  d.dead_bottom =
+      t.real("dead_volume_bottom", "m^3", "Fluid volume of the bottom chamber").with_default(0.0).at_least(0);
+  d.bulk_modulus = t.real("bulk_modulus", "Pa", "Bulk modulus of the chamber fluid (default: the fluid's)")
+                       .optional()
+                       .greater_than(0);
+  d.leakage = t.real("leakage_coefficient", "m^3 s^-1 Pa^-1", "Cross-piston leakage conductance G_L")
+                  .with_default(0.0)
+                  .at_least(0);
+  d.friction =
+      t.real("friction_damping", "N s m^-1", "Viscous seal friction c_f").with_default(0.0).at_least(0);
+  return t.done([d](ComponentContext& ctx) { return make_cylinder(d, ctx); });
 }
 
 }  // namespace hydronet

@@ -16,7 +16,7 @@ AccumulatorDesign accumulator_design(double pp, double vp, double pw, double gam
                      " Pa violates working pressure >= precharge pressure " + format_number(pp) +
                      " Pa (the diaphragm would sit on its stop)");
   AccumulatorDesign d;
-  d.capacity = pp * vp / (gamma * pw * pw);
+  d.capacity = accumulator_capacity(pp, vp, pw, gamma);
   d.gas_volume = pp * vp / pw;
   d.volume_change_ratio = 1.0 - d.gas_volume / vp;
   d.capacity_change_ratio = 1.0 - (d.gas_volume / vp) * (d.gas_volume / vp);
@@ -37,7 +37,7 @@ AreaRatioDesign area_ratio_design(double lambda, double mu, double a_f, double b
 GasVolumeCheck gas_volume_check(const System& system, const Registry& registry, double roll_angle_rad) {
   if (!system.netlist()) throw InputError(system.file() + ": the system has no netlist");
   BuildOptions opts;
-  opts.incompressible_limit = true;
+  opts.rigid_fluid = true;
   const SystemModel model = system.build(registry, opts);
   std::string why;
   const auto cf = paper_closed_form(model, *system.netlist(), &why);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <hydronet/network/fluid.hpp>
 #include <hydronet/network/strut_stiffness.hpp>
 
 namespace hydronet {
@@ -80,7 +81,7 @@ std::optional<PaperClosedForm> paper_closed_form(const SystemModel& sys, const N
   for (const char* n : {"R_T", "R_B", "R_A", "P_P", "V_P", "P_W"})
     if (!p.count(n)) return fail(std::string("the netlist defines no parameter '") + n + "'");
   const double gamma = p.count("gamma") ? p.at("gamma").value : 1.4;
-  const double cap = p.at("P_P").value * p.at("V_P").value / (gamma * p.at("P_W").value * p.at("P_W").value);
+  const double cap = accumulator_capacity(p.at("P_P").value, p.at("V_P").value, p.at("P_W").value, gamma);
   // Areas of the cylinder on each corner's strut.
   double st[6], sb[6], x[6], l[6];
   const Network& net = *sys.network;
@@ -89,16 +90,21 @@ std::optional<PaperClosedForm> paper_closed_form(const SystemModel& sys, const N
     int node = -1;
     for (const auto& a : sys.attachments)
       if (a.strut == strut) node = net.node_index(a.node);
-    const StrutActuator* act = nullptr;
+    // The transducer on the strut's node: chambers with area > 0 shrink on
+    // compression (top), area < 0 grow (bottom); see PistonArea.
+    bool found = false;
+    st[c] = sb[c] = 0.0;
     for (std::size_t i = 0; i < net.components().size() && node >= 0; ++i) {
-      const auto* candidate = dynamic_cast<const StrutActuator*>(net.components()[i].get());
-      if (!candidate) continue;
-      for (int port : net.component_ports(i))
-        if (port == node) act = candidate;
+      const std::vector<int>& ports = net.component_ports(i);
+      for (std::size_t k = 0; k < ports.size(); ++k) {
+        if (ports[k] != node) continue;
+        for (const PistonArea& a : net.components()[i]->piston_areas(k)) {
+          found = true;
+          (a.area > 0.0 ? st[c] : sb[c]) += std::abs(a.area);
+        }
+      }
     }
-    if (!act) return fail("no cylinder acts on the strut '" + sys.vehicle.struts[strut].name + "'");
-    st[c] = act->area_top();
-    sb[c] = act->area_bottom();
+    if (!found) return fail("no cylinder acts on the strut '" + sys.vehicle.struts[strut].name + "'");
     x[c] = sys.vehicle.struts[strut].x;
     l[c] = std::abs(sys.vehicle.struts[strut].y);
   }

@@ -206,7 +206,7 @@ SweepEvaluator::SweepEvaluator(SweepSpec spec, const Registry& registry)
   }
   if (points > 1e8) throw InputError("--vary: " + format_number(points) + " points is more than 1e8");
   // The metrics from the system as given (built once: a broken system fails here, not per point).
-  BuildOptions bo;
+  SystemBuildOptions bo;
   bo.skip_lumped_network = true;
   const SystemModel m = base_.build(registry_, bo);
   metrics_ = resolve_metrics(random_response_metrics(m.vehicle), spec_.metrics);
@@ -236,7 +236,7 @@ SweepPoint SweepEvaluator::evaluate(long index) const {
       else
         sys.set(spec_.variables[k].name, values[k]);
     }
-    BuildOptions bo;
+    SystemBuildOptions bo;
     bo.skip_lumped_network = true;
     const SystemModel m = sys.build(registry_, bo);
     if (!(speed > 0)) speed = m.operating_point.speed_kmh;

@@ -96,6 +96,25 @@ std::string ParamSpec::default_text() const {
   return format_number(default_real);
 }
 
+ParamList::Builder<double> ParamList::add(ParamSpec spec) {
+  for (const auto& s : specs_)
+    if (s.name == spec.name) throw std::logic_error("hydronet: parameter '" + spec.name + "' declared twice");
+  specs_.push_back(std::move(spec));
+  return Builder<double>(*this, specs_.size() - 1);
+}
+ParamList::Builder<double> ParamList::real(std::string name, std::string unit, std::string doc) {
+  return add(ParamSpec::real(std::move(name), std::move(unit), std::move(doc)));
+}
+ParamList::Builder<long> ParamList::integer(std::string name, std::string doc) {
+  add(ParamSpec::integer(std::move(name), std::move(doc)));
+  return Builder<long>(*this, specs_.size() - 1);
+}
+ParamList::Builder<std::string> ParamList::choice(std::string name, std::vector<std::string> choices,
+                                                  std::string doc) {
+  add(ParamSpec::choice(std::move(name), std::move(choices), std::move(doc)));
+  return Builder<std::string>(*this, specs_.size() - 1);
+}
+
 double ParamValues::real(const std::string& name) const { return at(name).real; }
 long ParamValues::integer(const std::string& name) const {
   return static_cast<long>(std::lround(at(name).real));
@@ -128,122 +147,185 @@ std::string describe_json(const nlohmann::json& v) {
 }
 }  // namespace
 
-ParamValues read_params(const std::vector<ParamSpec>& specs, const nlohmann::json& obj, const Where& where,
-                        const ParameterTable& table, Diagnostics& diags) {
-  ParamValues out;
-  std::vector<std::string> names;
-  for (const auto& s : specs) names.push_back(s.name);
+namespace {
 
+// Stage 1: the object itself and its keys (each must be declared).
+void check_param_keys(const std::vector<ParamSpec>& specs, const nlohmann::json& obj, const Where& where,
+                      Diagnostics& diags) {
   if (!obj.is_object() && !obj.is_null()) {
     diags.error(where.file, where.pointer, where.component,
                 "expected an object of parameters, got " + describe_json(obj));
   }
-  if (obj.is_object()) {
-    for (auto it = obj.begin(); it != obj.end(); ++it) {
-      bool known = false;
-      for (const auto& s : specs) known = known || s.name == it.key();
-      if (!known) {
-        diags.error(where.file, where.pointer + "/" + json_pointer_escape(it.key()), where.component,
-                    "unknown parameter '" + it.key() + "'" + did_you_mean(it.key(), names) +
-                        "; known: " + join(names));
-      }
+  if (!obj.is_object()) return;
+  std::vector<std::string> names;
+  for (const auto& s : specs) names.push_back(s.name);
+  for (auto it = obj.begin(); it != obj.end(); ++it) {
+    bool known = false;
+    for (const auto& s : specs) known = known || s.name == it.key();
+    if (!known) {
+      diags.error(
+          where.file, where.pointer + "/" + json_pointer_escape(it.key()), where.component,
+          "unknown parameter '" + it.key() + "'" + did_you_mean(it.key(), names) + "; known: " + join(names));
     }
   }
+}
 
+// The value a parameter takes when it is absent or bad (so reading goes on).
+void fall_back(const ParamSpec& spec, ParamValue& v) {
+  v.given = false;
+  v.real = spec.has_default ? spec.default_real : 0.0;
+  v.text = spec.kind == ParamKind::Choice ? (spec.has_default ? spec.default_choice : "") : "";
+  if (spec.kind == ParamKind::Choice && v.text.empty() && !spec.choices.empty())
+    v.text = spec.choices.front();
+}
+
+// A choice: one of the declared strings.
+void read_choice(const ParamSpec& spec, const nlohmann::json& j, const Where& where, ParamValue& v,
+                 Diagnostics& diags) {
+  if (!j.is_string()) {
+    diags.error(where.file, v.pointer, where.component,
+                spec.name + " = " + describe_json(j) + " must be one of: " + join(spec.choices));
+    fall_back(spec, v);
+    return;
+  }
+  const std::string s = j.get<std::string>();
+  bool ok = false;
+  for (const auto& c : spec.choices) ok = ok || c == s;
+  if (!ok) {
+    diags.error(where.file, v.pointer, where.component,
+                spec.name + " = \"" + s + "\" violates " + spec.rule() + did_you_mean(s, spec.choices));
+    fall_back(spec, v);
+    return;
+  }
+  v.given = true;
+  v.text = s;
+}
+
+// "$NAME" or an expression of named parameters ("-$l_tf", "$x_pivot + $b_wm";
+// expression.hpp); true with v.real set when it evaluates.
+bool read_expression(const ParamSpec& spec, const std::string& text, const Where& where,
+                     const ParameterTable& table, ParamValue& v, Diagnostics& diags) {
+  v.reference = text;
+  const ExpressionValue e = evaluate_expression(text, table);
+  std::vector<std::string> defined;
+  for (const auto& kv : table) defined.push_back(kv.first);
+  for (const auto& ref : e.undefined)
+    diags.error(
+        where.file, v.pointer, where.component,
+        spec.name + " = \"" + text + "\" refers to undefined parameter '" + ref + "'" +
+            did_you_mean(ref, defined) +
+            (defined.empty() ? "; the netlist defines no parameters" : "; defined: " + join(defined)));
+  if (!e.error.empty())
+    diags.error(where.file, v.pointer, where.component,
+                spec.name + " = \"" + text + "\" is not a valid expression: " + e.error +
+                    " (numbers, $NAME, + - * / and parentheses)");
+  if (e.ok) v.real = e.value;
+  return e.ok;
+}
+
+// Real / Integer: a JSON number or an expression, within the declared rule.
+void read_number(const ParamSpec& spec, const nlohmann::json& j, const Where& where,
+                 const ParameterTable& table, ParamValue& v, Diagnostics& diags) {
+  bool have = false;
+  const bool is_expression = j.is_string() && j.get<std::string>().find('$') != std::string::npos;
+  if (j.is_number()) {
+    v.real = j.get<double>();
+    have = true;
+  } else if (is_expression) {
+    have = read_expression(spec, j.get<std::string>(), where, table, v, diags);
+  } else {
+    diags.error(where.file, v.pointer, where.component,
+                spec.name + " = " + describe_json(j) + " must be a number or \"$NAME\" of a named parameter" +
+                    (spec.unit.empty() || spec.unit == "1" ? "" : " (in " + spec.unit + ")"));
+  }
+  if (have && !spec.satisfies(v.real)) {
+    ParamValues tmp;
+    tmp.set(spec.name, v);
+    diags.error(
+        where.file, v.pointer, where.component,
+        tmp.show(spec.name) + " violates " + (spec.rule().empty() ? spec.name + " is finite" : spec.rule()));
+    have = false;
+  }
+  if (!have)
+    fall_back(spec, v);
+  else
+    v.given = true;
+}
+
+}  // namespace
+
+ParamValues read_params(const std::vector<ParamSpec>& specs, const nlohmann::json& obj, const Where& where,
+                        const ParameterTable& table, Diagnostics& diags) {
+  check_param_keys(specs, obj, where, diags);
+  ParamValues out;
   for (const auto& spec : specs) {
     ParamValue v;
     v.pointer = where.pointer + "/" + json_pointer_escape(spec.name);
-    const bool present = obj.is_object() && obj.contains(spec.name);
-    auto fallback = [&] {
-      v.given = false;
-      v.real = spec.has_default ? spec.default_real : 0.0;
-      v.text = spec.kind == ParamKind::Choice ? (spec.has_default ? spec.default_choice : "") : "";
-      if (spec.kind == ParamKind::Choice && v.text.empty() && !spec.choices.empty())
-        v.text = spec.choices.front();
-    };
-    if (!present) {
-      fallback();
+    if (!(obj.is_object() && obj.contains(spec.name))) {
+      fall_back(spec, v);
       if (spec.required) {
         diags.error(where.file, where.pointer, where.component,
                     "missing required parameter '" + spec.name + "'" +
                         (spec.unit.empty() || spec.unit == "1" ? "" : " [" + spec.unit + "]") + ": " +
                         spec.doc);
       }
-      out.set(spec.name, v);
-      continue;
-    }
-    const nlohmann::json& j = obj.at(spec.name);
-    if (spec.kind == ParamKind::Choice) {
-      if (!j.is_string()) {
-        diags.error(where.file, v.pointer, where.component,
-                    spec.name + " = " + describe_json(j) + " must be one of: " + join(spec.choices));
-        fallback();
-      } else {
-        const std::string s = j.get<std::string>();
-        bool ok = false;
-        for (const auto& c : spec.choices) ok = ok || c == s;
-        if (!ok) {
-          diags.error(where.file, v.pointer, where.component,
-                      spec.name + " = \"" + s + "\" violates " + spec.rule() + did_you_mean(s, spec.choices));
-          fallback();
-        } else {
-          v.given = true;
-          v.text = s;
-        }
-      }
-      out.set(spec.name, v);
-      continue;
-    }
-    // Real / Integer: a JSON number, "$NAME" of a named parameter, or an
-    // expression of named parameters ("-$l_tf", "$x_pivot + $b_wm"; expression.hpp).
-    bool have = false;
-    const bool is_expression = j.is_string() && j.get<std::string>().find('$') != std::string::npos;
-    if (j.is_number()) {
-      v.real = j.get<double>();
-      have = true;
-    } else if (is_expression) {
-      const std::string text = j.get<std::string>();
-      v.reference = text;
-      const ExpressionValue e = evaluate_expression(text, table);
-      std::vector<std::string> defined;
-      for (const auto& kv : table) defined.push_back(kv.first);
-      for (const auto& ref : e.undefined)
-        diags.error(
-            where.file, v.pointer, where.component,
-            spec.name + " = \"" + text + "\" refers to undefined parameter '" + ref + "'" +
-                did_you_mean(ref, defined) +
-                (defined.empty() ? "; the netlist defines no parameters" : "; defined: " + join(defined)));
-      if (!e.error.empty())
-        diags.error(where.file, v.pointer, where.component,
-                    spec.name + " = \"" + text + "\" is not a valid expression: " + e.error +
-                        " (numbers, $NAME, + - * / and parentheses)");
-      if (e.ok) {
-        v.real = e.value;
-        have = true;
-      }
+    } else if (spec.kind == ParamKind::Choice) {
+      read_choice(spec, obj.at(spec.name), where, v, diags);
     } else {
-      diags.error(where.file, v.pointer, where.component,
-                  spec.name + " = " + describe_json(j) +
-                      " must be a number or \"$NAME\" of a named parameter" +
-                      (spec.unit.empty() || spec.unit == "1" ? "" : " (in " + spec.unit + ")"));
-    }
-    if (have && !spec.satisfies(v.real)) {
-      ParamValue shown = v;
-      ParamValues tmp;
-      tmp.set(spec.name, shown);
-      diags.error(where.file, v.pointer, where.component,
-                  tmp.show(spec.name) + " violates " +
-                      (spec.rule().empty() ? spec.name + " is finite" : spec.rule()));
-      have = false;
-    }
-    if (!have) {
-      fallback();
-    } else {
-      v.given = true;
+      read_number(spec, obj.at(spec.name), where, table, v, diags);
     }
     out.set(spec.name, v);
   }
   return out;
+}
+
+using nlohmann::json;
+
+nlohmann::json param_json_schema(const ParamSpec& p) {
+  json s;
+  s["description"] = p.doc + (p.unit.empty() || p.unit == "1" ? "" : " [" + p.unit + "]");
+  if (p.kind == ParamKind::Choice) {
+    s["enum"] = p.choices;
+    if (p.has_default) s["default"] = p.default_choice;
+    return s;
+  }
+  json num;
+  num["type"] = p.kind == ParamKind::Integer ? "integer" : "number";
+  if (p.lower.active) num[p.lower.inclusive ? "minimum" : "exclusiveMinimum"] = p.lower.value;
+  if (p.upper.active) num[p.upper.inclusive ? "maximum" : "exclusiveMaximum"] = p.upper.value;
+  s["anyOf"] = json::array({num, {{"$ref", "#/definitions/parameter_reference"}}});
+  if (p.has_default) s["default"] = p.default_real;
+  return s;
+}
+
+nlohmann::json params_json_schema(const std::vector<ParamSpec>& params) {
+  json props = json::object();
+  json required = json::array();
+  for (const auto& p : params) {
+    props[p.name] = param_json_schema(p);
+    if (p.required) required.push_back(p.name);
+  }
+  json s = {{"type", "object"}, {"properties", props}, {"additionalProperties", false}};
+  if (!required.empty()) s["required"] = required;
+  return s;
+}
+
+json parameter_reference_schema() {
+  return {{"type", "string"},
+          {"pattern", "^[-+*/(). 0-9eE]*\\$[A-Za-z_][A-Za-z0-9_]*[-+*/(). 0-9eE$A-Za-z_]*$"},
+          {"description",
+           "\"$NAME\": the value of the named parameter, or an expression of named parameters with "
+           "numbers, + - * / and parentheses, e.g. \"-$l_tf\" or \"$x_pivot + $b_wm\""}};
+}
+
+json parameter_definition_schema() {
+  return {
+      {"anyOf",
+       json::array({{{"type", "number"}},
+                    {{"type", "object"},
+                     {"required", {"value"}},
+                     {"additionalProperties", false},
+                     {"properties", {{"value", {{"type", "number"}}}, {"doc", {{"type", "string"}}}}}}})}};
 }
 
 }  // namespace hydronet

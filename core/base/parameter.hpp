@@ -5,6 +5,13 @@
 //   ParamSpec::real("diameter", "m", "Inner diameter").greater_than(0)
 //   ParamSpec::real("polytropic_index", "1", "Gas polytropic index").with_default(1.4).at_least(1)
 //   ParamSpec::choice("model", {"lumped", "distributed"}, "Line model").with_default("distributed")
+//
+// A declaration through ParamList returns a typed handle (Param<double>,
+// Param<long>, Param<std::string>) that reads the resolved value, so each name
+// is written once:
+//   ParamList list;
+//   const Param<double> volume = list.real("volume", "m^3", "Fluid volume V").greater_than(0);
+//   ... values[volume] ...
 #pragma once
 
 #include <map>
@@ -60,6 +67,72 @@ class ParamSpec {
   std::vector<std::string> choices;
 };
 
+// Typed handle to one declared parameter (see ParamList). T is double for
+// real, long for integer and std::string for choice parameters.
+template <class T>
+class Param {
+ public:
+  Param() = default;
+  const std::string& name() const { return name_; }
+
+ private:
+  friend class ParamList;
+  explicit Param(std::string name) : name_(std::move(name)) {}
+  std::string name_;
+};
+
+// Declares parameters in order. Each declaration returns a Builder that sets
+// the rules and converts to the parameter's typed handle.
+class ParamList {
+ public:
+  template <class T>
+  class Builder {
+   public:
+    Builder& with_default(double v) {
+      return apply([v](ParamSpec& s) { s.with_default(v); });
+    }
+    Builder& with_default(const char* v) {
+      return apply([v](ParamSpec& s) { s.with_default(v); });
+    }
+    Builder& optional() {
+      return apply([](ParamSpec& s) { s.optional(); });
+    }
+    Builder& greater_than(double v) {
+      return apply([v](ParamSpec& s) { s.greater_than(v); });
+    }
+    Builder& at_least(double v) {
+      return apply([v](ParamSpec& s) { s.at_least(v); });
+    }
+    Builder& less_than(double v) {
+      return apply([v](ParamSpec& s) { s.less_than(v); });
+    }
+    Builder& at_most(double v) {
+      return apply([v](ParamSpec& s) { s.at_most(v); });
+    }
+    operator Param<T>() const { return Param<T>(list_.specs_[index_].name); }  // NOLINT: the point
+
+   private:
+    friend class ParamList;
+    Builder(ParamList& list, std::size_t index) : list_(list), index_(index) {}
+    template <class F>
+    Builder& apply(F f) {
+      f(list_.specs_[index_]);
+      return *this;
+    }
+    ParamList& list_;
+    std::size_t index_;
+  };
+
+  Builder<double> real(std::string name, std::string unit, std::string doc);
+  Builder<long> integer(std::string name, std::string doc);
+  Builder<std::string> choice(std::string name, std::vector<std::string> choices, std::string doc);
+  const std::vector<ParamSpec>& specs() const { return specs_; }
+
+ private:
+  Builder<double> add(ParamSpec spec);
+  std::vector<ParamSpec> specs_;
+};
+
 // A named netlist parameter ("parameters": {"R_T": 1e9}) with where it was set.
 struct NamedParameter {
   double value = 0.0;
@@ -89,6 +162,18 @@ class ParamValues {
   const ParamValue& at(const std::string& name) const;
   // "diameter = -0.012" or "diameter = $D = -0.012": how a message shows a value.
   std::string show(const std::string& name) const;
+  // Reading through typed handles (the declaration's name, written once).
+  double operator[](const Param<double>& p) const { return real(p.name()); }
+  long operator[](const Param<long>& p) const { return integer(p.name()); }
+  const std::string& operator[](const Param<std::string>& p) const { return choice(p.name()); }
+  template <class T>
+  bool given(const Param<T>& p) const {
+    return given(p.name());
+  }
+  template <class T>
+  std::string show(const Param<T>& p) const {
+    return show(p.name());
+  }
   void set(const std::string& name, ParamValue v) { values_[name] = std::move(v); }
 
  private:
@@ -106,5 +191,16 @@ struct Where {
 };
 ParamValues read_params(const std::vector<ParamSpec>& specs, const nlohmann::json& obj, const Where& where,
                         const ParameterTable& table, Diagnostics& diags);
+
+// JSON Schema (draft 7) fragments for generated schemas (docs/*.schema.json).
+// A parameter's value: a number within its rule, or a "$NAME" expression
+// (#/definitions/parameter_reference, which the schema must define).
+nlohmann::json param_json_schema(const ParamSpec& spec);
+// An object of the declared parameters (required ones required, no others).
+nlohmann::json params_json_schema(const std::vector<ParamSpec>& specs);
+// The "$NAME" expression string (#/definitions/parameter_reference).
+nlohmann::json parameter_reference_schema();
+// One entry of a file's "parameters": a number or {"value": number, "doc": text}.
+nlohmann::json parameter_definition_schema();
 
 }  // namespace hydronet

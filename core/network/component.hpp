@@ -15,9 +15,12 @@
 // reserved slots. Nothing is allocated per frequency.
 #pragma once
 
+#include <array>
 #include <complex>
+#include <initializer_list>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hydronet {
@@ -44,6 +47,30 @@ class SetupContext {
   // Reserves matrix entry (row, col); returns its slot id, or -1 when either
   // index is kGround (writes to -1 are ignored).
   virtual int entry(int row, int col) = 0;
+};
+
+// The matrix entries one component writes, addressed by local indices into
+// its unknowns u (its ports in declaration order, then its internal unknowns),
+// so no slot integer is kept by hand. reserve() takes the stencil once at
+// setup; operator()(i, j) is the slot of (u[i], u[j]), -1 when not reserved
+// or on the reference (writes to -1 are ignored).
+template <std::size_t N>
+class LocalEntries {
+ public:
+  using Stencil = std::initializer_list<std::pair<std::size_t, std::size_t>>;
+  LocalEntries() { slot_.fill(-1); }
+  void reserve(SetupContext& ctx, const std::array<int, N>& u, Stencil stencil) {
+    for (const auto& [i, j] : stencil) slot_[i * N + j] = ctx.entry(u[i], u[j]);
+  }
+  // Every entry of the N x N block (row by row).
+  void reserve_all(SetupContext& ctx, const std::array<int, N>& u) {
+    for (std::size_t i = 0; i < N; ++i)
+      for (std::size_t j = 0; j < N; ++j) slot_[i * N + j] = ctx.entry(u[i], u[j]);
+  }
+  int operator()(std::size_t i, std::size_t j) const { return slot_[i * N + j]; }
+
+ private:
+  std::array<int, N * N> slot_;
 };
 
 // Adds complex values into reserved slots (one frequency).
@@ -112,6 +139,16 @@ struct Topology {
   bool shunts_to_reference = false;  // it has a compliance/path to the reference
 };
 
+// One fluid chamber of a transducer: the chamber at the component's port
+// `hydraulic_port` changes volume by -area * delta when the mechanical port
+// compresses by delta [m], and its gauge pressure p adds area * p to the port
+// force f [N]. area [m^2] is signed: > 0 for a chamber that shrinks on
+// compression (a cylinder's top), < 0 for one that grows (its bottom).
+struct PistonArea {
+  std::size_t hydraulic_port = 0;
+  double area = 0.0;
+};
+
 class Component {
  public:
   Component(std::string type, std::string name) : type_(std::move(type)), name_(std::move(name)) {}
@@ -137,20 +174,18 @@ class Component {
   virtual void stamp_source(SourceStamp& out) const { (void)out; }
   virtual bool is_source() const { return false; }
   virtual Topology topology() const { return {}; }
+  // Transducers (a piston between fluid chambers and a mechanical port) list,
+  // for their port `port` of the Mechanical domain, the hydraulic ports it
+  // couples to (PistonArea); empty for every other port and component. Lets
+  // analyses form closed-form checks without knowing the concrete type.
+  virtual std::vector<PistonArea> piston_areas(std::size_t port) const {
+    (void)port;
+    return {};
+  }
 
  private:
   std::string type_;
   std::string name_;
-};
-
-// Implemented by components that act on a mechanical strut through piston
-// areas (Cylinder), so analyses can form closed-form checks without knowing
-// the concrete type.
-class StrutActuator {
- public:
-  virtual ~StrutActuator() = default;
-  virtual double area_top() const = 0;     // S_top [m^2], chamber shrinking on compression
-  virtual double area_bottom() const = 0;  // S_bottom [m^2]
 };
 
 // A component whose admittance is exactly G + sC.

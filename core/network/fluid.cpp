@@ -1,5 +1,7 @@
 #include <hydronet/network/fluid.hpp>
 
+#include <cmath>
+
 namespace hydronet {
 
 double Fluid::effective_bulk_modulus() const {
@@ -49,6 +51,16 @@ Fluid Fluid::read(const nlohmann::json& obj, const Where& where, const Parameter
   if (!(f.density > 0)) f.density = 870.0;
   if (!(f.bulk_modulus > 0)) f.bulk_modulus = 1.5e9;
   return f;
+}
+
+double accumulator_capacity(double precharge_pressure, double precharge_volume, double working_pressure,
+                            double polytropic_index, bool polytropic_law) {
+  if (polytropic_law) {
+    const double vw =
+        precharge_volume * std::pow(precharge_pressure / working_pressure, 1.0 / polytropic_index);
+    return vw / (polytropic_index * working_pressure);
+  }
+  return precharge_pressure * precharge_volume / (polytropic_index * working_pressure * working_pressure);
 }
 
 }  // namespace hydronet

@@ -29,4 +29,13 @@ struct Fluid {
                     Diagnostics& diags);
 };
 
+// Capacity C [m^3 Pa^-1] (positive) of a gas-charged accumulator, the one
+// formula used by the Accumulator component and by the analyses. Pressures are
+// gas pressures [Pa]. polytropic_law false: the isothermal mean gas volume of
+// Ding et al. (2016) sec. 5.2 (the paper prints -C),
+//   C = P_P V_P / (gamma P_W^2);
+// true: V_W = V_P (P_P/P_W)^(1/gamma), C = V_W / (gamma P_W).
+double accumulator_capacity(double precharge_pressure, double precharge_volume, double working_pressure,
+                            double polytropic_index, bool polytropic_law = false);
+
 }  // namespace hydronet

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <map>
 
 #include <hydronet/base/json_io.hpp>
@@ -123,109 +124,113 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
   }
 
   // Includes first, so this file's own parameters override included ones.
-  if (doc.contains("include")) {
-    const json& inc = doc["include"];
-    if (!inc.is_array()) {
-      d.error(file, "/include", "", "include must be an array of file paths, got " + show(inc));
-    } else {
-      for (std::size_t i = 0; i < inc.size(); ++i) {
-        const std::string ptr = "/include/" + std::to_string(i);
-        if (!inc[i].is_string() || inc[i].get<std::string>().empty()) {
-          d.error(file, ptr, "", "include entries must be file paths, got " + show(inc[i]));
-          continue;
-        }
-        const fs::path p = fs::path(base_dir) / inc[i].get<std::string>();
-        const std::string key = file_key(p);
-        bool cycle = false;
-        for (const auto& s : stack) cycle = cycle || s == key;
-        if (cycle) {
-          d.error(file, ptr, "",
-                  "include cycle: '" + p.string() +
-                      "' is already being read (it includes itself, directly or "
-                      "through the files it includes)");
-          continue;
-        }
-        json sub;
-        try {
-          sub = read_json_file(p.string());
-        } catch (const InputError& e) {
-          for (const auto& x : e.diagnostics()) {
-            Diagnostic y = x;
-            if (y.file.empty() && y.pointer.empty()) {
-              // "cannot open", syntax errors: the message starts with the
-              // included path; locate it at the include entry.
-              y.file = file;
-              y.pointer = ptr;
-            } else {
-              y.message += " (included from " + file + ": " + ptr + ")";
-            }
-            d.add(y);
-          }
-          continue;
-        }
-        stack.push_back(key);
-        files_.push_back(p.string());
-        read_document(sub, p.string(), p.parent_path().string(), false, stack, d);
-        stack.pop_back();
-      }
-    }
-  }
-
+  if (doc.contains("include")) read_includes(doc["include"], file, base_dir, stack, d);
   if (doc.contains("parameters")) read_parameter_table(doc["parameters"], file, is_main, parameters_, d);
+  if (doc.contains("subcircuits")) read_subcircuits(doc["subcircuits"], file, d);
+  if (doc.contains("fluid")) read_fluid(doc["fluid"], file, d);
+  if (is_main) read_components(doc, file, d);
+}
 
-  if (doc.contains("subcircuits")) {
-    const json& subs = doc["subcircuits"];
-    if (!subs.is_object()) {
-      d.error(file, "/subcircuits", "",
-              "subcircuits must be an object {NAME: {ports, parameters, components}}");
-    } else {
-      for (auto it = subs.begin(); it != subs.end(); ++it) {
-        const std::string ptr = "/subcircuits/" + json_pointer_escape(it.key());
-        if (!is_identifier(it.key())) {
-          d.error(file, ptr, "", "sub-circuit name '" + it.key() + "' must be an identifier");
-          continue;
+void Netlist::read_includes(const json& inc, const std::string& file, const std::string& base_dir,
+                            std::vector<std::string>& stack, Diagnostics& d) {
+  if (!inc.is_array()) {
+    d.error(file, "/include", "", "include must be an array of file paths, got " + show(inc));
+    return;
+  }
+  for (std::size_t i = 0; i < inc.size(); ++i) {
+    const std::string ptr = "/include/" + std::to_string(i);
+    if (!inc[i].is_string() || inc[i].get<std::string>().empty()) {
+      d.error(file, ptr, "", "include entries must be file paths, got " + show(inc[i]));
+      continue;
+    }
+    const fs::path p = fs::path(base_dir) / inc[i].get<std::string>();
+    const std::string key = file_key(p);
+    bool cycle = false;
+    for (const auto& s : stack) cycle = cycle || s == key;
+    if (cycle) {
+      d.error(file, ptr, "",
+              "include cycle: '" + p.string() +
+                  "' is already being read (it includes itself, directly or "
+                  "through the files it includes)");
+      continue;
+    }
+    json sub;
+    try {
+      sub = read_json_file(p.string());
+    } catch (const InputError& e) {
+      for (const auto& x : e.diagnostics()) {
+        Diagnostic y = x;
+        if (y.file.empty() && y.pointer.empty()) {
+          // "cannot open", syntax errors: the message starts with the
+          // included path; locate it at the include entry.
+          y.file = file;
+          y.pointer = ptr;
+        } else {
+          y.message += " (included from " + file + ": " + ptr + ")";
         }
-        if (subcircuits_.count(it.key())) {
-          d.error(file, ptr, "",
-                  "sub-circuit '" + it.key() + "' is already defined in " + subcircuits_[it.key()].file +
-                      ": " + subcircuits_[it.key()].pointer);
-          continue;
-        }
-        read_subcircuit(it.key(), it.value(), file, ptr, d);
+        d.add(y);
       }
+      continue;
     }
+    stack.push_back(key);
+    files_.push_back(p.string());
+    read_document(sub, p.string(), p.parent_path().string(), false, stack, d);
+    stack.pop_back();
   }
+}
 
-  if (doc.contains("fluid")) {
-    if (has_fluid_) {
-      d.error(file, "/fluid", "",
-              "fluid is already defined in " + fluid_file_ + "; define it in one file only");
-    } else if (!doc["fluid"].is_object()) {
-      d.error(file, "/fluid", "", "fluid must be an object, got " + show(doc["fluid"]));
-    } else {
-      fluid_ = doc["fluid"];
-      fluid_file_ = file;
-      has_fluid_ = true;
-    }
+void Netlist::read_subcircuits(const json& subs, const std::string& file, Diagnostics& d) {
+  if (!subs.is_object()) {
+    d.error(file, "/subcircuits", "",
+            "subcircuits must be an object {NAME: {ports, parameters, components}}");
+    return;
   }
+  for (auto it = subs.begin(); it != subs.end(); ++it) {
+    const std::string ptr = "/subcircuits/" + json_pointer_escape(it.key());
+    if (!is_identifier(it.key())) {
+      d.error(file, ptr, "", "sub-circuit name '" + it.key() + "' must be an identifier");
+      continue;
+    }
+    if (subcircuits_.count(it.key())) {
+      d.error(file, ptr, "",
+              "sub-circuit '" + it.key() + "' is already defined in " + subcircuits_[it.key()].file + ": " +
+                  subcircuits_[it.key()].pointer);
+      continue;
+    }
+    read_subcircuit(it.key(), it.value(), file, ptr, d);
+  }
+}
 
-  if (is_main) {
-    if (!doc.contains("components")) {
-      d.error(file, "", "", "missing key 'components' (an array of {name, type, ports, params})");
-    } else if (!doc["components"].is_array()) {
-      d.error(file, "/components", "", "components must be an array, got " + show(doc["components"]));
-    } else if (doc["components"].empty()) {
-      d.error(file, "/components", "", "the netlist has no components");
-    } else {
-      const json& cs = doc["components"];
-      for (std::size_t i = 0; i < cs.size(); ++i)
-        components_.push_back({cs[i], file, "/components/" + std::to_string(i)});
-    }
-    if (!has_fluid_)
-      d.error(file, "", "",
-              "missing key 'fluid' (density, kinematic_viscosity, bulk_modulus), "
-              "here or in an included file");
+void Netlist::read_fluid(const json& fluid, const std::string& file, Diagnostics& d) {
+  if (has_fluid_) {
+    d.error(file, "/fluid", "",
+            "fluid is already defined in " + fluid_file_ + "; define it in one file only");
+  } else if (!fluid.is_object()) {
+    d.error(file, "/fluid", "", "fluid must be an object, got " + show(fluid));
+  } else {
+    fluid_ = fluid;
+    fluid_file_ = file;
+    has_fluid_ = true;
   }
+}
+
+// The main file's components (and the check that some file gave the fluid).
+void Netlist::read_components(const json& doc, const std::string& file, Diagnostics& d) {
+  if (!doc.contains("components")) {
+    d.error(file, "", "", "missing key 'components' (an array of {name, type, ports, params})");
+  } else if (!doc["components"].is_array()) {
+    d.error(file, "/components", "", "components must be an array, got " + show(doc["components"]));
+  } else if (doc["components"].empty()) {
+    d.error(file, "/components", "", "the netlist has no components");
+  } else {
+    const json& cs = doc["components"];
+    for (std::size_t i = 0; i < cs.size(); ++i)
+      components_.push_back({cs[i], file, "/components/" + std::to_string(i)});
+  }
+  if (!has_fluid_)
+    d.error(file, "", "",
+            "missing key 'fluid' (density, kinematic_viscosity, bulk_modulus), "
+            "here or in an included file");
 }
 
 void Netlist::read_subcircuit(const std::string& name, const json& def, const std::string& file,
@@ -271,6 +276,84 @@ struct Expanded {
   const ParameterTable* table;  // scope for "$NAME"
   bool generated;               // inside a sub-circuit instance
 };
+
+namespace {
+
+// An instance's ports {PORT: NODE} mapped to outer nodes (renamed by the
+// enclosing level); false after an error.
+bool instance_ports(const ComponentEntry& e, const SubcircuitDef& sc, const std::string& type,
+                    const std::string& label, const std::function<std::string(const std::string&)>& rename,
+                    std::map<std::string, std::string>& inner_ports, Diagnostics& d) {
+  const json& c = e.json;
+  const json ports = c.contains("ports") && c["ports"].is_object() ? c["ports"] : json::object();
+  if (!c.contains("ports") || !c["ports"].is_object())
+    d.error(e.file, e.pointer, label, "missing \"ports\": {PORT: NODE} for ports " + join(sc.ports));
+  for (auto it = ports.begin(); it != ports.end(); ++it)
+    if (std::find(sc.ports.begin(), sc.ports.end(), it.key()) == sc.ports.end())
+      d.error(e.file, e.pointer + "/ports/" + json_pointer_escape(it.key()), label,
+              "unknown port '" + it.key() + "'" + did_you_mean(it.key(), sc.ports) + "; " + type +
+                  " has ports " + join(sc.ports));
+  bool ok = true;
+  for (const auto& p : sc.ports) {
+    if (!ports.contains(p)) {
+      if (c.contains("ports")) d.error(e.file, e.pointer + "/ports", label, "missing port '" + p + "'");
+      ok = false;
+    } else if (!ports[p].is_string() || !is_name(ports[p].get<std::string>())) {
+      d.error(e.file, e.pointer + "/ports/" + json_pointer_escape(p), label,
+              "port " + p + " must name a node");
+      ok = false;
+    } else {
+      inner_ports[p] = rename(ports[p].get<std::string>());
+    }
+  }
+  return ok;
+}
+
+// An instance's parameter scope: `scope` holds the enclosing names; the
+// sub-circuit's defaults, then the instance's "params" (read in the enclosing
+// scope `outer`), override them. false after an error.
+bool instance_scope(const ComponentEntry& e, const SubcircuitDef& sc, const std::string& type,
+                    const std::string& label, const ParameterTable& outer, ParameterTable& scope,
+                    Diagnostics& d) {
+  for (const auto& kv : sc.parameters) scope[kv.first] = kv.second;
+  const json& c = e.json;
+  if (!c.contains("params")) return true;
+  if (!c["params"].is_object()) {
+    d.error(e.file, e.pointer + "/params", label, "params must be an object {NAME: value}");
+    return false;
+  }
+  bool ok = true;
+  std::vector<std::string> declared;
+  for (const auto& kv : sc.parameters) declared.push_back(kv.first);
+  for (auto it = c["params"].begin(); it != c["params"].end(); ++it) {
+    const std::string pp = e.pointer + "/params/" + json_pointer_escape(it.key());
+    if (!sc.parameters.count(it.key())) {
+      d.error(e.file, pp, label,
+              "unknown parameter '" + it.key() + "'" + did_you_mean(it.key(), declared) +
+                  (declared.empty() ? "; " + type + " declares none"
+                                    : "; " + type + " declares " + join(declared)));
+      ok = false;
+      continue;
+    }
+    const std::vector<ParamSpec> spec{ParamSpec::real(it.key(), "", "sub-circuit parameter")};
+    json one = json::object();
+    one[it.key()] = *it;
+    const std::size_t before = d.size();
+    const ParamValues v = read_params(spec, one, {e.file, e.pointer + "/params", label}, outer, d);
+    if (d.size() != before) {
+      ok = false;
+      continue;
+    }
+    NamedParameter np = sc.parameters.at(it.key());
+    np.value = v.real(it.key());
+    np.file = e.file;
+    np.pointer = pp;
+    scope[it.key()] = np;
+  }
+  return ok;
+}
+
+}  // namespace
 
 // Flattens sub-circuit instances: an instance "I" of sub-circuit S gives
 // components "I/<name>"; S's port nodes become the instance's port nodes and
@@ -344,65 +427,11 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
       continue;
     }
     std::map<std::string, std::string> inner_ports;
-    const json ports = c.contains("ports") && c["ports"].is_object() ? c["ports"] : json::object();
-    if (!c.contains("ports") || !c["ports"].is_object())
-      d.error(e.file, e.pointer, label, "missing \"ports\": {PORT: NODE} for ports " + join(sc.ports));
-    for (auto it = ports.begin(); it != ports.end(); ++it)
-      if (std::find(sc.ports.begin(), sc.ports.end(), it.key()) == sc.ports.end())
-        d.error(e.file, e.pointer + "/ports/" + json_pointer_escape(it.key()), label,
-                "unknown port '" + it.key() + "'" + did_you_mean(it.key(), sc.ports) + "; " + type +
-                    " has ports " + join(sc.ports));
-    bool ok = true;
-    for (const auto& p : sc.ports) {
-      if (!ports.contains(p)) {
-        if (c.contains("ports")) d.error(e.file, e.pointer + "/ports", label, "missing port '" + p + "'");
-        ok = false;
-      } else if (!ports[p].is_string() || !is_name(ports[p].get<std::string>())) {
-        d.error(e.file, e.pointer + "/ports/" + json_pointer_escape(p), label,
-                "port " + p + " must name a node");
-        ok = false;
-      } else {
-        inner_ports[p] = rename(ports[p].get<std::string>());
-      }
-    }
+    bool ok = instance_ports(e, sc, type, label, rename, inner_ports, d);
     // Parameter scope: enclosing names, then the sub-circuit's (instance values win).
     tables.emplace_back(*table);
     ParameterTable& scope = tables.back();
-    for (const auto& kv : sc.parameters) scope[kv.first] = kv.second;
-    if (c.contains("params")) {
-      if (!c["params"].is_object()) {
-        d.error(e.file, e.pointer + "/params", label, "params must be an object {NAME: value}");
-        ok = false;
-      } else {
-        std::vector<std::string> declared;
-        for (const auto& kv : sc.parameters) declared.push_back(kv.first);
-        for (auto it = c["params"].begin(); it != c["params"].end(); ++it) {
-          const std::string pp = e.pointer + "/params/" + json_pointer_escape(it.key());
-          if (!sc.parameters.count(it.key())) {
-            d.error(e.file, pp, label,
-                    "unknown parameter '" + it.key() + "'" + did_you_mean(it.key(), declared) +
-                        (declared.empty() ? "; " + type + " declares none"
-                                          : "; " + type + " declares " + join(declared)));
-            ok = false;
-            continue;
-          }
-          const std::vector<ParamSpec> spec{ParamSpec::real(it.key(), "", "sub-circuit parameter")};
-          json one = json::object();
-          one[it.key()] = *it;
-          const std::size_t before = d.size();
-          const ParamValues v = read_params(spec, one, {e.file, e.pointer + "/params", label}, *table, d);
-          if (d.size() != before) {
-            ok = false;
-            continue;
-          }
-          NamedParameter np = sc.parameters.at(it.key());
-          np.value = v.real(it.key());
-          np.file = e.file;
-          np.pointer = pp;
-          scope[it.key()] = np;
-        }
-      }
-    }
+    ok = instance_scope(e, sc, type, label, *table, scope, d) && ok;
     if (!ok) continue;
     stack.push_back(type);
     expand(sc.components, prefix + name + "/", inner_ports, &scope, stack, tables, out, d, registry);
@@ -425,6 +454,104 @@ Fluid Netlist::fluid() const {
   return f;
 }
 
+namespace {
+
+// Stages of Netlist::build for one flattened component entry.
+
+bool valid_name(const Expanded& entry, const std::string& n) {
+  return entry.generated ? is_path_name(n) : is_name(n);
+}
+
+// Its name ("#<index>" when missing or bad, so later messages still say which);
+// duplicates are reported against the first use.
+std::string entry_name(const Expanded& entry, std::map<std::string, std::string>& names, Diagnostics& d) {
+  const json& c = entry.c;
+  const std::string& file = entry.file;
+  const std::string& ptr = entry.pointer;
+  std::string name = "#" + ptr.substr(ptr.rfind('/') + 1);
+  if (!c.contains("name")) {
+    d.error(file, ptr, "", "missing key 'name'");
+  } else if (!c["name"].is_string() || !valid_name(entry, c["name"].get<std::string>())) {
+    d.error(file, ptr + "/name", "",
+            "name = " + show(c["name"]) + " must be a non-empty string without spaces, '$' or '/'");
+  } else {
+    name = c["name"].get<std::string>();
+    const auto first = names.emplace(name, ptr);
+    if (!first.second)
+      d.error(file, ptr + "/name", "'" + name + "'",
+              "duplicate component name '" + name + "' (already used by " + first.first->second +
+                  "); component names must be unique");
+  }
+  return name;
+}
+
+// Its registered type; nullptr after reporting.
+const ComponentType* entry_type(const Expanded& entry, const std::string& name, const Registry& registry,
+                                const std::vector<std::string>& type_names, Diagnostics& d) {
+  const json& c = entry.c;
+  const std::string& file = entry.file;
+  const std::string& ptr = entry.pointer;
+  if (!c.contains("type")) {
+    d.error(file, ptr, "'" + name + "'", "missing key 'type'; types: " + join(type_names));
+    return nullptr;
+  }
+  if (!c["type"].is_string()) {
+    d.error(file, ptr + "/type", "'" + name + "'", "type = " + show(c["type"]) + " must be a string");
+    return nullptr;
+  }
+  const std::string type_name = c["type"].get<std::string>();
+  const ComponentType* type = registry.find(type_name);
+  if (!type)
+    d.error(file, ptr + "/type", "'" + name + "'",
+            "unknown component type '" + type_name + "'" + did_you_mean(type_name, type_names) +
+                "; types: " + join(type_names));
+  return type;
+}
+
+// Its port nodes in the type's port order: every declared port exactly once,
+// each to a node name ("" for one that is missing or bad, after reporting).
+std::vector<std::string> entry_nodes(const Expanded& entry, const ComponentType& type,
+                                     const std::string& label, Diagnostics& d) {
+  const json& c = entry.c;
+  const std::string& file = entry.file;
+  const std::string& ptr = entry.pointer;
+  std::vector<std::string> nodes(type.ports.size());
+  std::vector<std::string> port_names;
+  for (const auto& p : type.ports) port_names.push_back(p.name);
+  if (!c.contains("ports")) {
+    d.error(file, ptr, label, "missing key 'ports'; " + type.name + " has ports " + join(port_names));
+    return nodes;
+  }
+  if (!c["ports"].is_object()) {
+    d.error(file, ptr + "/ports", label, "ports must be an object {PORT: NODE}, got " + show(c["ports"]));
+    return nodes;
+  }
+  const json& ports = c["ports"];
+  for (auto it = ports.begin(); it != ports.end(); ++it) {
+    bool known = false;
+    for (const auto& p : port_names) known = known || p == it.key();
+    if (!known)
+      d.error(file, ptr + "/ports/" + json_pointer_escape(it.key()), label,
+              "unknown port '" + it.key() + "'" + did_you_mean(it.key(), port_names) + "; " + type.name +
+                  " has ports " + join(port_names));
+  }
+  for (std::size_t i = 0; i < type.ports.size(); ++i) {
+    const std::string& pn = type.ports[i].name;
+    if (!ports.contains(pn)) {
+      d.error(file, ptr + "/ports", label, "missing port '" + pn + "' (" + type.ports[i].doc + ")");
+    } else if (!ports[pn].is_string() || !valid_name(entry, ports[pn].get<std::string>())) {
+      d.error(file, ptr + "/ports/" + pn, label,
+              "port " + pn + " = " + show(ports[pn]) +
+                  " must name a node: a non-empty string without spaces, '$' or '/'");
+    } else {
+      nodes[i] = ports[pn].get<std::string>();
+    }
+  }
+  return nodes;
+}
+
+}  // namespace
+
 Network Netlist::build(const Registry& registry, const BuildOptions& options) const {
   Diagnostics d;
   const Fluid fluid = Fluid::read(fluid_, {fluid_file_, "/fluid", "fluid"}, parameters_, d);
@@ -445,84 +572,22 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
     const json& c = entry.c;
     const std::string& file = entry.file;
     const std::string& ptr = entry.pointer;
-    const auto valid_name = [&entry](const std::string& n) {
-      return entry.generated ? is_path_name(n) : is_name(n);
-    };
     if (!c.is_object()) {
       d.error(file, ptr, "", "a component must be an object {name, type, ports, params}, got " + show(c));
       continue;
     }
     const std::size_t errors_before = d.size();
     // Name and type first: every later message is labelled with them.
-    std::string name = "#" + ptr.substr(ptr.rfind('/') + 1);
-    if (!c.contains("name")) {
-      d.error(file, ptr, "", "missing key 'name'");
-    } else if (!c["name"].is_string() || !valid_name(c["name"].get<std::string>())) {
-      d.error(file, ptr + "/name", "",
-              "name = " + show(c["name"]) + " must be a non-empty string without spaces, '$' or '/'");
-    } else {
-      name = c["name"].get<std::string>();
-      const auto first = names.emplace(name, ptr);
-      if (!first.second)
-        d.error(file, ptr + "/name", "'" + name + "'",
-                "duplicate component name '" + name + "' (already used by " + first.first->second +
-                    "); component names must be unique");
-    }
-    std::string type_name;
-    const ComponentType* type = nullptr;
-    if (!c.contains("type")) {
-      d.error(file, ptr, "'" + name + "'", "missing key 'type'; types: " + join(type_names));
-    } else if (!c["type"].is_string()) {
-      d.error(file, ptr + "/type", "'" + name + "'", "type = " + show(c["type"]) + " must be a string");
-    } else {
-      type_name = c["type"].get<std::string>();
-      type = registry.find(type_name);
-      if (!type)
-        d.error(file, ptr + "/type", "'" + name + "'",
-                "unknown component type '" + type_name + "'" + did_you_mean(type_name, type_names) +
-                    "; types: " + join(type_names));
-    }
-    const std::string label = type ? type_name + " '" + name + "'" : "'" + name + "'";
+    const std::string name = entry_name(entry, names, d);
+    const ComponentType* type = entry_type(entry, name, registry, type_names, d);
+    const std::string label = type ? type->name + " '" + name + "'" : "'" + name + "'";
     check_keys(c, {"name", "type", "ports", "params", "doc"}, file, ptr, label, "a component", d);
     if (c.contains("doc") && !c["doc"].is_string())
       d.error(file, ptr + "/doc", label, "doc must be a string");
     if (!type) continue;
-
-    // Ports: every declared port exactly once, each to a node name.
-    std::vector<std::string> nodes(type->ports.size());
+    const std::vector<std::string> nodes = entry_nodes(entry, *type, label, d);
     std::vector<Domain> domains;
-    std::vector<std::string> port_names;
-    for (const auto& p : type->ports) {
-      port_names.push_back(p.name);
-      domains.push_back(p.domain);
-    }
-    if (!c.contains("ports")) {
-      d.error(file, ptr, label, "missing key 'ports'; " + type_name + " has ports " + join(port_names));
-    } else if (!c["ports"].is_object()) {
-      d.error(file, ptr + "/ports", label, "ports must be an object {PORT: NODE}, got " + show(c["ports"]));
-    } else {
-      const json& ports = c["ports"];
-      for (auto it = ports.begin(); it != ports.end(); ++it) {
-        bool known = false;
-        for (const auto& p : port_names) known = known || p == it.key();
-        if (!known)
-          d.error(file, ptr + "/ports/" + json_pointer_escape(it.key()), label,
-                  "unknown port '" + it.key() + "'" + did_you_mean(it.key(), port_names) + "; " + type_name +
-                      " has ports " + join(port_names));
-      }
-      for (std::size_t i = 0; i < type->ports.size(); ++i) {
-        const std::string& pn = type->ports[i].name;
-        if (!ports.contains(pn)) {
-          d.error(file, ptr + "/ports", label, "missing port '" + pn + "' (" + type->ports[i].doc + ")");
-        } else if (!ports[pn].is_string() || !valid_name(ports[pn].get<std::string>())) {
-          d.error(file, ptr + "/ports/" + pn, label,
-                  "port " + pn + " = " + show(ports[pn]) +
-                      " must name a node: a non-empty string without spaces, '$' or '/'");
-        } else {
-          nodes[i] = ports[pn].get<std::string>();
-        }
-      }
-    }
+    for (const auto& p : type->ports) domains.push_back(p.domain);
 
     const json params = c.contains("params") ? c["params"] : json::object();
     const Where where{file, ptr + "/params", label};

@@ -75,6 +75,12 @@ class Netlist {
               Diagnostics& diags, const Registry& registry) const;
   void read_document(const nlohmann::json& doc, const std::string& file, const std::string& base_dir,
                      bool is_main, std::vector<std::string>& stack, Diagnostics& diags);
+  // Stages of read_document, in order.
+  void read_includes(const nlohmann::json& inc, const std::string& file, const std::string& base_dir,
+                     std::vector<std::string>& stack, Diagnostics& diags);
+  void read_subcircuits(const nlohmann::json& subs, const std::string& file, Diagnostics& diags);
+  void read_fluid(const nlohmann::json& fluid, const std::string& file, Diagnostics& diags);
+  void read_components(const nlohmann::json& doc, const std::string& file, Diagnostics& diags);
 
   std::string file_;
   std::vector<std::string> files_;

@@ -10,6 +10,24 @@ void ComponentContext::error(const std::string& param, const std::string& messag
   diags_.error(where_.file, ptr, where_.component, message);
 }
 
+TypeDecl::TypeDecl(std::string name, std::string summary, std::string equations) {
+  type_.name = std::move(name);
+  type_.summary = std::move(summary);
+  type_.equations = std::move(equations);
+}
+
+TypeDecl& TypeDecl::port(std::string name, Domain domain, std::string doc) {
+  type_.ports.push_back({std::move(name), domain, std::move(doc)});
+  return *this;
+}
+
+ComponentType TypeDecl::done(ComponentFactory create) {
+  ComponentType t = type_;
+  t.params = params_.specs();
+  t.create = std::move(create);
+  return t;
+}
+
 void Registry::add(ComponentType type) {
   const std::string key = type.name;
   if (!types_.emplace(key, std::move(type)).second)

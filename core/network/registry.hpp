@@ -29,13 +29,11 @@ struct BuildOptions {
   // Remove every resistance (valves, orifices, line friction, leakage, seal
   // friction) for undamped modal analysis.
   bool lossless = false;
-  // The lumped incompressible limit of Ding et al. (2016) eqs. 10-11: lines
-  // become ideal connections (no friction, inertia or compliance), volumes and
-  // cylinder dead volumes lose their compliance; valves and accumulators stay.
-  bool incompressible_limit = false;
-  // System::build only: skip the lumped realisation for modes (random-road
-  // responses and sweeps use the frequency-domain network alone).
-  bool skip_lumped_network = false;
+  // Rigid fluid: lines become ideal connections (no friction, inertia or
+  // compliance) and every fluid compliance (volumes, cylinder dead volumes) is
+  // zero; valves and accumulators stay. (The lumped incompressible limit of
+  // Ding et al. 2016, eqs. 10-11.)
+  bool rigid_fluid = false;
 };
 
 // What a factory gets: the resolved parameters, the fluid, and a way to report
@@ -57,6 +55,10 @@ class ComponentContext {
   // Reports a problem with parameter `param` (its pointer), or with the
   // component's params object when param is empty.
   void error(const std::string& param, const std::string& message);
+  template <class T>
+  void error(const Param<T>& param, const std::string& message) {
+    error(param.name(), message);
+  }
   bool failed() const { return failed_; }
 
  private:
@@ -78,6 +80,35 @@ struct ComponentType {
   std::vector<PortSpec> ports;
   std::vector<ParamSpec> params;
   ComponentFactory create;  // returns nullptr after reporting through ctx.error
+};
+
+// Declares a component type once: its ports and typed parameters (each
+// declaration returns the handle the factory reads it with), the equations
+// text (the file's raw-string constant, shown in docs/components.md) and the
+// factory:
+//   TypeDecl t("Volume", "Fluid volume: compliance V/beta to tank", kEquations);
+//   t.port("a", Domain::Hydraulic, "the node whose fluid is compressed");
+//   const Param<double> volume = t.real("volume", "m^3", "Fluid volume V").greater_than(0);
+//   return t.done([=](ComponentContext& ctx) { ... ctx.params()[volume] ... });
+class TypeDecl {
+ public:
+  TypeDecl(std::string name, std::string summary, std::string equations);
+  TypeDecl& port(std::string name, Domain domain, std::string doc);
+  ParamList::Builder<double> real(std::string name, std::string unit, std::string doc) {
+    return params_.real(std::move(name), std::move(unit), std::move(doc));
+  }
+  ParamList::Builder<long> integer(std::string name, std::string doc) {
+    return params_.integer(std::move(name), std::move(doc));
+  }
+  ParamList::Builder<std::string> choice(std::string name, std::vector<std::string> choices,
+                                         std::string doc) {
+    return params_.choice(std::move(name), std::move(choices), std::move(doc));
+  }
+  ComponentType done(ComponentFactory create);
+
+ private:
+  ComponentType type_;
+  ParamList params_;
 };
 
 class Registry {

@@ -147,7 +147,7 @@ void System::set_from_string(const std::string& assignment) {
   set(name, probe[name].value);
 }
 
-SystemModel System::build(const Registry& registry, const BuildOptions& options) const {
+SystemModel System::build(const Registry& registry, const SystemBuildOptions& options) const {
   SystemModel m;
   m.file = file_;
   m.description = description_;

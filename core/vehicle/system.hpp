@@ -21,6 +21,16 @@
 
 namespace hydronet {
 
+// How System::build realises its networks: the network options plus what only
+// a system has.
+struct SystemBuildOptions : BuildOptions {
+  SystemBuildOptions() = default;
+  SystemBuildOptions(const BuildOptions& network) : BuildOptions(network) {}  // NOLINT: implicit on purpose
+  // Skip the lumped realisation for modes (random-road responses and sweeps
+  // use the frequency-domain network alone).
+  bool skip_lumped_network = false;
+};
+
 struct OperatingPoint {
   double speed_kmh = 72.0;
 };
@@ -53,10 +63,11 @@ class System {
   // Lumped segments per distributed line for modal analysis.
   void set_lumped_segments(int n) { lumped_segments_ = n; }
   // options.lossless: the network without its resistances (undamped modes);
-  // options.incompressible_limit: the paper's lumped incompressible limit.
+  // options.rigid_fluid: ideal lines, no fluid compliance (the paper's lumped
+  // incompressible limit).
   // distributed_as_lumped_segments is ignored: the lumped network uses the
   // system's own segment count.
-  SystemModel build(const Registry& registry, const BuildOptions& options = {}) const;
+  SystemModel build(const Registry& registry, const SystemBuildOptions& options = {}) const;
   SystemModel build(const Registry& registry, bool lossless) const {
     BuildOptions o;
     o.lossless = lossless;

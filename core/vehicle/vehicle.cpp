@@ -1,7 +1,9 @@
 #include <hydronet/vehicle/vehicle.hpp>
 
 #include <cmath>
+#include <functional>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <hydronet/base/json_io.hpp>
@@ -104,7 +106,248 @@ ParamValues read_fields(const std::vector<ParamSpec>& specs, const json& obj, co
   return read_params(specs, numeric, {file, ptr, label}, table, d);
 }
 
-class Reader {
+// What a body kind's reader uses from the vehicle reader (the body at `ptr`,
+// named `label` in messages).
+class BodyContext {
+ public:
+  virtual ~BodyContext() = default;
+  // Declares the DOF named by `name` (a string); its index, or -1 after an error.
+  virtual int declare_dof(const json& name, const std::string& ptr) = 0;
+  // z of a point {"body", "x", "y"} of an earlier body as a linear map of x.
+  virtual Eigen::VectorXd point(const json& j, const std::string& ptr) = 0;
+  virtual ParamValues fields(const std::vector<ParamSpec>& specs, const json& obj,
+                             const std::string& ptr) = 0;
+  virtual void check_body_keys(const json& obj, const std::vector<std::string>& allowed,
+                               const std::string& ptr) = 0;
+  virtual void error(const std::string& ptr, const std::string& message) = 0;
+  virtual Eigen::VectorXd zero() const = 0;
+  Eigen::VectorXd unit(int dof) const {  // e_dof; zero for a DOF that failed (-1)
+    Eigen::VectorXd e = zero();
+    if (dof >= 0) e[dof] = 1.0;
+    return e;
+  }
+};
+
+// One body kind, declared once: its keys with units, defaults and docs (the
+// spec drives reading, messages and docs/vehicle.schema.json), and how it
+// reads its DOFs (first pass) and its motion (second pass, once every earlier
+// body is placed).
+struct BodyKind {
+  BodyKindSpec spec;
+  Param<double> mass;
+  std::optional<Param<double>> pitch_inertia, roll_inertia;
+  using Declare = std::function<std::vector<int>(BodyContext&, const json& body, const std::string& ptr)>;
+  Declare declare;
+  std::function<BodyKinematics(BodyContext&, const json& body, const std::string& ptr,
+                               const std::vector<int>& dof, const ParamValues& values)>
+      motion;
+
+  std::vector<std::string> keys() const {
+    std::vector<std::string> k{"name", "kind"};
+    for (const auto& p : spec.params) k.push_back(p.name);
+    for (const auto& f : spec.fields) k.push_back(f.key);
+    return k;
+  }
+};
+
+const json& dof_name_schema() {
+  static const json s = {
+      {"type", "string"}, {"minLength", 1}, {"description", "a DOF name, unique in the vehicle"}};
+  return s;
+}
+
+Param<double> declare_mass(ParamList& p, const std::string& where) {
+  return p.real("mass", "kg", "mass, " + where).with_default(0.0).at_least(0);
+}
+Param<double> declare_inertia(ParamList& p, const std::string& axis, const std::string& about) {
+  return p.real(axis + "_inertia", "kg m^2", axis + " inertia about " + about).with_default(0.0).at_least(0);
+}
+
+// The first pass of a kind with a single DOF named by "dof"; `missing` is
+// the message when it is absent.
+BodyKind::Declare one_dof(const std::string& missing) {
+  return [missing](BodyContext& c, const json& b, const std::string& ptr) {
+    std::vector<int> dof{b.contains("dof") ? c.declare_dof(b["dof"], ptr + "/dof") : -1};
+    if (!b.contains("dof")) c.error(ptr, missing);
+    return dof;
+  };
+}
+
+BodyKind rigid_kind() {
+  BodyKind k;
+  k.spec.name = "rigid";
+  k.spec.summary = "A rigid body: heave, pitch and roll of its reference point (any subset as DOFs)";
+  ParamList p;
+  k.mass = declare_mass(p, "at the reference point");
+  k.pitch_inertia = declare_inertia(p, "pitch", "the reference point");
+  k.roll_inertia = declare_inertia(p, "roll", "the reference point");
+  const Param<double> x = p.real("x", "m", "reference point x0").with_default(0.0);
+  const Param<double> y = p.real("y", "m", "reference point y0").with_default(0.0);
+  k.spec.params = p.specs();
+  static const char* motions[3] = {"heave", "pitch", "roll"};
+  json dofs = {{"type", "object"},
+               {"minProperties", 1},
+               {"additionalProperties", false},
+               {"properties", json::object()}};
+  for (const char* m : motions) dofs["properties"][m] = dof_name_schema();
+  k.spec.fields = {
+      {"dofs", true, "{\"heave\": NAME, \"pitch\": NAME, \"roll\": NAME}, any non-empty subset", dofs}};
+  k.declare = [](BodyContext& c, const json& b, const std::string& ptr) {
+    std::vector<int> dof{-1, -1, -1};
+    if (!b.contains("dofs") || !b["dofs"].is_object() || b["dofs"].empty()) {
+      c.error(ptr,
+              "a rigid body needs \"dofs\": {\"heave\": NAME, \"pitch\": NAME, \"roll\": NAME} (any subset)");
+      return dof;
+    }
+    c.check_body_keys(b["dofs"], {"heave", "pitch", "roll"}, ptr + "/dofs");
+    for (int m = 0; m < 3; ++m)
+      if (b["dofs"].contains(motions[m]))
+        dof[m] = c.declare_dof(b["dofs"][motions[m]], ptr + "/dofs/" + motions[m]);
+    return dof;
+  };
+  k.motion = [x, y](BodyContext& c, const json&, const std::string&, const std::vector<int>& dof,
+                    const ParamValues& v) {
+    BodyKinematics m;
+    m.x0 = v[x];
+    m.y0 = v[y];
+    m.heave = c.unit(dof[0]);
+    m.has_pitch = dof[1] >= 0;
+    m.has_roll = dof[2] >= 0;
+    m.pitch = c.unit(dof[1]);
+    m.roll = c.unit(dof[2]);
+    return m;
+  };
+  return k;
+}
+
+BodyKind axle_kind() {
+  BodyKind k;
+  k.spec.name = "axle";
+  k.spec.summary = "A beam axle: two wheel-hop DOFs at y_left, y_right; its heave and roll follow";
+  ParamList p;
+  k.mass = declare_mass(p, "at the axle centre");
+  k.roll_inertia = declare_inertia(p, "roll", "the axle centre");
+  k.spec.params = p.specs();
+  ParamList station_params;
+  const Param<double> y = station_params.real("y", "m", "wheel-station y");
+  const std::vector<ParamSpec> side_specs = station_params.specs();
+  json station = {{"type", "object"},
+                  {"required", {"dof", "y"}},
+                  {"additionalProperties", false},
+                  {"properties", {{"dof", dof_name_schema()}, {"y", param_json_schema(side_specs[0])}}}};
+  k.spec.fields = {
+      {"left", true, "{\"dof\": NAME, \"y\": m}: the left hop DOF and its y (y points left)", station},
+      {"right", true, "{\"dof\": NAME, \"y\": m}: the right hop DOF and its y", station}};
+  k.declare = [](BodyContext& c, const json& b, const std::string& ptr) {
+    std::vector<int> dof;
+    for (const char* s : {"left", "right"}) {
+      const std::string side = s;
+      if (!b.contains(side) || !b[side].is_object() || !b[side].contains("dof")) {
+        c.error(ptr, "an axle needs \"" + side + "\": {\"dof\": NAME, \"y\": m}");
+        dof.push_back(-1);
+      } else {
+        c.check_body_keys(b[side], {"dof", "y"}, ptr + "/" + side);
+        dof.push_back(c.declare_dof(b[side]["dof"], ptr + "/" + side + "/dof"));
+      }
+    }
+    return dof;
+  };
+  k.motion = [y, side_specs](BodyContext& c, const json& b, const std::string& ptr,
+                             const std::vector<int>& dof, const ParamValues&) {
+    BodyKinematics m;
+    m.heave = m.pitch = m.roll = c.zero();
+    const double l = c.fields(side_specs, b.value("left", json::object()), ptr + "/left")[y];
+    const double r = c.fields(side_specs, b.value("right", json::object()), ptr + "/right")[y];
+    if (!(l > r)) {
+      c.error(ptr + "/left/y", "left y = " + format_number(l) + " must exceed right y = " + format_number(r) +
+                                   " (y points left)");
+      return m;
+    }
+    // z(y) interpolates the two hops: heave and roll at the axle centre.
+    m.y0 = 0.5 * (l + r);
+    m.heave = 0.5 * (c.unit(dof[0]) + c.unit(dof[1]));
+    m.roll = (c.unit(dof[0]) - c.unit(dof[1])) / (l - r);
+    m.has_roll = true;
+    return m;
+  };
+  return k;
+}
+
+BodyKind wheel_kind() {
+  BodyKind k;
+  k.spec.name = "wheel";
+  k.spec.summary = "A wheel: one hop DOF; every point on it moves by the hop";
+  ParamList p;
+  k.mass = declare_mass(p, "moving with the hop");
+  k.spec.params = p.specs();
+  k.spec.fields = {{"dof", true, "the hop DOF", dof_name_schema()}};
+  k.declare = one_dof("a wheel needs \"dof\": NAME");
+  k.motion = [](BodyContext& c, const json&, const std::string&, const std::vector<int>& dof,
+                const ParamValues&) {
+    BodyKinematics m;
+    m.heave = c.unit(dof[0]);
+    m.pitch = m.roll = c.zero();
+    return m;
+  };
+  return k;
+}
+
+BodyKind beam_kind() {
+  BodyKind k;
+  k.spec.name = "beam";
+  k.spec.summary =
+      "A walking beam pivoted on a parent body listed before it: its pitch DOF is the beam's absolute angle";
+  ParamList p;
+  k.mass = declare_mass(p, "at the pivot");
+  k.pitch_inertia = declare_inertia(p, "pitch", "the pivot");
+  k.spec.params = p.specs();
+  ParamList piv;
+  const Param<double> px = piv.real("x", "m", "pivot x");
+  const Param<double> py = piv.real("y", "m", "pivot y").with_default(0.0);
+  const std::vector<ParamSpec> pivot_specs = piv.specs();
+  k.spec.fields = {
+      {"pivot",
+       true,
+       "{\"body\": PARENT, \"x\": m, \"y\": m}: the pivot, a point of the parent (x required)",
+       {{"allOf", json::array({{{"$ref", "#/definitions/point"}}, {{"required", {"body", "x"}}}})}}},
+      {"dof", true, "the beam's pitch DOF: its absolute angle, positive front end up [rad]",
+       dof_name_schema()}};
+  k.declare = one_dof("a beam needs \"dof\": NAME (its pitch angle)");
+  k.motion = [px, py, pivot_specs](BodyContext& c, const json& b, const std::string& ptr,
+                                   const std::vector<int>& dof, const ParamValues&) {
+    BodyKinematics m;
+    m.heave = m.pitch = m.roll = c.zero();
+    if (!b.contains("pivot") || !b["pivot"].is_object()) {
+      c.error(ptr, "a beam needs \"pivot\": {\"body\": PARENT, \"x\": m, \"y\": m}");
+      return m;
+    }
+    const Eigen::VectorXd pivot = c.point(b["pivot"], ptr + "/pivot");
+    const ParamValues pv = c.fields(pivot_specs, b["pivot"], ptr + "/pivot");
+    m.x0 = pv[px];
+    m.y0 = pv[py];
+    m.heave = pivot;
+    m.pitch = c.unit(dof[0]);
+    m.has_pitch = true;
+    return m;
+  };
+  return k;
+}
+
+const std::vector<BodyKind>& kinds() {
+  static const std::vector<BodyKind> all{rigid_kind(), axle_kind(), wheel_kind(), beam_kind()};
+  return all;
+}
+
+const BodyKind* find_kind(const std::string& name) {
+  for (const auto& k : kinds())
+    if (k.spec.name == name) return &k;
+  return nullptr;
+}
+
+// Standard gravity g [m s^-2] for the generalised gravity load.
+constexpr double kStandardGravity = 9.80665;
+
+class Reader final : public BodyContext {
  public:
   Reader(const json& doc, const std::string& file, const ParameterTable& table, Diagnostics& d)
       : doc_(doc), file_(file), table_(table), d_(d) {}
@@ -139,181 +382,121 @@ class Reader {
   }
 
  private:
-  Eigen::VectorXd zero() const { return Eigen::VectorXd::Zero(static_cast<Eigen::Index>(dofs_.size())); }
+  Eigen::VectorXd zero() const override {
+    return Eigen::VectorXd::Zero(static_cast<Eigen::Index>(dofs_.size()));
+  }
 
-  int declare_dof(const json& v, const std::string& ptr, const std::string& label) {
+  // BodyContext, for the body being read (its label in messages).
+  int declare_dof(const json& v, const std::string& ptr) override {
     if (!v.is_string() || v.get<std::string>().empty()) {
-      d_.error(file_, ptr, label, "a DOF name must be a non-empty string, got " + show(v));
+      d_.error(file_, ptr, label_, "a DOF name must be a non-empty string, got " + show(v));
       return -1;
     }
     const std::string name = v.get<std::string>();
     for (const auto& existing : dofs_)
       if (existing == name) {
-        d_.error(file_, ptr, label, "DOF '" + name + "' is already declared by another body");
+        d_.error(file_, ptr, label_, "DOF '" + name + "' is already declared by another body");
         return -1;
       }
     dofs_.push_back(name);
     return static_cast<int>(dofs_.size()) - 1;
   }
+  Eigen::VectorXd point(const json& j, const std::string& ptr) override { return point(j, ptr, label_); }
+  ParamValues fields(const std::vector<ParamSpec>& specs, const json& obj, const std::string& ptr) override {
+    return read_fields(specs, obj, file_, ptr, label_, table_, d_);
+  }
+  void check_body_keys(const json& obj, const std::vector<std::string>& allowed,
+                       const std::string& ptr) override {
+    check_keys(obj, allowed, file_, ptr, label_, d_);
+  }
+  void error(const std::string& ptr, const std::string& message) override {
+    d_.error(file_, ptr, label_, message);
+  }
 
+  // A body after the first pass: its kind and declared DOFs.
+  struct PendingBody {
+    const json* j;
+    std::string ptr, label, name;
+    const BodyKind* kind;
+    std::vector<int> dof;
+  };
+
+  // Bodies in two passes: DOFs first (so every map has its final size), then
+  // motion and inertia in order (a beam's parent comes before it).
   void read_bodies() {
     if (!doc_.contains("bodies") || !doc_["bodies"].is_array() || doc_["bodies"].empty()) {
       d_.error(file_, "/bodies", "", "bodies must be a non-empty array");
       return;
     }
-    const json& bodies = doc_["bodies"];
-    // First pass: DOFs, so every map has its final size.
-    struct Pending {
-      const json* j;
-      std::string ptr, label, kind, name;
-      std::vector<int> dof;  // heave, pitch, roll | left, right | hop | beam pitch
-    };
-    std::vector<Pending> pend;
+    std::vector<PendingBody> pending;
     std::set<std::string> names{"ground"};
-    for (std::size_t i = 0; i < bodies.size(); ++i) {
-      const json& b = bodies[i];
-      Pending p{&b, "/bodies/" + std::to_string(i), "", "", "", {}};
-      if (!b.is_object()) {
-        d_.error(file_, p.ptr, "", "a body must be an object, got " + show(b));
-        continue;
-      }
-      p.name = b.contains("name") && b["name"].is_string() ? b["name"].get<std::string>() : "";
-      if (p.name.empty())
-        d_.error(file_, p.ptr, "", "a body needs a non-empty string 'name'");
-      else if (!names.insert(p.name).second)
-        d_.error(file_, p.ptr + "/name", "", "duplicate body name '" + p.name + "' ('ground' is reserved)");
-      p.kind = b.contains("kind") && b["kind"].is_string() ? b["kind"].get<std::string>() : "";
-      p.label = "body '" + p.name + "'";
-      const std::vector<std::string> kinds{"rigid", "axle", "wheel", "beam"};
-      if (p.kind == "rigid") {
-        check_keys(b, {"name", "kind", "mass", "pitch_inertia", "roll_inertia", "x", "y", "dofs"}, file_,
-                   p.ptr, p.label, d_);
-        p.dof = {-1, -1, -1};
-        if (!b.contains("dofs") || !b["dofs"].is_object() || b["dofs"].empty()) {
-          d_.error(
-              file_, p.ptr, p.label,
-              "a rigid body needs \"dofs\": {\"heave\": NAME, \"pitch\": NAME, \"roll\": NAME} (any subset)");
-        } else {
-          check_keys(b["dofs"], {"heave", "pitch", "roll"}, file_, p.ptr + "/dofs", p.label, d_);
-          const char* c[3] = {"heave", "pitch", "roll"};
-          for (int k = 0; k < 3; ++k)
-            if (b["dofs"].contains(c[k]))
-              p.dof[k] = declare_dof(b["dofs"][c[k]], p.ptr + "/dofs/" + c[k], p.label);
-        }
-      } else if (p.kind == "axle") {
-        check_keys(b, {"name", "kind", "mass", "roll_inertia", "left", "right"}, file_, p.ptr, p.label, d_);
-        for (const char* side : {"left", "right"}) {
-          if (!b.contains(side) || !b[side].is_object() || !b[side].contains("dof")) {
-            d_.error(file_, p.ptr, p.label,
-                     std::string("an axle needs \"") + side + "\": {\"dof\": NAME, \"y\": m}");
-            p.dof.push_back(-1);
-          } else {
-            check_keys(b[side], {"dof", "y"}, file_, p.ptr + "/" + side, p.label, d_);
-            p.dof.push_back(declare_dof(b[side]["dof"], p.ptr + "/" + side + "/dof", p.label));
-          }
-        }
-      } else if (p.kind == "wheel") {
-        check_keys(b, {"name", "kind", "mass", "dof"}, file_, p.ptr, p.label, d_);
-        p.dof = {b.contains("dof") ? declare_dof(b["dof"], p.ptr + "/dof", p.label) : -1};
-        if (!b.contains("dof")) d_.error(file_, p.ptr, p.label, "a wheel needs \"dof\": NAME");
-      } else if (p.kind == "beam") {
-        check_keys(b, {"name", "kind", "mass", "pitch_inertia", "pivot", "dof"}, file_, p.ptr, p.label, d_);
-        p.dof = {b.contains("dof") ? declare_dof(b["dof"], p.ptr + "/dof", p.label) : -1};
-        if (!b.contains("dof"))
-          d_.error(file_, p.ptr, p.label, "a beam needs \"dof\": NAME (its pitch angle)");
-      } else {
-        d_.error(file_, p.ptr + "/kind", p.label,
-                 "kind = " + show(b.contains("kind") ? b["kind"] : json()) +
-                     " must be one of: " + join(kinds) + (p.kind.empty() ? "" : did_you_mean(p.kind, kinds)));
-        continue;
-      }
-      pend.push_back(p);
-    }
+    const json& bodies = doc_["bodies"];
+    for (std::size_t i = 0; i < bodies.size(); ++i)
+      if (auto p = declare_body(bodies[i], "/bodies/" + std::to_string(i), names)) pending.push_back(*p);
     const int n = static_cast<int>(dofs_.size());
     mass_ = Eigen::MatrixXd::Zero(n, n);
     gravity_ = Eigen::VectorXd::Zero(n);
-    auto unit = [&](int i) {
-      Eigen::VectorXd e = zero();
-      if (i >= 0) e[i] = 1.0;
-      return e;
-    };
-    const std::vector<ParamSpec> inertia = {
-        ParamSpec::real("mass", "kg", "mass").with_default(0.0).at_least(0),
-        ParamSpec::real("pitch_inertia", "kg m^2", "pitch inertia about the reference point")
-            .with_default(0.0)
-            .at_least(0),
-        ParamSpec::real("roll_inertia", "kg m^2", "roll inertia about the reference point")
-            .with_default(0.0)
-            .at_least(0),
-        ParamSpec::real("x", "m", "reference point x").with_default(0.0),
-        ParamSpec::real("y", "m", "reference point y").with_default(0.0)};
-    // Second pass, in order: a beam's parent must come before it.
-    for (const auto& p : pend) {
-      const json& b = *p.j;
-      const ParamValues v = read_fields(inertia, b, file_, p.ptr, p.label, table_, d_);
-      BodyKinematics k;
-      k.name = p.name;
-      k.kind = p.kind;
-      k.heave = zero();
-      k.pitch = zero();
-      k.roll = zero();
-      if (p.kind == "rigid") {
-        k.x0 = v.real("x");
-        k.y0 = v.real("y");
-        k.heave = unit(p.dof[0]);
-        k.has_pitch = p.dof[1] >= 0;
-        k.has_roll = p.dof[2] >= 0;
-        k.pitch = unit(p.dof[1]);
-        k.roll = unit(p.dof[2]);
-      } else if (p.kind == "axle") {
-        const std::vector<ParamSpec> ys = {ParamSpec::real("y", "m", "wheel-station y")};
-        const ParamValues yl =
-            read_fields(ys, b.value("left", json::object()), file_, p.ptr + "/left", p.label, table_, d_);
-        const ParamValues yr =
-            read_fields(ys, b.value("right", json::object()), file_, p.ptr + "/right", p.label, table_, d_);
-        const double l = yl.real("y"), r = yr.real("y");
-        if (!(l > r)) {
-          d_.error(file_, p.ptr + "/left/y", p.label,
-                   "left y = " + format_number(l) + " must exceed right y = " + format_number(r) +
-                       " (y points left)");
-        } else {
-          // z(y) interpolates the two hops: heave and roll at the axle centre.
-          k.y0 = 0.5 * (l + r);
-          k.heave = 0.5 * (unit(p.dof[0]) + unit(p.dof[1]));
-          k.roll = (unit(p.dof[0]) - unit(p.dof[1])) / (l - r);
-          k.has_roll = true;
-        }
-      } else if (p.kind == "wheel") {
-        k.heave = unit(p.dof[0]);
-      } else if (p.kind == "beam") {
-        if (!b.contains("pivot") || !b["pivot"].is_object()) {
-          d_.error(file_, p.ptr, p.label, "a beam needs \"pivot\": {\"body\": PARENT, \"x\": m, \"y\": m}");
-        } else {
-          const Eigen::VectorXd piv = point(b["pivot"], p.ptr + "/pivot", p.label);
-          const ParamValues pv = read_fields(
-              {ParamSpec::real("x", "m", "pivot x"), ParamSpec::real("y", "m", "pivot y").with_default(0.0)},
-              b["pivot"], file_, p.ptr + "/pivot", p.label, table_, d_);
-          k.x0 = pv.real("x");
-          k.y0 = pv.real("y");
-          k.heave = piv;
-          k.pitch = unit(p.dof[0]);
-          k.has_pitch = true;
-        }
-      }
-      // Inertia only in the coordinates the body can move in.
-      mass_ += v.real("mass") * k.heave * k.heave.transpose();
-      if (k.has_pitch)
-        mass_ += v.real("pitch_inertia") * k.pitch * k.pitch.transpose();
-      else if (v.real("pitch_inertia") > 0 && b.contains("pitch_inertia"))
-        d_.error(file_, p.ptr + "/pitch_inertia", p.label, "the body has no pitch DOF; remove pitch_inertia");
-      if (k.has_roll)
-        mass_ += v.real("roll_inertia") * k.roll * k.roll.transpose();
-      else if (v.real("roll_inertia") > 0 && b.contains("roll_inertia"))
-        d_.error(file_, p.ptr + "/roll_inertia", p.label, "the body has no roll DOF; remove roll_inertia");
-      bodies_[p.name] = k;
-      if (p.kind == "axle") axle_rolls_.push_back(k.roll);
-      gravity_ -= 9.80665 * v.real("mass") * k.heave;
+    for (const auto& p : pending) place_body(p);
+  }
+
+  // First pass: name, kind, keys and DOFs of one body; nullopt when its kind is unknown.
+  std::optional<PendingBody> declare_body(const json& b, const std::string& ptr,
+                                          std::set<std::string>& names) {
+    label_ = "";
+    if (!b.is_object()) {
+      d_.error(file_, ptr, "", "a body must be an object, got " + show(b));
+      return std::nullopt;
     }
+    PendingBody p{&b, ptr, "", "", nullptr, {}};
+    p.name = b.contains("name") && b["name"].is_string() ? b["name"].get<std::string>() : "";
+    if (p.name.empty())
+      d_.error(file_, ptr, "", "a body needs a non-empty string 'name'");
+    else if (!names.insert(p.name).second)
+      d_.error(file_, ptr + "/name", "", "duplicate body name '" + p.name + "' ('ground' is reserved)");
+    const std::string kind = b.contains("kind") && b["kind"].is_string() ? b["kind"].get<std::string>() : "";
+    p.label = label_ = "body '" + p.name + "'";
+    p.kind = find_kind(kind);
+    if (!p.kind) {
+      std::vector<std::string> known;
+      for (const auto& k : kinds()) known.push_back(k.spec.name);
+      d_.error(file_, ptr + "/kind", p.label,
+               "kind = " + show(b.contains("kind") ? b["kind"] : json()) + " must be one of: " + join(known) +
+                   (kind.empty() ? "" : did_you_mean(kind, known)));
+      return std::nullopt;
+    }
+    check_body_keys(b, p.kind->keys(), ptr);
+    p.dof = p.kind->declare(*this, b, ptr);
+    return p;
+  }
+
+  // Second pass: the body's motion, its inertia in the coordinates it can
+  // move in, and its gravity load.
+  void place_body(const PendingBody& p) {
+    label_ = p.label;
+    const json& b = *p.j;
+    const BodyKind& kind = *p.kind;
+    const ParamValues v = fields(kind.spec.params, b, p.ptr);
+    BodyKinematics k = kind.motion(*this, b, p.ptr, p.dof, v);
+    k.name = p.name;
+    k.kind = kind.spec.name;
+    const double mass = v[kind.mass];
+    mass_ += mass * k.heave * k.heave.transpose();
+    add_rotary_inertia(p, v, kind.pitch_inertia, k.has_pitch, k.pitch, "pitch");
+    add_rotary_inertia(p, v, kind.roll_inertia, k.has_roll, k.roll, "roll");
+    bodies_[p.name] = k;
+    if (kind.spec.name == "axle") axle_rolls_.push_back(k.roll);
+    gravity_ -= kStandardGravity * mass * k.heave;
+  }
+
+  void add_rotary_inertia(const PendingBody& p, const ParamValues& v,
+                          const std::optional<Param<double>>& inertia, bool has_dof,
+                          const Eigen::VectorXd& map, const std::string& axis) {
+    if (!inertia) return;
+    if (has_dof)
+      mass_ += v[*inertia] * map * map.transpose();
+    else if (v[*inertia] > 0 && v.given(*inertia))
+      d_.error(file_, p.ptr + "/" + inertia->name(), p.label,
+               "the body has no " + axis + " DOF; remove " + inertia->name());
   }
 
   // z of a point {"body": NAME, "x": m, "y": m} as a linear map of x.
@@ -545,6 +728,7 @@ class Reader {
   Eigen::MatrixXd mass_;
   Eigen::VectorXd gravity_;
   std::map<std::string, BodyKinematics> bodies_;
+  std::string label_;  // the body being read, for BodyContext's messages
 
  public:
   std::vector<Eigen::VectorXd> axle_rolls_;
@@ -552,6 +736,12 @@ class Reader {
 };
 
 }  // namespace
+
+std::vector<BodyKindSpec> body_kind_specs() {
+  std::vector<BodyKindSpec> out;
+  for (const auto& k : kinds()) out.push_back(k.spec);
+  return out;
+}
 
 VehicleModel Vehicle::build() const {
   Diagnostics d;

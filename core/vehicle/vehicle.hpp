@@ -70,6 +70,31 @@ struct VehicleModel {
   std::vector<int> massless_dofs() const;
 };
 
+// A body kind of vehicle files ("rigid", "axle", "wheel", "beam"), declared
+// once in vehicle.cpp: its numeric keys (units, defaults, rules) and its
+// structural keys (DOF names, points). The declaration drives reading, the
+// messages and the generated docs/vehicle.schema.json.
+struct BodyField {
+  std::string key;
+  bool required = true;
+  std::string doc;
+  nlohmann::json schema;  // JSON Schema of the value (may refer to #/definitions/point)
+};
+struct BodyKindSpec {
+  std::string name;
+  std::string summary;
+  std::vector<ParamSpec> params;  // numbers or "$NAME" expressions
+  std::vector<BodyField> fields;
+};
+// Every body kind, in the order of the messages ("must be one of: ...").
+std::vector<BodyKindSpec> body_kind_specs();
+
+// Generated JSON Schemas (draft 7) of vehicle and system files:
+// docs/vehicle.schema.json and docs/system.schema.json, printed by
+// `hydronet components --vehicle-schema` and `--system-schema`.
+nlohmann::json vehicle_schema();
+nlohmann::json system_schema();
+
 class Vehicle {
  public:
   static Vehicle load(const std::string& path);

@@ -76,7 +76,7 @@ long allocations(F&& f) {
 
 SystemModel his() {
   System s = System::load(std::string(HYDRONET_SOURCE_DIR) + "/netlists/systems/tri_axle_his.json");
-  BuildOptions o;
+  SystemBuildOptions o;
   o.skip_lumped_network = true;
   return s.build(default_registry(), o);
 }

@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-#include <hydronet/components/hydraulic/hydraulic.hpp>
+#include <hydronet/network/fluid.hpp>
 #include <hydronet/network/ac_solver.hpp>
 #include "support/test_support.hpp"
 

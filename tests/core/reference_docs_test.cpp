@@ -3,6 +3,8 @@
 // Regenerate on purpose with:
 //   build/hydronet components --markdown > docs/components.md
 //   build/hydronet components --schema   > docs/netlist.schema.json
+//   build/hydronet components --vehicle-schema > docs/vehicle.schema.json
+//   build/hydronet components --system-schema  > docs/system.schema.json
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -10,6 +12,7 @@
 
 #include <hydronet/components/register.hpp>
 #include <hydronet/network/reference_docs.hpp>
+#include <hydronet/vehicle/vehicle.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet {
@@ -26,11 +29,47 @@ TEST(ReferenceDocs, SchemaIsUpToDate) {
       << "docs/netlist.schema.json is stale: regenerate it with `hydronet components --schema`";
 }
 
+TEST(ReferenceDocs, VehicleAndSystemSchemasAreUpToDate) {
+  EXPECT_EQ(nlohmann::json::parse(test::slurp(test::source_path("docs/vehicle.schema.json"))),
+            vehicle_schema())
+      << "docs/vehicle.schema.json is stale: regenerate it with `hydronet components --vehicle-schema`";
+  EXPECT_EQ(nlohmann::json::parse(test::slurp(test::source_path("docs/system.schema.json"))), system_schema())
+      << "docs/system.schema.json is stale: regenerate it with `hydronet components --system-schema`";
+}
+
+TEST(ReferenceDocs, VehicleSchemaHasEveryBodyKindAndItsKeys) {
+  const nlohmann::json body = vehicle_schema()["definitions"]["body"];
+  std::vector<std::string> kinds;
+  for (const auto& k : body_kind_specs()) kinds.push_back(k.name);
+  EXPECT_EQ(kinds, (std::vector<std::string>{"rigid", "axle", "wheel", "beam"}));
+  EXPECT_EQ(body["properties"]["kind"]["enum"], nlohmann::json(kinds));
+  // rigid: its declared numeric keys with their rules, and its DOF map.
+  const nlohmann::json rigid = body["allOf"][0]["then"]["properties"];
+  EXPECT_EQ(rigid["mass"]["anyOf"][0]["minimum"], 0.0);
+  EXPECT_EQ(rigid["mass"]["default"], 0.0);
+  EXPECT_TRUE(rigid.contains("dofs"));
+  EXPECT_FALSE(rigid.contains("pivot"));
+  EXPECT_TRUE(body["allOf"][3]["then"]["properties"].contains("pivot"));
+}
+
 TEST(ReferenceDocs, EveryExpectedTypeIsRegistered) {
-  // The explicit registration list must hold every shipped type.
-  for (const char* t :
-       {"Valve", "Orifice", "Inertance", "Volume", "Accumulator", "Pipe", "FlowSource", "PressureSource"})
+  // The generated registration list must hold every shipped type, each in its group.
+  for (const char* t : {"Valve", "Orifice", "Inertance", "Volume", "Accumulator", "Pipe", "FlowSource",
+                        "PressureSource", "Cylinder"})
     EXPECT_NE(default_registry().find(t), nullptr) << t;
+  Registry hydraulic, transducers;
+  register_hydraulic_components(hydraulic);
+  register_transducer_components(transducers);
+  EXPECT_EQ(hydraulic.names().size(), 8u);
+  EXPECT_EQ(transducers.names(), std::vector<std::string>{"Cylinder"});
+}
+
+TEST(ReferenceDocs, EquationsAreShownAsWritten) {
+  // The equations text of a declaration appears verbatim in docs/components.md.
+  const std::string md = components_markdown(default_registry());
+  const std::string& eq = default_registry().find("Cylinder")->equations;
+  EXPECT_NE(md.find(eq.substr(1, eq.size() - 2)), std::string::npos);
+  EXPECT_NE(eq.find("f        = S_top p_top - S_bottom p_bottom + s c_f delta"), std::string::npos);
 }
 
 TEST(ReferenceDocs, EveryParameterIsDocumented) {

@@ -142,7 +142,7 @@ TEST(Design, AreaRatioFactorsEqualTheNumericIncompressibleLimit) {
     const Areas a = areas_from(d.lambda_f, lambda, mu, s_ft);
     const System sys = System::load(system_with_areas("his_areas_" + std::to_string(k++), a));
     BuildOptions o;
-    o.incompressible_limit = true;
+    o.rigid_fluid = true;
     const SystemModel model = sys.build(default_registry(), o);
     const ModeStiffnessResult r = added_mode_stiffness(model, {1.0})[0];
     const double c =

@@ -79,7 +79,7 @@ TEST(HisCli, StiffnessJsonLayoutAndValuesEqualTheLibrary) {
   const System sys = System::load(his_system());
   const auto lib = added_mode_stiffness(sys.build(default_registry()), freqs);
   BuildOptions o;
-  o.incompressible_limit = true;
+  o.rigid_fluid = true;
   const auto lim = added_mode_stiffness(sys.build(default_registry(), o), freqs);
   for (std::size_t k = 0; k < freqs.size(); ++k) {
     const json& e = j["results"][k];

@@ -44,7 +44,7 @@ System his() { return System::load(source_path("netlists/systems/tri_axle_his.js
 
 SystemModel limit_model(const System& sys) {
   BuildOptions o;
-  o.incompressible_limit = true;
+  o.rigid_fluid = true;
   return sys.build(default_registry(), o);
 }
 

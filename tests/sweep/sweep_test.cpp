@@ -210,7 +210,7 @@ TEST(SweepEvaluate, PointEqualsIndependentEvaluation) {
     System sys = System::load(truck());
     sys.set("R_B", 5e9);
     sys.set("R_T", rt[p / 2]);
-    BuildOptions bo;
+    SystemBuildOptions bo;
     bo.skip_lumped_network = true;
     const SystemModel m = sys.build(default_registry(), bo);
     const RoadInputs road(m.vehicle, RoadSpectrum::parse("gravel"), speed[p % 2] / 3.6, Coherence::Isotropic);
@@ -703,7 +703,7 @@ TEST(SweepMetrics, Resolution) {
 
   // The truck: the default equals the Table-1 keys picked out of its list by hand.
   const SweepEvaluator tr(spec_of(truck(), {}), default_registry());
-  BuildOptions bo;
+  SystemBuildOptions bo;
   bo.skip_lumped_network = true;
   const std::vector<MetricInfo> truck_all =
       random_response_metrics(System::load(truck()).build(default_registry(), bo).vehicle);
