@@ -1,6 +1,7 @@
 // Accumulator — gas-charged (diaphragm/bladder) accumulator at node a. Model
 // and signs: kEquations below (also docs/components.md); the capacity is
 // accumulator_capacity (core/network/fluid.hpp), shared with the analyses.
+#include <hydronet/components/hydraulic/series_branch.hpp>
 #include <hydronet/network/registry.hpp>
 
 namespace hydronet {
@@ -43,12 +44,7 @@ class Accumulator final : public LumpedComponent {
   bool stamp_gc(GCStamp& out) const override {
     out.c(e_(gas_, gas_), c_);
     if (has_neck()) {
-      out.g(e_(kA, kQ), 1.0);
-      out.g(e_(kG, kQ), -1.0);
-      out.g(e_(kQ, kA), 1.0);
-      out.g(e_(kQ, kG), -1.0);
-      out.g(e_(kQ, kQ), -r_);
-      out.c(e_(kQ, kQ), -l_);
+      stamp_series_branch(out, e_, r_, l_);  // the neck: a -> gas node, flow q
     }
     return true;
   }

@@ -90,12 +90,7 @@ class LumpedPipe final : public LumpedComponent {
     for (const LocalEntries<3>& e : seg_) {
       out.c(e(kI, kI), cs);
       out.c(e(kJ, kJ), cs);
-      out.g(e(kI, kQ), 1.0);
-      out.g(e(kJ, kQ), -1.0);
-      out.g(e(kQ, kI), 1.0);
-      out.g(e(kQ, kJ), -1.0);
-      out.g(e(kQ, kQ), -rs);
-      out.c(e(kQ, kQ), -ls);
+      stamp_series_branch(out, e, rs, ls);
     }
     return true;
   }

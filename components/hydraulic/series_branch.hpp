@@ -10,6 +10,18 @@
 
 namespace hydronet {
 
+// The series-branch stamp over local unknowns (0, 1, 2) = (a, b, q) of `e`,
+// whose stencil holds (a, q), (b, q), (q, a), (q, b), (q, q). Shared by
+// SeriesBranch, the accumulator's neck and each lumped pipe segment.
+inline void stamp_series_branch(GCStamp& out, const LocalEntries<3>& e, double r, double l) {
+  out.g(e(0, 2), 1.0);
+  out.g(e(1, 2), -1.0);
+  out.g(e(2, 0), 1.0);
+  out.g(e(2, 1), -1.0);
+  out.g(e(2, 2), -r);
+  out.c(e(2, 2), -l);
+}
+
 class SeriesBranch : public LumpedComponent {
  public:
   SeriesBranch(std::string type, std::string name, double resistance, double inertance)
@@ -22,12 +34,7 @@ class SeriesBranch : public LumpedComponent {
     e_.reserve(ctx, {ctx.port(0), ctx.port(1), q}, {{kA, kQ}, {kB, kQ}, {kQ, kA}, {kQ, kB}, {kQ, kQ}});
   }
   bool stamp_gc(GCStamp& out) const override {
-    out.g(e_(kA, kQ), 1.0);
-    out.g(e_(kB, kQ), -1.0);
-    out.g(e_(kQ, kA), 1.0);
-    out.g(e_(kQ, kB), -1.0);
-    out.g(e_(kQ, kQ), -r_);
-    out.c(e_(kQ, kQ), -l_);
+    stamp_series_branch(out, e_, r_, l_);
     return true;
   }
 
