@@ -10,6 +10,18 @@
 
 namespace hydronet {
 
+// The series-branch stamp over local unknowns (0, 1, 2) = (a, b, q) of `e`,
+// whose stencil holds (a, q), (b, q), (q, a), (q, b), (q, q). Shared by
+// SeriesBranch, the accumulator's neck and each lumped pipe segment.
+inline void stamp_series_branch(GCStamp& out, const LocalEntries<3>& e, double r, double l) {
+  out.g(e(0, 2), 1.0);
+  out.g(e(1, 2), -1.0);
+  out.g(e(2, 0), 1.0);
+  out.g(e(2, 1), -1.0);
+  out.g(e(2, 2), -r);
+  out.c(e(2, 2), -l);
+}
+
 class SeriesBranch : public LumpedComponent {
  public:
   SeriesBranch(std::string type, std::string name, double resistance, double inertance)
@@ -18,27 +30,18 @@ class SeriesBranch : public LumpedComponent {
   double inertance() const { return l_; }   // L [kg m^-4] = [Pa s^2 m^-3]
 
   void setup(SetupContext& ctx) override {
-    const int a = ctx.port(0), b = ctx.port(1);
-    q_ = ctx.add_unknown("q", UnknownKind::Flow);
-    e_aq_ = ctx.entry(a, q_);
-    e_bq_ = ctx.entry(b, q_);
-    e_qa_ = ctx.entry(q_, a);
-    e_qb_ = ctx.entry(q_, b);
-    e_qq_ = ctx.entry(q_, q_);
+    const int q = ctx.add_unknown("q", UnknownKind::Flow);
+    e_.reserve(ctx, {ctx.port(0), ctx.port(1), q}, {{kA, kQ}, {kB, kQ}, {kQ, kA}, {kQ, kB}, {kQ, kQ}});
   }
   bool stamp_gc(GCStamp& out) const override {
-    out.g(e_aq_, 1.0);
-    out.g(e_bq_, -1.0);
-    out.g(e_qa_, 1.0);
-    out.g(e_qb_, -1.0);
-    out.g(e_qq_, -r_);
-    out.c(e_qq_, -l_);
+    stamp_series_branch(out, e_, r_, l_);
     return true;
   }
 
  private:
+  enum : std::size_t { kA, kB, kQ };  // local unknowns: ports a, b, then the flow q
   double r_, l_;
-  int q_ = -1, e_aq_ = -1, e_bq_ = -1, e_qa_ = -1, e_qb_ = -1, e_qq_ = -1;
+  LocalEntries<3> e_;
 };
 
 }  // namespace hydronet
