@@ -1,6 +1,6 @@
 # analysis: roads, ISO 2631, random response, mode stiffness, design rules, sweeps, regression.
 hydronet_library(analysis
-  SOURCES design.cpp iso2631.cpp mode_stiffness.cpp random_response.cpp regression.cpp road.cpp
+  SOURCES design.cpp iso2631.cpp mode_stiffness.cpp random_response.cpp regression.cpp results.cpp road.cpp
           sweep.cpp
   LINKS hydronet::vehicle)
 hydronet_header_root(analysis ${CMAKE_CURRENT_SOURCE_DIR})

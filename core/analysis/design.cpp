@@ -4,6 +4,7 @@
 
 #include <hydronet/analysis/mode_stiffness.hpp>
 #include <hydronet/vehicle/modes.hpp>
+#include <hydronet/vehicle/wheel_stations.hpp>
 
 namespace hydronet {
 
@@ -21,6 +22,26 @@ AccumulatorDesign accumulator_design(double pp, double vp, double pw, double gam
   d.volume_change_ratio = 1.0 - d.gas_volume / vp;
   d.capacity_change_ratio = 1.0 - (d.gas_volume / vp) * (d.gas_volume / vp);
   return d;
+}
+
+double capacity_change_ratio(double eta_v) { return 1.0 - (1.0 - eta_v) * (1.0 - eta_v); }
+
+StrutGeometry strut_geometry(const System& system, const Registry& registry) {
+  const SystemModel m = system.build(registry);
+  const WheelStations& ws = m.vehicle.wheel_stations;
+  if (!ws.defined)
+    throw InputError(system.file() + ": the vehicle declares no wheel_stations (corners fl..rr)");
+  // Corners 0, 2, 4 (fl, ml, rl): one strut of the front, middle and rear
+  // axles; x forward of the CG [m], |y| the half spacing [m].
+  const auto& st = m.vehicle.struts;
+  StrutGeometry g;
+  g.a_f = st[ws.struts[0]].x;
+  g.b_m = -st[ws.struts[2]].x;
+  g.b_r = -st[ws.struts[4]].x;
+  g.l_f = std::abs(st[ws.struts[0]].y);
+  g.l_m = std::abs(st[ws.struts[2]].y);
+  g.l_r = std::abs(st[ws.struts[4]].y);
+  return g;
 }
 
 AreaRatioDesign area_ratio_design(double lambda, double mu, double a_f, double b_m, double b_r, double l_f,
@@ -53,7 +74,7 @@ GasVolumeCheck gas_volume_check(const System& system, const Registry& registry, 
   return g;
 }
 
-double body_roll_frequency_hz(const System& system, const Registry& registry) {
+std::optional<double> undamped_roll_frequency_hz(const System& system, const Registry& registry) {
   BuildOptions opts;
   opts.lossless = true;
   const SystemModel model = system.build(registry, opts);
@@ -61,6 +82,11 @@ double body_roll_frequency_hz(const System& system, const Registry& registry) {
   mo.undamped = true;
   for (const Mode& m : compute_modes(model, mo))
     if (m.dominant_dof == "roll") return m.frequency_hz;
+  return std::nullopt;
+}
+
+double body_roll_frequency_hz(const System& system, const Registry& registry) {
+  if (const auto f = undamped_roll_frequency_hz(system, registry)) return *f;
   throw InputError(system.file() + ": no mode is dominated by the DOF 'roll'");
 }
 
@@ -68,8 +94,8 @@ RollFrequencyDesign design_for_roll_frequency(System system, const Registry& reg
                                               const std::string& parameter, double target_hz, double lower,
                                               double upper, double roll_angle_rad) {
   if (!(lower > 0) || !(upper > lower))
-    throw InputError("--range: need 0 < LOWER < UPPER, got " + format_number(lower) + ":" +
-                     format_number(upper));
+    throw InputError::for_field(
+        "range", "need 0 < LOWER < UPPER, got " + format_number(lower) + ":" + format_number(upper));
   RollFrequencyDesign d;
   d.parameter = parameter;
   d.lower = lower;
@@ -105,6 +131,50 @@ RollFrequencyDesign design_for_roll_frequency(System system, const Registry& reg
   system.set(parameter, d.value);
   d.gas = gas_volume_check(system, registry, roll_angle_rad);
   return d;
+}
+
+const std::vector<std::string>& body_mode_names() {
+  static const std::vector<std::string> names{"bounce", "pitch", "roll"};
+  return names;
+}
+
+namespace {
+
+// The diagonal and the bounce-pitch coupling, for K then C.
+std::vector<ClosedFormTerm> compare_terms(const ModeStiffnessResult& r, const PaperClosedForm& cf) {
+  const std::vector<std::string>& body = body_mode_names();
+  const double kscale = cf.stiffness.cwiseAbs().maxCoeff(), cscale = cf.damping.cwiseAbs().maxCoeff();
+  const int ij[4][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}};
+  std::vector<ClosedFormTerm> out;
+  for (const auto& e : ij)
+    for (int kind = 0; kind < 2; ++kind) {
+      ClosedFormTerm t;
+      t.numeric = kind == 0 ? r.body_stiffness(e[0], e[1]) : r.body_damping(e[0], e[1]);
+      t.closed_form = kind == 0 ? cf.stiffness(e[0], e[1]) : cf.damping(e[0], e[1]);
+      const double scale = kind == 0 ? kscale : cscale;
+      t.term = std::string(kind == 0 ? "K " : "C ") + body[e[0]] + (e[0] == e[1] ? "" : "-" + body[e[1]]);
+      t.relative_to_largest = std::abs(t.closed_form) < 1e-6 * scale;
+      t.relative_difference =
+          std::abs(t.numeric - t.closed_form) / (t.relative_to_largest ? scale : std::abs(t.closed_form));
+      out.push_back(t);
+    }
+  return out;
+}
+
+}  // namespace
+
+IncompressibleLimitCheck incompressible_limit_check(const System& system, const Registry& registry,
+                                                    const std::vector<double>& frequencies_hz) {
+  if (!system.netlist()) throw InputError(system.file() + ": the system has no netlist");
+  BuildOptions opts;
+  opts.incompressible_limit = true;
+  const SystemModel limit = system.build(registry, opts);
+  IncompressibleLimitCheck c;
+  c.numeric = added_mode_stiffness(limit, frequencies_hz);
+  c.closed_form = paper_closed_form(limit, *system.netlist(), &c.why_no_closed_form);
+  if (c.closed_form)
+    for (const auto& r : c.numeric) c.terms.push_back(compare_terms(r, *c.closed_form));
+  return c;
 }
 
 }  // namespace hydronet

@@ -16,8 +16,11 @@
 // the functions return the bracketed factors (without 2/C).
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
+#include <hydronet/analysis/mode_stiffness.hpp>
 #include <hydronet/vehicle/system.hpp>
 
 namespace hydronet {
@@ -31,6 +34,17 @@ struct AccumulatorDesign {
 // Throws InputError when P_W < P_P or a value is not positive.
 AccumulatorDesign accumulator_design(double precharge_pressure, double precharge_volume,
                                      double working_pressure, double polytropic_index = 1.4);
+
+// eta_C = 1 - (1 - eta_V)^2 [1] for a volume-change ratio eta_V [1] (Fig. 8).
+double capacity_change_ratio(double volume_change_ratio);
+
+// Strut geometry of the area-ratio rules [m]: CG to the front, middle and rear
+// struts (positive), and their lateral half spacings.
+struct StrutGeometry {
+  double a_f = 0, b_m = 0, b_r = 0, l_f = 0, l_m = 0, l_r = 0;
+};
+// From the vehicle's wheel stations (corners fl..rr); InputError without them.
+StrutGeometry strut_geometry(const System& system, const Registry& registry);
 
 struct AreaRatioDesign {
   double lambda_f = 0;      // no added bounce stiffness
@@ -59,7 +73,10 @@ struct RollFrequencyDesign {
   double lower_frequency_hz = 0, upper_frequency_hz = 0;
   GasVolumeCheck gas;  // at the value found
 };
-// Undamped body roll frequency (the lowest mode whose dominant DOF is "roll").
+// Undamped body roll frequency (the lowest mode whose dominant DOF is "roll");
+// nullopt when no mode is dominated by roll.
+std::optional<double> undamped_roll_frequency_hz(const System& system, const Registry& registry);
+// The same; InputError when no mode is dominated by roll.
 double body_roll_frequency_hz(const System& system, const Registry& registry);
 // Finds `parameter` in [lower, upper] (log-bisection) so that the undamped
 // body roll frequency equals target_hz; when the target lies outside what the
@@ -67,5 +84,28 @@ double body_roll_frequency_hz(const System& system, const Registry& registry);
 RollFrequencyDesign design_for_roll_frequency(System system, const Registry& registry,
                                               const std::string& parameter, double target_hz, double lower,
                                               double upper, double roll_angle_rad);
+
+// The added body stiffness and damping in the paper's lumped incompressible
+// limit (ideal lines, incompressible chambers), numeric beside the closed
+// forms of eqs. 10-11 when the system fits their HIS pattern.
+struct ClosedFormTerm {
+  std::string term;  // "K roll", "C bounce-pitch"
+  double numeric = 0, closed_form = 0;
+  double relative_difference = 0;
+  // A term that vanishes in the closed form (bounce with sum S^ = 0), or is so
+  // small against the largest term of its matrix that rounding (~1e-16 of
+  // that term) decides its digits, is compared against the largest term.
+  bool relative_to_largest = false;
+};
+struct IncompressibleLimitCheck {
+  std::vector<ModeStiffnessResult> numeric;  // per frequency
+  std::optional<PaperClosedForm> closed_form;
+  std::string why_no_closed_form;
+  std::vector<std::vector<ClosedFormTerm>> terms;  // per frequency; empty without closed forms
+};
+// The body mode names of the stiffness matrices, in order.
+const std::vector<std::string>& body_mode_names();  // bounce, pitch, roll
+IncompressibleLimitCheck incompressible_limit_check(const System& system, const Registry& registry,
+                                                    const std::vector<double>& frequencies_hz);
 
 }  // namespace hydronet

@@ -8,6 +8,8 @@
 
 #include <hydronet/analysis/mode_stiffness.hpp>
 #include <hydronet/analysis/random_response.hpp>
+#include <hydronet/analysis/results.hpp>
+#include <hydronet/analysis/road.hpp>
 #include <hydronet/base/frequency_grid.hpp>
 #include <hydronet/base/json_io.hpp>
 #include <hydronet/base/sha256.hpp>
@@ -96,7 +98,7 @@ std::vector<double> frequency_option(const json& o, const std::string& where) {
     return f;
   }
   if (o.contains("sweep_hz") && o["sweep_hz"].is_string())
-    return parse_frequency_sweep(o["sweep_hz"], where + "/sweep_hz");
+    return parse_frequency_sweep(o["sweep_hz"]);  // field "sweep_hz": compute_case adds `where`
   throw InputError(where + ": give \"freq_hz\": [F1, ...] or \"sweep_hz\": \"START:STOP:COUNT[:log]\"");
 }
 
@@ -108,19 +110,6 @@ void apply_sets(T& target, const json& o, const std::string& where) {
     if (!it->is_number()) throw InputError(where + "/set/" + it.key() + ": expected a number");
     target.set(it.key(), it->get<double>());
   }
-}
-
-json cj(std::complex<double> z) { return json::array({z.real(), z.imag()}); }
-std::complex<double> jc(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
-
-json matrix_json(const Eigen::MatrixXd& m) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    json row = json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
-    rows.push_back(row);
-  }
-  return rows;
 }
 
 // Local maxima of |Z_00| over a sweep, refined by a parabola in (ln f, ln |Z|).
@@ -138,103 +127,7 @@ std::vector<double> peaks(const std::vector<double>& f, const std::vector<double
   return out;
 }
 
-std::vector<std::string> input_files(const json& c, const std::string& base_dir, const std::string& where) {
-  const std::string input = (fs::path(base_dir) / c.at("input").get<std::string>()).string();
-  const std::string analysis = c.at("analysis").get<std::string>();
-  if (analysis == "impedance") return Netlist::load(input).files();
-  (void)where;
-  return System::load(input).files();
-}
-
 }  // namespace
-
-json compute_case(const json& c, const std::string& base_dir, const Registry& registry,
-                  const std::string& where) {
-  if (!c.is_object() || !c.contains("analysis") || !c["analysis"].is_string() || !c.contains("input") ||
-      !c["input"].is_string())
-    throw InputError(
-        where +
-        ": a case needs \"analysis\" (impedance | modes | stiffness | response) and \"input\" (a file)");
-  const std::string analysis = c["analysis"];
-  const std::string input = (fs::path(base_dir) / c["input"].get<std::string>()).string();
-  const json o = c.value("options", json::object());
-  const std::string ow = where + "/options";
-  json out;
-  try {
-    if (analysis == "impedance") {
-      Netlist nl = Netlist::load(input);
-      apply_sets(nl, o, ow);
-      const Network net = nl.build(registry);
-      if (!o.contains("ports")) throw InputError(ow + ": give \"ports\": [NODE, ...]");
-      const std::vector<std::string> ports = string_list(o["ports"], ow + "/ports");
-      const std::vector<double> freqs = frequency_option(o, ow);
-      PortImpedance pz(net, ports);
-      Eigen::MatrixXcd z;
-      json imp = json::array();
-      std::vector<double> mag;
-      for (double f : freqs) {
-        pz.compute({0.0, 2 * M_PI * f}, z);
-        json m = json::array();
-        for (int i = 0; i < z.rows(); ++i) {
-          json row = json::array();
-          for (int j = 0; j < z.cols(); ++j) row.push_back(cj(z(i, j)));
-          m.push_back(row);
-        }
-        imp.push_back(m);
-        mag.push_back(std::abs(z(0, 0)));
-      }
-      out = {{"frequencies_hz", freqs}, {"ports", ports}, {"impedance", imp}};
-      if (o.value("peaks", false)) out["peaks_hz"] = peaks(freqs, mag);
-    } else if (analysis == "modes" || analysis == "stiffness" || analysis == "response") {
-      System sys = System::load(input);
-      apply_sets(sys, o, ow);
-      if (analysis == "modes") {
-        if (o.contains("segments")) sys.set_lumped_segments(o["segments"].get<int>());
-        const bool undamped = o.value("undamped", false);
-        BuildOptions bo;
-        bo.lossless = undamped;
-        ModeOptions mo;
-        mo.undamped = undamped;
-        const double fmax = o.value("max_frequency_hz", 1e300);
-        json list = json::array();
-        for (const Mode& m : compute_modes(sys.build(registry, bo), mo))
-          if (m.frequency_hz <= fmax)
-            list.push_back({{"frequency_hz", m.frequency_hz},
-                            {"damping_ratio", m.damping_ratio},
-                            {"dominant_dof", m.dominant_dof}});
-        out = {{"modes", list}};
-      } else if (analysis == "stiffness") {
-        const std::vector<double> freqs = frequency_option(o, ow);
-        json list = json::array();
-        for (const auto& r : added_mode_stiffness(sys.build(registry), freqs)) {
-          json e = {
-              {"body",
-               {{"stiffness", matrix_json(r.body_stiffness)}, {"damping", matrix_json(r.body_damping)}}}};
-          if (r.has_wheel_stations)
-            e["wheel_station"] = {{"stiffness", matrix_json(r.wheel_station_stiffness)},
-                                  {"damping", matrix_json(r.wheel_station_damping)}};
-          list.push_back(e);
-        }
-        out = {{"frequencies_hz", freqs}, {"results", list}};
-      } else {
-        const SystemModel m = sys.build(registry);
-        const double speed = o.value("speed_kmh", m.operating_point.speed_kmh);
-        const RoadInputs road(m.vehicle, RoadSpectrum::parse(o.value("road", std::string("gravel"))),
-                              speed / 3.6, parse_coherence(o.value("coherence", std::string("isotropic"))));
-        const RandomResponse r = random_response(m, road);
-        json rms = json::object();
-        for (const auto& kv : r.rms) rms[kv.first] = kv.second;
-        out = {{"rms", rms}};
-      }
-    } else {
-      throw InputError(where + "/analysis: '" + analysis +
-                       "' must be impedance, modes, stiffness or response");
-    }
-  } catch (const SingularError& e) {
-    throw InputError(where + ": " + e.what());
-  }
-  return out;
-}
 
 namespace {
 
@@ -246,118 +139,257 @@ Tolerance tolerance_for(const std::string& quantity, const Tolerance& base, cons
   return best.empty() ? base : Tolerance::read(per[best], base, "tolerance_by_quantity/" + best);
 }
 
-void note(std::map<std::string, QuantityResult>& acc, const std::string& q, double r, double rel,
-          const std::string& where) {
-  QuantityResult& x = acc[q];
-  x.quantity = q;
-  if (r > x.worst_ratio || (std::isinf(r) && !std::isinf(x.worst_ratio))) {
-    x.worst_ratio = r;
-    x.worst_relative = rel;
-    x.where = where;
-  }
-  if (!(r <= 1.0)) x.pass = false;
-}
-
 std::string fmt(double f) { return format_number(f); }
 
-}  // namespace
+double relerr(double a, double b) { return b != 0 ? std::abs(a - b) / std::abs(b) : std::abs(a - b); }
 
-std::vector<QuantityResult> compare_case(const std::string& analysis, const json& exp, const json& act,
-                                         const Tolerance& tol, const json& per) {
-  std::map<std::string, QuantityResult> acc;
-  auto shape_fail = [&](const std::string& q, const std::string& why) {
-    note(acc, q, INFINITY, INFINITY, why);
-  };
-  auto relerr = [](double a, double b) { return b != 0 ? std::abs(a - b) / std::abs(b) : std::abs(a - b); };
-  if (analysis == "impedance") {
-    const auto& ef = exp.at("frequencies_hz");
-    const auto& af = act.at("frequencies_hz");
-    if (ef != af) shape_fail("frequencies_hz", "the frequency list differs");
-    const auto ports = exp.at("ports");
-    const Tolerance t = tolerance_for("impedance", tol, per);
-    for (std::size_t k = 0; k < std::min(ef.size(), af.size()); ++k)
-      for (std::size_t i = 0; i < ports.size(); ++i)
-        for (std::size_t j = 0; j < ports.size(); ++j) {
-          const auto a = jc(act["impedance"][k][i][j]), b = jc(exp["impedance"][k][i][j]);
-          note(acc, "impedance", deviation_ratio(a, b, t), std::abs(a - b) / std::abs(b),
+// The worst deviation per quantity of one case.
+class Comparison {
+ public:
+  Comparison(const Tolerance& tol, const json& per) : tol_(tol), per_(per) {}
+  Tolerance tolerance(const std::string& quantity) const { return tolerance_for(quantity, tol_, per_); }
+  void note(const std::string& q, double r, double rel, const std::string& where) {
+    QuantityResult& x = acc_[q];
+    x.quantity = q;
+    if (r > x.worst_ratio || (std::isinf(r) && !std::isinf(x.worst_ratio))) {
+      x.worst_ratio = r;
+      x.worst_relative = rel;
+      x.where = where;
+    }
+    if (!(r <= 1.0)) x.pass = false;
+  }
+  void shape_fail(const std::string& q, const std::string& why) { note(q, INFINITY, INFINITY, why); }
+  std::vector<QuantityResult> results() const {
+    std::vector<QuantityResult> out;
+    for (const auto& kv : acc_) out.push_back(kv.second);
+    return out;
+  }
+
+ private:
+  const Tolerance& tol_;
+  const json& per_;
+  std::map<std::string, QuantityResult> acc_;
+};
+
+// One case's input file (resolved against the golden file's folder) and options.
+struct CaseInput {
+  std::string input;
+  const json& options;
+  std::string where;  // ".../options", for messages
+  const Registry& registry;
+};
+
+json compute_impedance(const CaseInput& c) {
+  Netlist nl = Netlist::load(c.input);
+  apply_sets(nl, c.options, c.where);
+  const Network net = nl.build(c.registry);
+  if (!c.options.contains("ports")) throw InputError(c.where + ": give \"ports\": [NODE, ...]");
+  const std::vector<std::string> ports = string_list(c.options["ports"], c.where + "/ports");
+  const ImpedanceResult r = port_impedance(net, ports, frequency_option(c.options, c.where));
+  json out = to_json(r);
+  if (c.options.value("peaks", false)) {
+    std::vector<double> mag;
+    for (const auto& z : r.impedance) mag.push_back(std::abs(z(0, 0)));
+    out["peaks_hz"] = peaks(r.frequencies_hz, mag);
+  }
+  return out;
+}
+
+void compare_impedance(const json& exp, const json& act, Comparison& c) {
+  const auto& ef = exp.at("frequencies_hz");
+  const auto& af = act.at("frequencies_hz");
+  if (ef != af) c.shape_fail("frequencies_hz", "the frequency list differs");
+  const auto ports = exp.at("ports");
+  const Tolerance t = c.tolerance("impedance");
+  for (std::size_t k = 0; k < std::min(ef.size(), af.size()); ++k)
+    for (std::size_t i = 0; i < ports.size(); ++i)
+      for (std::size_t j = 0; j < ports.size(); ++j) {
+        const auto a = complex_from_json(act["impedance"][k][i][j]);
+        const auto b = complex_from_json(exp["impedance"][k][i][j]);
+        c.note("impedance", deviation_ratio(a, b, t), std::abs(a - b) / std::abs(b),
                "f = " + fmt(ef[k].get<double>()) + " Hz, Z(" + ports[i].get<std::string>() + "," +
                    ports[j].get<std::string>() + ")");
-        }
-    if (exp.contains("peaks_hz")) {
-      const Tolerance tp = tolerance_for("peaks_hz", tol, per);
-      const auto& ep = exp["peaks_hz"];
-      const json ap = act.value("peaks_hz", json::array());
-      if (ep.size() != ap.size())
-        shape_fail("peaks_hz", std::to_string(ap.size()) + " peaks, expected " + std::to_string(ep.size()));
-      for (std::size_t k = 0; k < std::min(ep.size(), ap.size()); ++k)
-        note(acc, "peaks_hz", frequency_ratio(ap[k], ep[k], tp), relerr(ap[k], ep[k]),
+      }
+  if (exp.contains("peaks_hz")) {
+    const Tolerance tp = c.tolerance("peaks_hz");
+    const auto& ep = exp["peaks_hz"];
+    const json ap = act.value("peaks_hz", json::array());
+    if (ep.size() != ap.size())
+      c.shape_fail("peaks_hz", std::to_string(ap.size()) + " peaks, expected " + std::to_string(ep.size()));
+    for (std::size_t k = 0; k < std::min(ep.size(), ap.size()); ++k)
+      c.note("peaks_hz", frequency_ratio(ap[k], ep[k], tp), relerr(ap[k], ep[k]),
              "peak " + std::to_string(k + 1) + " at " + fmt(ep[k].get<double>()) + " Hz");
-    }
-  } else if (analysis == "modes") {
-    const auto& em = exp.at("modes");
-    const auto& am = act.at("modes");
-    if (em.size() != am.size())
-      shape_fail("modes", std::to_string(am.size()) + " modes, expected " + std::to_string(em.size()));
-    const Tolerance t = tolerance_for("modes", tol, per);
-    for (std::size_t k = 0; k < std::min(em.size(), am.size()); ++k) {
-      const std::string w = "mode " + std::to_string(k + 1) + " (" +
-                            em[k]["dominant_dof"].get<std::string>() + ", " +
-                            fmt(em[k]["frequency_hz"].get<double>()) + " Hz)";
-      note(acc, "frequency_hz", frequency_ratio(am[k]["frequency_hz"], em[k]["frequency_hz"], t),
+  }
+}
+
+System load_case_system(const CaseInput& c) {
+  System sys = System::load(c.input);
+  apply_sets(sys, c.options, c.where);
+  return sys;
+}
+
+json compute_modes_case(const CaseInput& c) {
+  System sys = load_case_system(c);
+  if (c.options.contains("segments")) sys.set_lumped_segments(c.options["segments"].get<int>());
+  const bool undamped = c.options.value("undamped", false);
+  BuildOptions bo;
+  bo.lossless = undamped;
+  ModeOptions mo;
+  mo.undamped = undamped;
+  const double fmax = c.options.value("max_frequency_hz", 1e300);
+  const SystemModel model = sys.build(c.registry, bo);
+  std::vector<Mode> modes;
+  for (const Mode& m : compute_modes(model, mo))
+    if (m.frequency_hz <= fmax) modes.push_back(m);
+  return {{"modes", modes_json(modes, model.vehicle.dofs, ModeDetail::Summary)}};
+}
+
+void compare_modes(const json& exp, const json& act, Comparison& c) {
+  const auto& em = exp.at("modes");
+  const auto& am = act.at("modes");
+  if (em.size() != am.size())
+    c.shape_fail("modes", std::to_string(am.size()) + " modes, expected " + std::to_string(em.size()));
+  const Tolerance t = c.tolerance("modes");
+  for (std::size_t k = 0; k < std::min(em.size(), am.size()); ++k) {
+    const std::string w = "mode " + std::to_string(k + 1) + " (" + em[k]["dominant_dof"].get<std::string>() +
+                          ", " + fmt(em[k]["frequency_hz"].get<double>()) + " Hz)";
+    c.note("frequency_hz", frequency_ratio(am[k]["frequency_hz"], em[k]["frequency_hz"], t),
            relerr(am[k]["frequency_hz"], em[k]["frequency_hz"]), w);
-      const double da = am[k]["damping_ratio"], de = em[k]["damping_ratio"];
-      const double dr = !std::isfinite(da)
-                            ? INFINITY
-                            : (std::abs(da - de) == 0 ? 0 : std::abs(da - de) / t.damping_absolute);
-      note(acc, "damping_ratio", dr, std::abs(da - de), w);
-      note(acc, "dominant_dof", am[k]["dominant_dof"] == em[k]["dominant_dof"] ? 0.0 : INFINITY, 0,
+    const double da = am[k]["damping_ratio"], de = em[k]["damping_ratio"];
+    const double dr =
+        !std::isfinite(da) ? INFINITY : (std::abs(da - de) == 0 ? 0 : std::abs(da - de) / t.damping_absolute);
+    c.note("damping_ratio", dr, std::abs(da - de), w);
+    c.note("dominant_dof", am[k]["dominant_dof"] == em[k]["dominant_dof"] ? 0.0 : INFINITY, 0,
            w + ": now " + am[k]["dominant_dof"].get<std::string>());
-    }
-  } else if (analysis == "stiffness") {
-    if (exp.at("frequencies_hz") != act.at("frequencies_hz"))
-      shape_fail("frequencies_hz", "the frequency list differs");
-    const auto& er = exp.at("results");
-    const auto& ar = act.at("results");
-    for (std::size_t k = 0; k < std::min(er.size(), ar.size()); ++k)
-      for (const char* part : {"body", "wheel_station"})
-        for (const char* kind : {"stiffness", "damping"}) {
-          if (!er[k].contains(part)) continue;
-          const std::string q = std::string(part) + "." + kind;
-          const json& e = er[k][part][kind];
-          const json& a = ar[k].at(part).at(kind);
-          // Entries that vanish by symmetry are judged against the matrix's largest entry.
-          double scale = 0;
-          for (const auto& row : e)
-            for (const auto& x : row) scale = std::max(scale, std::abs(x.get<double>()));
-          Tolerance t = tolerance_for(q, tol, per);
-          t.zero_floor = std::max(t.zero_floor, 1e-9 * scale);
-          for (std::size_t i = 0; i < e.size(); ++i)
-            for (std::size_t j = 0; j < e[i].size(); ++j)
-              note(acc, q, deviation_ratio(a[i][j].get<double>(), e[i][j].get<double>(), t),
+  }
+}
+
+json compute_stiffness_case(const CaseInput& c) {
+  const System sys = load_case_system(c);
+  const std::vector<double> freqs = frequency_option(c.options, c.where);
+  return {{"frequencies_hz", freqs},
+          {"results", to_json(added_mode_stiffness(sys.build(c.registry), freqs))}};
+}
+
+void compare_stiffness(const json& exp, const json& act, Comparison& c) {
+  if (exp.at("frequencies_hz") != act.at("frequencies_hz"))
+    c.shape_fail("frequencies_hz", "the frequency list differs");
+  const auto& er = exp.at("results");
+  const auto& ar = act.at("results");
+  for (std::size_t k = 0; k < std::min(er.size(), ar.size()); ++k)
+    for (const char* part : {"body", "wheel_station"})
+      for (const char* kind : {"stiffness", "damping"}) {
+        if (!er[k].contains(part)) continue;
+        const std::string q = std::string(part) + "." + kind;
+        const json& e = er[k][part][kind];
+        const json& a = ar[k].at(part).at(kind);
+        // Entries that vanish by symmetry are judged against the matrix's largest entry.
+        double scale = 0;
+        for (const auto& row : e)
+          for (const auto& x : row) scale = std::max(scale, std::abs(x.get<double>()));
+        Tolerance t = c.tolerance(q);
+        t.zero_floor = std::max(t.zero_floor, 1e-9 * scale);
+        for (std::size_t i = 0; i < e.size(); ++i)
+          for (std::size_t j = 0; j < e[i].size(); ++j)
+            c.note(q, deviation_ratio(a[i][j].get<double>(), e[i][j].get<double>(), t),
                    relerr(a[i][j], e[i][j]),
                    "f = " + fmt(exp["frequencies_hz"][k].get<double>()) + " Hz, (" + std::to_string(i) + "," +
                        std::to_string(j) + ")");
-        }
-  } else if (analysis == "response") {
-    const auto& e = exp.at("rms");
-    const auto& a = act.at("rms");
-    for (auto it = e.begin(); it != e.end(); ++it) {
-      const std::string q = "rms." + it.key();
-      if (!a.contains(it.key())) {
-        shape_fail(q, "no longer computed");
-        continue;
       }
-      // Families (rms.sws.fl, rms.sws.fr, ...) are reported as one quantity.
-      const auto dot = it.key().find('.');
-      const std::string family = dot == std::string::npos ? q : "rms." + it.key().substr(0, dot);
-      note(acc, family,
-           deviation_ratio(a[it.key()].get<double>(), it->get<double>(), tolerance_for(q, tol, per)),
-           relerr(a[it.key()], *it), dot == std::string::npos ? "" : it.key().substr(dot + 1));
+}
+
+json compute_response_case(const CaseInput& c) {
+  const System sys = load_case_system(c);
+  const SystemModel m = sys.build(c.registry);
+  const double speed = c.options.value("speed_kmh", m.operating_point.speed_kmh);
+  check_speed_kmh(speed);
+  const RoadInputs road(m.vehicle, RoadSpectrum::parse(c.options.value("road", std::string("gravel"))),
+                        speed / 3.6, parse_coherence(c.options.value("coherence", std::string("isotropic"))));
+  return {{"rms", rms_json(random_response(m, road).rms, RmsLayout::Flat)}};
+}
+
+void compare_response(const json& exp, const json& act, Comparison& c) {
+  const auto& e = exp.at("rms");
+  const auto& a = act.at("rms");
+  for (auto it = e.begin(); it != e.end(); ++it) {
+    const std::string q = "rms." + it.key();
+    if (!a.contains(it.key())) {
+      c.shape_fail(q, "no longer computed");
+      continue;
     }
+    // Families (rms.sws.fl, rms.sws.fr, ...) are reported as one quantity.
+    const auto dot = it.key().find('.');
+    const std::string family = dot == std::string::npos ? q : "rms." + it.key().substr(0, dot);
+    c.note(family, deviation_ratio(a[it.key()].get<double>(), it->get<double>(), c.tolerance(q)),
+           relerr(a[it.key()], *it), dot == std::string::npos ? "" : it.key().substr(dot + 1));
   }
-  std::vector<QuantityResult> out;
-  for (auto& kv : acc) out.push_back(kv.second);
-  return out;
+}
+
+// The analyses a golden case can run: name -> computation, comparison and
+// the kind of input file. The one place that chooses an analysis by name.
+struct Analysis {
+  const char* name;
+  bool netlist_input;  // the input is a netlist (else a system or vehicle file)
+  json (*compute)(const CaseInput&);
+  void (*compare)(const json& expected, const json& actual, Comparison&);
+};
+
+const Analysis kAnalyses[] = {
+    {"impedance", true, compute_impedance, compare_impedance},
+    {"modes", false, compute_modes_case, compare_modes},
+    {"stiffness", false, compute_stiffness_case, compare_stiffness},
+    {"response", false, compute_response_case, compare_response},
+};
+
+std::string analysis_names() {
+  std::string s;
+  const std::size_t n = std::size(kAnalyses);
+  for (std::size_t i = 0; i < n; ++i)
+    s += std::string(i == 0 ? "" : i + 1 == n ? " or " : ", ") + kAnalyses[i].name;
+  return s;
+}
+
+// InputError (a malformed golden file, not a failed case) for an unknown name.
+const Analysis& find_analysis(const std::string& name, const std::string& where) {
+  for (const Analysis& a : kAnalyses)
+    if (name == a.name) return a;
+  throw InputError(where + "/analysis: '" + name + "' must be " + analysis_names());
+}
+
+std::vector<std::string> input_files(const json& c, const std::string& base_dir, const std::string& where) {
+  const std::string input = (fs::path(base_dir) / c.at("input").get<std::string>()).string();
+  if (find_analysis(c.at("analysis").get<std::string>(), where).netlist_input)
+    return Netlist::load(input).files();
+  return System::load(input).files();
+}
+
+}  // namespace
+
+json compute_case(const json& c, const std::string& base_dir, const Registry& registry,
+                  const std::string& where) {
+  if (!c.is_object() || !c.contains("analysis") || !c["analysis"].is_string() || !c.contains("input") ||
+      !c["input"].is_string())
+    throw InputError(where + ": a case needs \"analysis\" (" + analysis_names() + ") and \"input\" (a file)");
+  const Analysis& analysis = find_analysis(c["analysis"], where);
+  const json options = c.value("options", json::object());
+  const CaseInput in{(fs::path(base_dir) / c["input"].get<std::string>()).string(), options,
+                     where + "/options", registry};
+  try {
+    return analysis.compute(in);
+  } catch (const SingularError& e) {
+    throw InputError(where + ": " + e.what());
+  } catch (const InputError& e) {
+    // A bad option value: the library names it by its field, the option's key.
+    if (e.field().empty()) throw;
+    throw InputError(in.where + "/" + e.field() + ": " + e.what());
+  }
+}
+
+std::vector<QuantityResult> compare_case(const std::string& analysis, const json& exp, const json& act,
+                                         const Tolerance& tol, const json& per) {
+  Comparison c(tol, per);
+  find_analysis(analysis, "compare_case").compare(exp, act, c);
+  return c.results();
 }
 
 namespace {
@@ -388,6 +420,8 @@ std::vector<CaseResult> process(const std::string& path, const Registry& registr
         throw InputError(where + "/" + it.key() + ": unknown key" + did_you_mean(it.key(), keys) +
                          "; allowed: " + join(keys));
     }
+    // An unknown analysis is a malformed golden file (exit 2), not a failed case.
+    if (!r.analysis.empty()) (void)find_analysis(r.analysis, where);
     try {
       const Tolerance tol = Tolerance::read(c.value("tolerance", json()), Tolerance{}, where + "/tolerance");
       const json per = c.value("tolerance_by_quantity", json::object());
@@ -404,7 +438,7 @@ std::vector<CaseResult> process(const std::string& path, const Registry& registr
       if (c.contains("expected")) {
         r.quantities = compare_case(r.analysis, c["expected"], actual, tol, per);
       } else if (!update) {
-        throw InputError(where + ": no \"expected\" values yet; write them with hydronet regress --update");
+        throw InputError(where + ": no \"expected\" values yet; write them by updating the golden file");
       }
       for (const auto& q : r.quantities) r.pass = r.pass && q.pass;
       if (update) {
@@ -418,7 +452,8 @@ std::vector<CaseResult> process(const std::string& path, const Registry& registr
     } catch (const nlohmann::json::exception& e) {
       if (update) throw InputError(where + ": malformed expected values: " + e.what());
       r.pass = false;
-      r.error = where + ": malformed expected values (" + e.what() + "); rewrite them with --update";
+      r.error =
+          where + ": malformed expected values (" + e.what() + "); rewrite them by updating the golden file";
     }
     results.push_back(r);
   }

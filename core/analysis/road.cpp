@@ -36,7 +36,7 @@ RoadSpectrum RoadSpectrum::parse(const std::string& spec) {
   if (spec.rfind("table:", 0) == 0) {
     const std::string path = spec.substr(6);
     std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open road PSD table (--road table:FILE)");
+    if (!in) throw InputError::for_field("road", path + ": cannot open road PSD table");
     std::string line;
     int lineno = 0;
     while (std::getline(in, line)) {
@@ -60,7 +60,7 @@ RoadSpectrum RoadSpectrum::parse(const std::string& spec) {
     r.description_ = "table " + path + " (" + std::to_string(r.table_n_.size()) + " rows)";
     return r;
   }
-  throw InputError("--road " + spec + ": expected gravel, iso8608:A..H or table:FILE");
+  throw InputError::for_field("road", spec + ": expected gravel, iso8608:A..H or table:FILE");
 }
 
 double RoadSpectrum::spatial_psd(double n) const {
@@ -78,11 +78,16 @@ double RoadSpectrum::spatial_psd(double n) const {
   return g0 * std::pow(g1 / g0, std::log(n / n0) / std::log(n1 / n0));
 }
 
+void check_speed_kmh(double speed_kmh) {
+  if (!(speed_kmh > 0 && std::isfinite(speed_kmh)))
+    throw InputError::for_field("speed_kmh", format_number(speed_kmh) + ": the speed must be > 0 km/h");
+}
+
 Coherence parse_coherence(const std::string& t) {
   if (t == "isotropic") return Coherence::Isotropic;
   if (t == "full") return Coherence::Full;
   if (t == "none") return Coherence::None;
-  throw InputError("--coherence " + t + ": expected isotropic, full or none");
+  throw InputError::for_field("coherence", t + ": expected isotropic, full or none");
 }
 
 const char* coherence_name(Coherence c) {
@@ -108,7 +113,8 @@ double isotropic_coherence(double n, double b, double w) {
 
 RoadInputs::RoadInputs(const VehicleModel& v, RoadSpectrum spectrum, double speed, Coherence coherence)
     : spectrum_(std::move(spectrum)), speed_(speed), coherence_(coherence) {
-  if (!(speed > 0)) throw InputError("--speed-kmh: the speed must be > 0");
+  if (!(speed > 0 && std::isfinite(speed)))
+    throw InputError::for_field("speed_m_s", format_number(speed) + " m/s: the speed must be > 0");
   if (v.road_inputs.empty()) throw InputError(v.file + ": the vehicle has no road inputs");
   double lead = -1e300;
   for (const auto& r : v.road_inputs) lead = std::max(lead, r.x);

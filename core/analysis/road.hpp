@@ -36,7 +36,7 @@ enum class Coherence { Isotropic, Full, None };
 
 class RoadSpectrum {
  public:
-  // "gravel", "iso8608:C", "table:FILE". Throws InputError.
+  // "gravel", "iso8608:C", "table:FILE". Throws InputError::for_field("road", ...).
   static RoadSpectrum parse(const std::string& spec);
   double spatial_psd(double n_cycle_per_m) const;  // G_d(n) [m^3]
   double temporal_psd(double f_hz, double speed_m_s) const {
@@ -53,7 +53,11 @@ class RoadSpectrum {
   std::vector<double> table_n_, table_g_;
 };
 
+// Throws InputError::for_field("coherence", ...) for another name.
 Coherence parse_coherence(const std::string& text);
+// A forward speed [km/h] given by a caller: finite and > 0, else
+// InputError::for_field("speed_kmh", ...). The one check of a speed argument.
+void check_speed_kmh(double speed_kmh);
 const char* coherence_name(Coherence c);
 
 // Left/right coherence gamma(n) for track separation B [m] and waviness w.

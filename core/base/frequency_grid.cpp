@@ -14,21 +14,22 @@ bool to_number(const std::string& s, double& v) {
   return x.has_value();
 }
 
-void check_positive(double f, const std::string& option, const std::string& item) {
+void check_positive(double f, const std::string& field, const std::string& item) {
   if (!(f > 0.0))
-    throw InputError(option + ": frequency " + item +
-                     " violates frequency > 0 Hz (s = 0 is "
-                     "singular for any compliance; negative frequencies are not defined)");
+    throw InputError::for_field(field,
+                                "frequency " + item +
+                                    " violates frequency > 0 Hz (s = 0 is "
+                                    "singular for any compliance; negative frequencies are not defined)");
 }
 }  // namespace
 
-std::vector<double> parse_frequency_list(const std::string& text, const std::string& option) {
+std::vector<double> parse_frequency_list(const std::string& text, const std::string& field) {
   std::vector<double> out;
   for (const auto& item : split(text, ',')) {
     double v;
     if (!to_number(item, v))
-      throw InputError(option + ": '" + item + "' is not a number (expected F1,F2,... in Hz)");
-    check_positive(v, option, item);
+      throw InputError::for_field(field, "'" + item + "' is not a number (expected F1,F2,... in Hz)");
+    check_positive(v, field, item);
     out.push_back(v);
   }
   return out;
@@ -48,22 +49,24 @@ std::vector<double> log_grid(double start, double stop, int count) {
   return f;
 }
 
-std::vector<double> parse_frequency_sweep(const std::string& text, const std::string& option) {
+std::vector<double> parse_frequency_sweep(const std::string& text, const std::string& field) {
   const auto parts = split(text, ':');
   if (parts.size() < 3 || parts.size() > 4)
-    throw InputError(option + ": '" + text + "' must be START:STOP:COUNT[:log|:lin]");
+    throw InputError::for_field(field, "'" + text + "' must be START:STOP:COUNT[:log|:lin]");
   double start, stop, count;
-  if (!to_number(parts[0], start)) throw InputError(option + ": START '" + parts[0] + "' is not a number");
-  if (!to_number(parts[1], stop)) throw InputError(option + ": STOP '" + parts[1] + "' is not a number");
+  if (!to_number(parts[0], start))
+    throw InputError::for_field(field, "START '" + parts[0] + "' is not a number");
+  if (!to_number(parts[1], stop))
+    throw InputError::for_field(field, "STOP '" + parts[1] + "' is not a number");
   if (!to_number(parts[2], count) || std::floor(count) != count || count < 1 || count > 1e7)
-    throw InputError(option + ": COUNT '" + parts[2] + "' must be an integer in 1..10000000");
-  check_positive(start, option, parts[0]);
-  check_positive(stop, option, parts[1]);
-  if (stop < start) throw InputError(option + ": STOP " + parts[1] + " is below START " + parts[0]);
+    throw InputError::for_field(field, "COUNT '" + parts[2] + "' must be an integer in 1..10000000");
+  check_positive(start, field, parts[0]);
+  check_positive(stop, field, parts[1]);
+  if (stop < start) throw InputError::for_field(field, "STOP " + parts[1] + " is below START " + parts[0]);
   const std::string mode = parts.size() == 4 ? parts[3] : "lin";
   if (mode == "log") return log_grid(start, stop, static_cast<int>(count));
   if (mode == "lin") return linear_grid(start, stop, static_cast<int>(count));
-  throw InputError(option + ": spacing '" + mode + "' must be 'log' or 'lin'");
+  throw InputError::for_field(field, "spacing '" + mode + "' must be 'log' or 'lin'");
 }
 
 }  // namespace hydronet

@@ -1,5 +1,5 @@
-// Frequency lists for analyses: "--freq-hz 1,2.5,10" and
-// "--sweep-hz START:STOP:COUNT[:log|:lin]" (COUNT points including both ends).
+// Frequency lists for analyses: "1,2.5,10" (a list) and
+// "START:STOP:COUNT[:log|:lin]" (a sweep of COUNT points including both ends).
 // All frequencies must be finite and > 0 [Hz]: compliances make s = 0 singular.
 #pragma once
 
@@ -8,9 +8,9 @@
 
 namespace hydronet {
 
-// Throws InputError naming the option and the bad item.
-std::vector<double> parse_frequency_list(const std::string& text, const std::string& option = "--freq-hz");
-std::vector<double> parse_frequency_sweep(const std::string& text, const std::string& option = "--sweep-hz");
+// Throws InputError::for_field(field, ...) naming the bad item.
+std::vector<double> parse_frequency_list(const std::string& text, const std::string& field = "freq_hz");
+std::vector<double> parse_frequency_sweep(const std::string& text, const std::string& field = "sweep_hz");
 std::vector<double> linear_grid(double start, double stop, int count);
 std::vector<double> log_grid(double start, double stop, int count);
 

@@ -82,11 +82,13 @@ void set_parameter(ParameterTable& table, const std::string& file, const std::st
   if (it == table.end()) {
     std::vector<std::string> names;
     for (const auto& kv : table) names.push_back(kv.first);
-    throw InputError(file + ": --set " + name + ": " + owner + " defines no parameter '" + name + "'" +
-                     did_you_mean(name, names) +
-                     (names.empty() ? "; it defines no parameters" : "; defined: " + join(names)));
+    throw InputError::for_field(
+        "set", file + ": " + name + ": " + owner + " defines no parameter '" + name + "'" +
+                   did_you_mean(name, names) +
+                   (names.empty() ? "; it defines no parameters" : "; defined: " + join(names)));
   }
-  if (!std::isfinite(value)) throw InputError(file + ": --set " + name + ": value must be finite");
+  if (!std::isfinite(value))
+    throw InputError::for_field("set", file + ": " + name + ": value must be finite");
   it->second.value = value;
   it->second.overridden = true;
 }
@@ -95,13 +97,13 @@ void set_parameter_from_string(ParameterTable& table, const std::string& file, c
                                const std::string& owner) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw InputError("--set " + assignment + ": expected NAME=VALUE, e.g. --set R_A=1.6e9");
+    throw InputError::for_field("set", assignment + ": expected NAME=VALUE, e.g. R_A=1.6e9");
   const std::string name = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end == text.c_str() || *end != '\0')
-    throw InputError("--set " + assignment + ": '" + text + "' is not a number");
+    throw InputError::for_field("set", assignment + ": '" + text + "' is not a number");
   set_parameter(table, file, name, v, owner);
 }
 

@@ -19,8 +19,9 @@ void read_parameter_table(const nlohmann::json& obj, const std::string& file, bo
                           ParameterTable& table, Diagnostics& diags,
                           const std::string& pointer = "/parameters");
 
-// Sets a parameter given as "NAME=VALUE" (--set). Throws InputError naming
-// `file` and the defined names when NAME is not defined.
+// Sets a parameter given as "NAME=VALUE" (a call argument, field "set").
+// Throws InputError::for_field("set", ...) naming `file` and the defined
+// names when NAME is not defined.
 // `owner` names the defining file in messages ("the netlist", "the vehicle").
 void set_parameter(ParameterTable& table, const std::string& file, const std::string& name, double value,
                    const std::string& owner = "the file");

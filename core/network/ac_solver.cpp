@@ -38,7 +38,7 @@ int AcSolver::full_factorizations() const {
 }
 
 std::vector<int> resolve_hydraulic_nodes(const Network& network, const std::vector<std::string>& names,
-                                         const std::string& what) {
+                                         const std::string& field) {
   Diagnostics d;
   std::vector<int> out;
   std::set<std::string> seen;
@@ -46,20 +46,20 @@ std::vector<int> resolve_hydraulic_nodes(const Network& network, const std::vect
   for (const auto& name : names) {
     const int idx = network.node_index(name);
     if (name == kTankNode) {
-      d.error("", "", "", what + ": '" + name + "' is the pressure reference; a port must be another node");
+      d.error("", "", "", "'" + name + "' is the pressure reference; a port must be another node");
     } else if (idx < 0) {
-      d.error(
-          "", "", "",
-          what + ": no node named '" + name + "'" + did_you_mean(name, known) + "; nodes: " + join(known));
+      d.error("", "", "",
+              "no node named '" + name + "'" + did_you_mean(name, known) + "; nodes: " + join(known));
     } else if (network.unknowns()[idx].domain != Domain::Hydraulic) {
-      d.error("", "", "", what + ": node '" + name + "' is mechanical, not hydraulic");
+      d.error("", "", "", "node '" + name + "' is mechanical, not hydraulic");
     } else if (!seen.insert(name).second) {
-      d.error("", "", "", what + ": node '" + name + "' is listed twice");
+      d.error("", "", "", "node '" + name + "' is listed twice");
     }
     out.push_back(idx);
   }
-  if (names.empty()) d.error("", "", "", what + ": give at least one node");
-  d.throw_if_any();
+  if (names.empty()) d.error("", "", "", "give at least one node");
+  // One diagnostic per line, all about the same call argument.
+  if (!d.empty()) throw InputError::for_field(field, d.str());
   return out;
 }
 
@@ -83,8 +83,8 @@ void PortImpedance::compute(cplx s, Eigen::MatrixXcd& z) {
 TransferRatio::TransferRatio(const Network& network, const std::string& from,
                              const std::vector<std::string>& to, SolverKind kind)
     : ac_(network, kind),
-      from_(resolve_hydraulic_nodes(network, {from}, "--from").front()),
-      to_(resolve_hydraulic_nodes(network, to, "--to")),
+      from_(resolve_hydraulic_nodes(network, {from}, "from").front()),
+      to_(resolve_hydraulic_nodes(network, to, "to")),
       rhs_(network.size()) {}
 
 void TransferRatio::compute(cplx s, Eigen::VectorXcd& h) {

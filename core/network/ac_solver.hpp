@@ -68,8 +68,10 @@ class TransferRatio {
   std::vector<cplx> rhs_;
 };
 
+// Unknown indices of hydraulic nodes given by name; InputError for `field`
+// (the call argument that named them) listing every bad name, one per line.
 std::vector<int> resolve_hydraulic_nodes(const Network& network, const std::vector<std::string>& names,
-                                         const std::string& what = "--ports");
+                                         const std::string& field = "ports");
 
 class PortImpedance {
  public:

@@ -50,7 +50,7 @@ class Netlist {
   // Overrides a named parameter. Throws InputError if the netlist defines no
   // parameter of that name (names the file and the defined names).
   void set(const std::string& name, double value);
-  // "NAME=VALUE" as given to --set.
+  // "NAME=VALUE" (an override given as text; errors carry the field "set").
   void set_from_string(const std::string& assignment);
 
   // Builds the network. Throws InputError with every problem found.

@@ -133,8 +133,9 @@ void System::set(const std::string& name, double value) {
     if (netlist_)
       for (const auto& kv : netlist_->parameters()) names.push_back(kv.first);
     for (const auto& kv : vehicle_.parameters()) names.push_back(kv.first);
-    throw InputError(file_ + ": --set " + name + ": neither the netlist nor the vehicle defines '" + name +
-                     "'" + did_you_mean(name, names) + "; defined: " + join(names));
+    throw InputError::for_field("set", file_ + ": " + name +
+                                           ": neither the netlist nor the vehicle defines '" + name + "'" +
+                                           did_you_mean(name, names) + "; defined: " + join(names));
   }
 }
 

@@ -44,16 +44,7 @@ cplx port_z(const Network& net, const std::string& node, double f_hz) {
 }
 
 // The InputError a callable throws (fails the test when it throws nothing).
-template <class F>
-InputError input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return InputError("none");
-}
+using test::input_error;
 
 bool has(const std::string& text, const std::string& needle) {
   return text.find(needle) != std::string::npos;
@@ -93,7 +84,9 @@ TEST(NetlistReader, SetOverrideIsValidatedAgainstTheBound) {
 TEST(NetlistReader, SetOfAnUnknownNameIsAnErrorNamingTheDefinedNames) {
   Netlist nl = Netlist::parse(valve_netlist(R"({"R_A": 1.6e9, "R_T": 1e9})", R"("$R_A")"), "t.json");
   const InputError e = input_error([&] { nl.set("R_B", 1.0); });
-  EXPECT_TRUE(has(e.what(), "t.json: --set R_B: the netlist defines no parameter 'R_B'")) << e.what();
+  EXPECT_TRUE(has(e.what(), "t.json: R_B: the netlist defines no parameter 'R_B'")) << e.what();
+  EXPECT_EQ(e.field(), "set");  // the CLI shows it as --set
+  EXPECT_FALSE(has(e.what(), "--")) << e.what();
   EXPECT_TRUE(has(e.what(), "did you mean 'R_A'?")) << e.what();
   EXPECT_TRUE(has(e.what(), "defined: R_A, R_T")) << e.what();
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <hydronet/base/diagnostics.hpp>
 #include <hydronet/network/netlist.hpp>
 #include <hydronet/network/network.hpp>
 
@@ -42,6 +43,18 @@ std::complex<double> s_at(double freq_hz);
 std::complex<double> port_z(const Network& net, const std::string& node, std::complex<double> s);
 // Success when building `json` (build_text) throws an InputError whose what() contains `message`.
 ::testing::AssertionResult fails_with(const std::string& json, const std::string& message);
+
+// The InputError that f() throws (a test failure, and a placeholder, when none is).
+template <class F>
+InputError input_error(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no InputError thrown";
+  return InputError("none");
+}
 
 // max |a - b| / max(|b|, floor)
 double rel_err(std::complex<double> a, std::complex<double> b, double floor = 0.0);
