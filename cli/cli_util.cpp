@@ -44,6 +44,21 @@ std::vector<double> frequencies(const FrequencyOptions& f) {
   return f.list.empty() ? parse_frequency_sweep(f.sweep) : parse_frequency_list(f.list);
 }
 
+void add_set_option(CLI::App* cmd, std::vector<std::string>& sets, const std::string& help) {
+  cmd->add_option("--set", sets, help);
+}
+
+void add_json_option(CLI::App* cmd, std::string& path, const std::string& help) {
+  cmd->add_option("--json", path, help);
+}
+
+System load_system(const std::string& path, const std::vector<std::string>& sets, int segments) {
+  System s = System::load(path);
+  for (const auto& a : sets) s.set_from_string(a);
+  if (segments > 0) s.set_lumped_segments(segments);
+  return s;
+}
+
 Netlist load_with_overrides(const std::string& path, const std::vector<std::string>& sets) {
   Netlist nl = Netlist::load(path);
   for (const auto& s : sets) nl.set_from_string(s);
@@ -72,9 +87,7 @@ void write_outputs(const std::vector<std::pair<std::string, std::string>>& files
   }
 }
 
-json cplx_json(cplx z) { return json::array({z.real(), z.imag()}); }
-
-double phase_deg(cplx z) { return std::arg(z) * 180.0 / M_PI; }
+double phase_deg(std::complex<double> z) { return std::arg(z) * 180.0 / M_PI; }
 
 void make_output_dir(const std::string& dir, const std::string& option) {
   std::error_code ec;

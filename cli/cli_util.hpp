@@ -1,4 +1,5 @@
-// Helpers shared by the sub-commands.
+// Helpers shared by the sub-commands: the common options (frequencies,
+// --set, --json), loading with overrides, all-or-nothing output, plot scripts.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -9,21 +10,35 @@
 
 #include <nlohmann/json.hpp>
 
+#include <hydronet/base/diagnostics.hpp>
 #include <hydronet/network/ac_solver.hpp>
 #include <hydronet/network/netlist.hpp>
-#include "cli/commands.hpp"
+#include <hydronet/vehicle/system.hpp>
 
 namespace hydronet::cli {
 
+struct FrequencyOptions {
+  std::string list;   // --freq-hz
+  std::string sweep;  // --sweep-hz
+};
+
 std::vector<std::string> split_list(const std::string& s);
+// --freq-hz and --sweep-hz (exclusive).
 void add_frequency_options(CLI::App* cmd, FrequencyOptions& f);
 std::vector<double> frequencies(const FrequencyOptions& f);
+// --set NAME=VALUE (repeatable).
+void add_set_option(CLI::App* cmd, std::vector<std::string>& sets,
+                    const std::string& help = "Override a named parameter NAME=VALUE (repeatable)");
+// --json FILE.
+void add_json_option(CLI::App* cmd, std::string& path,
+                     const std::string& help = "Write results as JSON to FILE");
 Netlist load_with_overrides(const std::string& path, const std::vector<std::string>& sets);
+// segments > 0 overrides the lumped segments per distributed line.
+System load_system(const std::string& path, const std::vector<std::string>& sets, int segments = 0);
 nlohmann::json parameters_json(const Netlist& nl);
 // Writes every output, or none: when a later file cannot be written the
 // earlier ones are removed again, so a failed run leaves no output behind.
 void write_outputs(const std::vector<std::pair<std::string, std::string>>& files);
-nlohmann::json cplx_json(cplx z);
 // Creates the directory of `option` (e.g. "--plot DIR"); InputError when it cannot.
 void make_output_dir(const std::string& dir, const std::string& option);
 // A support script (tools/NAME): beside an installed hydronet
@@ -34,7 +49,7 @@ std::string python_interpreter();
 // Runs args[0] with args (no shell); quiet sends its stdout to /dev/null.
 // Returns its exit status (-1 when it could not be started or was killed).
 int run_program(const std::vector<std::string>& args, bool quiet);
-double phase_deg(cplx z);
+double phase_deg(std::complex<double> z);
 
 // Runs the per-frequency solves; a singular network is reported against the netlist file.
 template <class F>

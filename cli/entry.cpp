@@ -12,7 +12,8 @@
 
 #include <hydronet/base/diagnostics.hpp>
 #include <hydronet/version.hpp>
-#include "cli/commands.hpp"
+#include "cli/commands.hpp"  // the sweep shim (see there)
+#include "cli/subcommands.hpp"
 
 namespace hydronet::cli {
 
@@ -20,8 +21,24 @@ int main_entry(int argc, char** argv, Distribution distribution) {
   CLI::App app{"hydronet: lumped-parameter hydraulic networks in the frequency domain"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "hydronet " HYDRONET_VERSION_STRING);
-  Commands commands(app);
-  commands.set_distribution(std::move(distribution));
+  CommandSet commands;
+  add_impedance_command(app, commands);
+  add_transfer_command(app, commands);
+  add_check_command(app, commands);
+  add_components_command(app, commands);
+  add_modes_command(app, commands);
+  add_frf_command(app, commands);
+  add_stiffness_command(app, commands);
+  add_design_command(app, commands);
+  add_response_command(app, commands);
+  add_regress_command(app, commands);
+  // Sweep shim: replace by add_sweep_commands(app, commands, distribution) on merge.
+  Commands sweep;
+  sweep.distribution_ = std::move(distribution);
+  sweep.add_sweep_commands(app);
+  commands.add(sweep.sweep_, [&sweep] { return sweep.run_sweep(); });
+  commands.add(sweep.merge_, [&sweep] { return sweep.run_merge(); });
+  commands.add(sweep.select_, [&sweep] { return sweep.run_select(); });
   // CLI11 reports a misspelt subcommand as "A subcommand is required"; name it.
   if (argc > 1 && argv[1][0] != '-') {
     std::vector<std::string> names;
@@ -42,9 +59,20 @@ int main_entry(int argc, char** argv, Distribution distribution) {
     return code == 0 ? 0 : 2;
   }
   try {
-    return commands.run();
+    return commands.run_parsed();
   } catch (const hydronet::InputError& e) {
-    print_input_error(e);
+    // The library names a bad call argument by its field; show the flag.
+    print_input_error(e, {{"set", "--set"},
+                          {"freq_hz", "--freq-hz"},
+                          {"sweep_hz", "--sweep-hz"},
+                          {"ports", "--ports"},
+                          {"from", "--from"},
+                          {"to", "--to"},
+                          {"outputs", "--outputs"},
+                          {"road", "--road"},
+                          {"coherence", "--coherence"},
+                          {"speed_kmh", "--speed-kmh"},
+                          {"range", "--range"}});
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "hydronet: internal error: " << e.what() << "\n";
@@ -56,7 +84,10 @@ void print_input_error(const InputError& e, std::initializer_list<FieldFlag> fla
   std::string prefix;
   for (const FieldFlag& f : flags)
     if (!e.field().empty() && e.field() == f.field) prefix = std::string(f.flag) + ": ";
-  std::cerr << "hydronet: error: " << prefix << e.what() << "\n";
+  // One problem per line, each naming the flag.
+  std::string text;
+  for (const std::string& line : split(e.what(), '\n')) text += (text.empty() ? "" : "\n") + prefix + line;
+  std::cerr << "hydronet: error: " << text << "\n";
 }
 
 }  // namespace hydronet::cli

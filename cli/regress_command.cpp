@@ -7,32 +7,32 @@
 
 #include <hydronet/analysis/regression.hpp>
 #include <hydronet/components/register.hpp>
-#include "cli/commands.hpp"
+#include "cli/subcommands.hpp"
 
 namespace hydronet::cli {
 
-void Commands::add_regress_command(CLI::App& app) {
-  regress_ = app.add_subcommand("regress", "Re-run golden-result files and compare with their tolerances");
-  regress_->add_option("FILE", golden_files_, "Golden files (*.golden.json)")->required();
-  regress_->add_flag("--update", update_,
-                     "Rewrite the expected values and input hashes on purpose, showing what moved");
-}
+namespace {
 
-int Commands::run_regress() {
+struct RegressOptions {
+  std::vector<std::string> golden_files;
+  bool update = false;
+};
+
+int run(const RegressOptions& o) {
   bool any_fail = false, any_stale = false;
-  for (const auto& file : golden_files_) {
+  for (const auto& file : o.golden_files) {
     std::printf("%s\n  %-38s %-10s %-7s %-34s %11s %10s  %s\n", file.c_str(), "case", "analysis", "status",
                 "quantity", "worst/allow", "rel. dev.", "where");
     const std::vector<CaseResult> results =
-        update_ ? update_golden_file(file, default_registry()) : run_golden_file(file, default_registry());
+        o.update ? update_golden_file(file, default_registry()) : run_golden_file(file, default_registry());
     for (const CaseResult& r : results) {
       const std::string label = r.name.size() > 38 ? r.name.substr(0, 35) + "..." : r.name;
       std::string status = !r.error.empty() ? "ERROR" : r.pass ? "pass" : "FAIL";
-      if (update_)
+      if (o.update)
         status = "updated";
       else if (r.stale)
         status += "+STALE";
-      any_fail = any_fail || (!r.pass && !update_);
+      any_fail = any_fail || (!r.pass && !o.update);
       any_stale = any_stale || r.stale;
       if (!r.error.empty()) {
         std::printf("  %-38s %-10s %-7s %s\n", label.c_str(), r.analysis.c_str(), status.c_str(),
@@ -43,18 +43,18 @@ int Commands::run_regress() {
         std::printf("  %-38s %-10s %-7s (new expected values)\n", label.c_str(), r.analysis.c_str(),
                     status.c_str());
       for (const QuantityResult& q : r.quantities) {
-        const std::string mark = update_ ? "" : (q.pass ? "" : "  <-- outside tolerance");
+        const std::string mark = o.update ? "" : (q.pass ? "" : "  <-- outside tolerance");
         std::printf("  %-38s %-10s %-7s %-34s %11.3g %10.3g  %s%s\n", label.c_str(), r.analysis.c_str(),
                     status.c_str(), q.quantity.c_str(), q.worst_ratio, q.worst_relative, q.where.c_str(),
                     mark.c_str());
       }
-      if (r.stale && !update_)
+      if (r.stale && !o.update)
         for (const auto& f : r.changed_inputs)
           std::printf("  %-38s %-10s %-7s input changed since the golden values were written: %s\n",
                       label.c_str(), r.analysis.c_str(), status.c_str(), f.c_str());
     }
   }
-  if (update_) {
+  if (o.update) {
     std::printf("# expected values rewritten; the columns show how far the old values were from the new\n");
     return 0;
   }
@@ -65,6 +65,18 @@ int Commands::run_regress() {
     return 4;
   }
   return 0;
+}
+
+}  // namespace
+
+void add_regress_command(CLI::App& app, CommandSet& commands) {
+  auto o = std::make_shared<RegressOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("regress", "Re-run golden-result files and compare with their tolerances");
+  cmd->add_option("FILE", o->golden_files, "Golden files (*.golden.json)")->required();
+  cmd->add_flag("--update", o->update,
+                "Rewrite the expected values and input hashes on purpose, showing what moved");
+  commands.add(cmd, [o] { return run(*o); });
 }
 
 }  // namespace hydronet::cli

@@ -6,39 +6,30 @@
 #include <filesystem>
 #include <sstream>
 
+#include <hydronet/analysis/design.hpp>
 #include <hydronet/analysis/random_response.hpp>
+#include <hydronet/analysis/results.hpp>
+#include <hydronet/analysis/road.hpp>
 #include <hydronet/components/register.hpp>
-#include <hydronet/vehicle/modes.hpp>
 #include <hydronet/vehicle/system.hpp>
 #include "cli/cli_util.hpp"
-#include "cli/commands.hpp"
+#include "cli/subcommands.hpp"
 
 namespace hydronet::cli {
 
 using nlohmann::json;
 
-void Commands::add_response_command(CLI::App& app) {
-  ResponseOptions& o = response_opts_;
-  response_ = app.add_subcommand("response",
-                                 "Random-road RMS indexes (Tables 1-2 of Ding et al. 2016), PSDs and plots");
-  response_->add_option("SYSTEM", system_, "System JSON file")->required();
-  response_->add_option("--speed-kmh", o.speed_kmh,
-                        "Forward speed [km/h] (default: the system's operating point)");
-  response_->add_option("--road", o.road, "gravel | iso8608:A..H | table:FILE (default gravel)");
-  response_->add_option("--coherence", o.coherence, "Left/right track coherence: isotropic | full | none");
-  response_->add_option("--compare", o.compare,
-                        "A second system, shown side by side with the relative change");
-  response_->add_option("--band-hz", o.f_min_hz, "Lower end of the RMS band [Hz] (default 0.5)");
-  response_->add_option("--band-max-hz", o.f_max_hz, "Upper end of the RMS band [Hz] (default 80)");
-  response_->add_option("--set", sets_,
-                        "Override a named parameter NAME=VALUE in the system(s) (repeatable)");
-  response_->add_option("--json", json_out_, "Write results as JSON to FILE");
-  response_->add_option("--csv-psd", o.csv_psd, "Write the output PSDs as CSV to FILE");
-  response_->add_option("--plot", o.plot_dir,
-                        "Write PNG and SVG plots of the PSDs to DIR (uses --csv-psd or DIR/psd.csv)");
-}
-
 namespace {
+
+struct ResponseOptions {
+  std::string system, compare, json_out, csv_psd, plot_dir;
+  std::vector<std::string> sets;
+  double speed_kmh = 0;  // 0: the system's operating point
+  bool speed_given = false;
+  std::string road = "gravel";
+  std::string coherence = "isotropic";
+  double f_min_hz = 0.5, f_max_hz = 80.0;
+};
 
 struct Run {
   std::string file;
@@ -67,15 +58,7 @@ Run run_one(const std::string& path, const std::vector<std::string>& sets, const
   ro.f_max_hz = o.f_max_hz;
   try {
     run.r = random_response(m, road, ro);
-    ModeOptions mo;
-    mo.undamped = true;
-    BuildOptions bo;
-    bo.lossless = true;
-    for (const Mode& md : compute_modes(sys.build(default_registry(), bo), mo))
-      if (md.dominant_dof == "roll") {
-        run.roll_hz = md.frequency_hz;
-        break;
-      }
+    run.roll_hz = undamped_roll_frequency_hz(sys, default_registry()).value_or(0.0);
   } catch (const SingularError& e) {
     throw InputError(path + ": " + e.what());
   }
@@ -84,79 +67,76 @@ Run run_one(const std::string& path, const std::vector<std::string>& sets, const
 
 std::string sys_label(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
-}  // namespace
-
-int Commands::run_response() {
-  ResponseOptions& o = response_opts_;
+// Checks the options before any solve: a typo should not cost one.
+void validate(const ResponseOptions& o) {
   if (!(o.f_min_hz > 0) || !(o.f_max_hz > o.f_min_hz) || !std::isfinite(o.f_max_hz))
     throw InputError("--band-hz / --band-max-hz: need 0 < LOW < HIGH, both finite");
   // speed_kmh = 0 means "the system's operating point" only when the option is absent.
-  if (response_->get_option("--speed-kmh")->count() > 0 && !(o.speed_kmh > 0 && std::isfinite(o.speed_kmh)))
-    throw InputError("--speed-kmh " + format_number(o.speed_kmh) + ": the speed must be > 0 km/h");
-  // Validate the road and coherence first: a typo should not cost a solve.
+  if (o.speed_given) check_speed_kmh(o.speed_kmh);
   (void)RoadSpectrum::parse(o.road);
   (void)parse_coherence(o.coherence);
-  if (!sets_.empty()) {
-    // Every override must belong to at least one system.
-    for (const auto& a : sets_) {
-      bool used = false;
-      for (const std::string& path : {system_, o.compare}) {
-        if (path.empty()) continue;
-        System s = System::load(path);
-        try {
-          s.set_from_string(a);
-          used = true;
-        } catch (const InputError&) {
-        }
-      }
-      if (!used) {
-        System s = System::load(system_);
-        s.set_from_string(a);  // throws the standard message
+  // Every override must belong to at least one system.
+  for (const auto& a : o.sets) {
+    bool used = false;
+    for (const std::string& path : {o.system, o.compare}) {
+      if (path.empty()) continue;
+      System s = System::load(path);
+      try {
+        s.set_from_string(a);
+        used = true;
+      } catch (const InputError&) {
       }
     }
+    if (!used) {
+      System s = System::load(o.system);
+      s.set_from_string(a);  // throws the standard message
+    }
   }
-  std::vector<Run> runs{run_one(system_, sets_, o)};
-  if (!o.compare.empty()) runs.push_back(run_one(o.compare, sets_, o));
+}
 
-  // Table layout of the paper: Table 1 (body and corner indexes), Table 2 (wheel-station modes).
+using Rows = std::vector<std::pair<std::string, std::string>>;  // metric key, label
+
+void print_table(const std::vector<Run>& runs, const char* title, const Rows& rows) {
   const Run& a = runs[0];
-  std::vector<std::pair<std::string, std::string>> rows = {{"roll_angle", "RAD body roll [rad]"},
-                                                           {"suspension_roll_angle", "suspension roll [rad]"},
-                                                           {"pitch_angle", "PAD pitch [rad]"},
-                                                           {"heave_acceleration", "SMA heave accel. [m/s^2]"},
-                                                           {"a_w", "a_w ISO 2631 [m/s^2]"}};
+  std::printf("\n%s\n%-30s", title, "index (RMS)");
+  for (const Run& r : runs) std::printf(" %16s", sys_label(r.file).c_str());
+  if (runs.size() == 2) std::printf(" %10s", "change");
+  std::printf("\n");
+  for (const auto& row : rows) {
+    if (!a.r.rms.count(row.first)) continue;
+    std::printf("%-30s", row.second.c_str());
+    for (const Run& r : runs) {
+      auto it = r.r.rms.find(row.first);
+      if (it == r.r.rms.end())
+        std::printf(" %16s", "-");
+      else
+        std::printf(" %16.5e", it->second);
+    }
+    if (runs.size() == 2 && runs[1].r.rms.count(row.first)) {
+      const double x0 = a.r.rms.at(row.first), x1 = runs[1].r.rms.at(row.first);
+      if (x0 != 0) std::printf(" %9.1f%%", 100.0 * (x1 - x0) / x0);
+    }
+    std::printf("\n");
+  }
+}
+
+// Table layout of the paper: Table 1 (body and corner indexes), Table 2 (wheel-station modes).
+void print_tables(const ResponseOptions& o, const std::vector<Run>& runs) {
+  const Run& a = runs[0];
+  Rows rows = {{"roll_angle", "RAD body roll [rad]"},
+               {"suspension_roll_angle", "suspension roll [rad]"},
+               {"pitch_angle", "PAD pitch [rad]"},
+               {"heave_acceleration", "SMA heave accel. [m/s^2]"},
+               {"a_w", "a_w ISO 2631 [m/s^2]"}};
   for (const auto& kv : a.r.rms)
     if (kv.first.rfind("sws.", 0) == 0) rows.push_back({kv.first, "SWS " + kv.first.substr(4) + " [m]"});
   for (const auto& kv : a.r.rms)
     if (kv.first.rfind("dlc.", 0) == 0) rows.push_back({kv.first, "DLC " + kv.first.substr(4) + " [-]"});
-  std::vector<std::pair<std::string, std::string>> rows2;
+  Rows rows2;
   for (const auto& m : WheelStations::mode_names())
     rows2.push_back({"wheel_station_mode_displacement." + m, "disp. " + m});
   for (const auto& m : WheelStations::mode_names())
     rows2.push_back({"wheel_station_mode_force." + m, "force " + m});
-
-  auto print_table = [&](const char* title, const std::vector<std::pair<std::string, std::string>>& rs) {
-    std::printf("\n%s\n%-30s", title, "index (RMS)");
-    for (const Run& r : runs) std::printf(" %16s", sys_label(r.file).c_str());
-    if (runs.size() == 2) std::printf(" %10s", "change");
-    std::printf("\n");
-    for (const auto& row : rs) {
-      if (!a.r.rms.count(row.first)) continue;
-      std::printf("%-30s", row.second.c_str());
-      for (const Run& r : runs) {
-        auto it = r.r.rms.find(row.first);
-        if (it == r.r.rms.end())
-          std::printf(" %16s", "-");
-        else
-          std::printf(" %16.5e", it->second);
-      }
-      if (runs.size() == 2 && runs[1].r.rms.count(row.first)) {
-        const double x0 = a.r.rms.at(row.first), x1 = runs[1].r.rms.at(row.first);
-        if (x0 != 0) std::printf(" %9.1f%%", 100.0 * (x1 - x0) / x0);
-      }
-      std::printf("\n");
-    }
-  };
   std::printf("# random-road response at %g km/h on %s, left/right coherence %s, RMS over %g-%g Hz\n",
               a.speed_kmh, RoadSpectrum::parse(o.road).description().c_str(), o.coherence.c_str(), o.f_min_hz,
               o.f_max_hz);
@@ -166,76 +146,78 @@ int Commands::run_response() {
         "Hz\n",
         r.file.c_str(), r.r.grid_points, r.r.converged ? "converged" : "NOT converged", 100 * r.r.last_change,
         r.roll_hz);
-  print_table("Table 1: ride and handling indexes", rows);
+  print_table(runs, "Table 1: ride and handling indexes", rows);
   if (a.r.rms.count("wheel_station_mode_displacement.bounce"))
-    print_table("Table 2: wheel-station modes (displacement: m, rad; force: N, N m)", rows2);
+    print_table(runs, "Table 2: wheel-station modes (displacement: m, rad; force: N, N m)", rows2);
+}
 
+std::string response_json(const ResponseOptions& o, const std::vector<Run>& runs) {
+  json out;
+  out["inputs"] = {{"speed_kmh", runs[0].speed_kmh},
+                   {"road", o.road},
+                   {"road_description", RoadSpectrum::parse(o.road).description()},
+                   {"coherence", o.coherence},
+                   {"band_hz", {o.f_min_hz, o.f_max_hz}}};
+  json systems = json::array();
+  for (const Run& r : runs) {
+    json loads = json::object();
+    for (const auto& kv : r.r.static_load) loads[kv.first] = kv.second;
+    systems.push_back(
+        {{"system", r.file},
+         {"rms", rms_json(r.r.rms, RmsLayout::Nested)},
+         {"static_tyre_load_n", loads},
+         {"modes", {{"body_roll_frequency_hz", r.roll_hz}}},
+         {"grid",
+          {{"points", r.r.grid_points}, {"converged", r.r.converged}, {"last_change", r.r.last_change}}}});
+  }
+  if (runs.size() == 1) {
+    json one = systems[0];
+    one["inputs"] = out["inputs"];
+    out = one;
+  } else {
+    out["systems"] = systems;
+    // Convenience: the first system's keys at the top level.
+    out["rms"] = systems[0]["rms"];
+    out["modes"] = systems[0]["modes"];
+  }
+  return out.dump(1) + "\n";
+}
+
+// One row per system and frequency (the grids may differ after refinement).
+std::string psd_csv(const std::vector<Run>& runs) {
+  const Run& a = runs[0];
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "system,frequency_hz";
+  for (const auto& kv : a.r.psd) csv << ',' << kv.first;
+  csv << '\n';
+  for (const Run& r : runs)
+    for (std::size_t k = 0; k < r.r.psd_freqs_hz.size(); ++k) {
+      csv << sys_label(r.file) << ',' << r.r.psd_freqs_hz[k];
+      for (const auto& kv : a.r.psd) {
+        auto it = r.r.psd.find(kv.first);
+        csv << ',';
+        if (it != r.r.psd.end()) csv << it->second[k];
+      }
+      csv << '\n';
+    }
+  return csv.str();
+}
+
+int run(const ResponseOptions& o) {
+  validate(o);
+  std::vector<Run> runs{run_one(o.system, o.sets, o)};
+  if (!o.compare.empty()) runs.push_back(run_one(o.compare, o.sets, o));
+  print_tables(o, runs);
   // Outputs, all built before any is written.
-  std::string json_text, csv_text;
   const std::string csv_path = !o.csv_psd.empty() ? o.csv_psd
                                : !o.plot_dir.empty()
                                    ? (std::filesystem::path(o.plot_dir) / "psd.csv").string()
                                    : "";
-  if (!json_out_.empty()) {
-    json out;
-    out["inputs"] = {{"speed_kmh", a.speed_kmh},
-                     {"road", o.road},
-                     {"road_description", RoadSpectrum::parse(o.road).description()},
-                     {"coherence", o.coherence},
-                     {"band_hz", {o.f_min_hz, o.f_max_hz}}};
-    json systems = json::array();
-    for (const Run& r : runs) {
-      json rms = json::object();
-      for (const auto& kv : r.r.rms) {
-        const auto dot = kv.first.find('.');
-        if (dot == std::string::npos)
-          rms[kv.first] = kv.second;
-        else
-          rms[kv.first.substr(0, dot)][kv.first.substr(dot + 1)] = kv.second;
-      }
-      json loads = json::object();
-      for (const auto& kv : r.r.static_load) loads[kv.first] = kv.second;
-      systems.push_back(
-          {{"system", r.file},
-           {"rms", rms},
-           {"static_tyre_load_n", loads},
-           {"modes", {{"body_roll_frequency_hz", r.roll_hz}}},
-           {"grid",
-            {{"points", r.r.grid_points}, {"converged", r.r.converged}, {"last_change", r.r.last_change}}}});
-    }
-    if (runs.size() == 1) {
-      json one = systems[0];
-      one["inputs"] = out["inputs"];
-      out = one;
-    } else {
-      out["systems"] = systems;
-      // Convenience: the first system's keys at the top level.
-      out["rms"] = systems[0]["rms"];
-      out["modes"] = systems[0]["modes"];
-    }
-    json_text = out.dump(1) + "\n";
-  }
-  if (!csv_path.empty()) {
-    // One row per system and frequency (the grids may differ after refinement).
-    std::ostringstream csv;
-    csv.precision(10);
-    csv << "system,frequency_hz";
-    for (const auto& kv : a.r.psd) csv << ',' << kv.first;
-    csv << '\n';
-    for (const Run& r : runs)
-      for (std::size_t k = 0; k < r.r.psd_freqs_hz.size(); ++k) {
-        csv << sys_label(r.file) << ',' << r.r.psd_freqs_hz[k];
-        for (const auto& kv : a.r.psd) {
-          auto it = r.r.psd.find(kv.first);
-          csv << ',';
-          if (it != r.r.psd.end()) csv << it->second[k];
-        }
-        csv << '\n';
-      }
-    csv_text = csv.str();
-  }
+  const std::string json_text = o.json_out.empty() ? "" : response_json(o, runs);
+  const std::string csv_text = csv_path.empty() ? "" : psd_csv(runs);
   if (!o.plot_dir.empty()) make_output_dir(o.plot_dir, "--plot");
-  write_outputs({{json_out_, json_text}, {csv_path, csv_text}});
+  write_outputs({{o.json_out, json_text}, {csv_path, csv_text}});
   if (!o.plot_dir.empty()) {
     const std::vector<std::string> args{python_interpreter(), tool_path("plot_response.py"), csv_path,
                                         o.plot_dir};
@@ -244,6 +226,31 @@ int Commands::run_response() {
                        "); is python3-matplotlib installed? (tools/setup.sh)");
   }
   return 0;
+}
+
+}  // namespace
+
+void add_response_command(CLI::App& app, CommandSet& commands) {
+  auto o = std::make_shared<ResponseOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "response", "Random-road RMS indexes (Tables 1-2 of Ding et al. 2016), PSDs and plots");
+  cmd->add_option("SYSTEM", o->system, "System JSON file")->required();
+  CLI::Option* speed = cmd->add_option("--speed-kmh", o->speed_kmh,
+                                       "Forward speed [km/h] (default: the system's operating point)");
+  cmd->add_option("--road", o->road, "gravel | iso8608:A..H | table:FILE (default gravel)");
+  cmd->add_option("--coherence", o->coherence, "Left/right track coherence: isotropic | full | none");
+  cmd->add_option("--compare", o->compare, "A second system, shown side by side with the relative change");
+  cmd->add_option("--band-hz", o->f_min_hz, "Lower end of the RMS band [Hz] (default 0.5)");
+  cmd->add_option("--band-max-hz", o->f_max_hz, "Upper end of the RMS band [Hz] (default 80)");
+  add_set_option(cmd, o->sets, "Override a named parameter NAME=VALUE in the system(s) (repeatable)");
+  add_json_option(cmd, o->json_out);
+  cmd->add_option("--csv-psd", o->csv_psd, "Write the output PSDs as CSV to FILE");
+  cmd->add_option("--plot", o->plot_dir,
+                  "Write PNG and SVG plots of the PSDs to DIR (uses --csv-psd or DIR/psd.csv)");
+  commands.add(cmd, [o, speed] {
+    o->speed_given = speed->count() > 0;
+    return run(*o);
+  });
 }
 
 }  // namespace hydronet::cli

@@ -227,12 +227,14 @@ TEST(CliImpedance, UnknownSetNameListsTheDefinedNames) {
   const std::string out = fresh_output("set.json");
   const CliResult r = run_cli(
       {"impedance", example(), "--ports", "chamber", "--freq-hz", "1", "--set", "R_X=1e9", "--json", out});
-  expect_input_error(r, "--set R_X: the netlist defines no parameter 'R_X'");
+  // The library names the field ("set"); the CLI shows the flag, then the file.
+  expect_input_error(
+      r, "hydronet: error: --set: " + example() + ": R_X: the netlist defines no parameter 'R_X'");
   expect_input_error(r, "defined: L_main, P_P, P_W, R_A, R_T, V_P");
   EXPECT_FALSE(fs::exists(out));
   expect_input_error(
       run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1", "--set", "R_T=fast"}),
-      "--set R_T=fast: 'fast' is not a number");
+      "hydronet: error: --set: R_T=fast: 'fast' is not a number");
 }
 
 TEST(CliImpedance, SetValueViolatingABoundIsReported) {

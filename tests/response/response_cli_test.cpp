@@ -149,11 +149,11 @@ TEST(ResponseCli, BadInputsExitTwoAndWriteNothing) {
     std::string message;
   };
   const std::vector<Case> cases = {
-      {{"--road", "iso8608:Z"}, "--road iso8608:Z: expected gravel, iso8608:A..H or table:FILE"},
+      {{"--road", "iso8608:Z"}, "--road: iso8608:Z: expected gravel, iso8608:A..H or table:FILE"},
       {{"--road", "table:/nonexistent/road.csv"}, "cannot open road PSD table"},
-      {{"--coherence", "partial"}, "--coherence partial: expected isotropic, full or none"},
-      {{"--speed-kmh", "0"}, "--speed-kmh"},
-      {{"--speed-kmh", "-10"}, "--speed-kmh"},
+      {{"--coherence", "partial"}, "--coherence: partial: expected isotropic, full or none"},
+      {{"--speed-kmh", "0"}, "--speed-kmh: 0: the speed must be > 0 km/h"},
+      {{"--speed-kmh", "-10"}, "--speed-kmh: -10: the speed must be > 0 km/h"},
       {{"--band-hz", "90"}, "--band-hz / --band-max-hz: need 0 < LOW < HIGH"},
   };
   int i = 0;

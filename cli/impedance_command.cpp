@@ -1,0 +1,70 @@
+// hydronet impedance NETLIST --ports ...: the port impedance matrix Z(f).
+#include <cstdio>
+
+#include <hydronet/analysis/results.hpp>
+#include <hydronet/components/register.hpp>
+#include "cli/cli_util.hpp"
+#include "cli/subcommands.hpp"
+
+namespace hydronet::cli {
+
+namespace {
+
+struct ImpedanceOptions {
+  std::string netlist, ports, json_out, csv_out;
+  std::vector<std::string> sets;
+  FrequencyOptions freq;
+  bool quiet = false;
+};
+
+void print_table(const ImpedanceResult& r, const std::string& netlist) {
+  std::printf("# port impedance of %s (p = Z q, q injected into the network)\n", netlist.c_str());
+  std::printf("%14s %-12s %-12s %16s %16s %16s %10s\n", "f [Hz]", "port i", "port j", "Re Z [Pa s/m^3]",
+              "Im Z [Pa s/m^3]", "|Z| [Pa s/m^3]", "arg [deg]");
+  const int np = static_cast<int>(r.ports.size());
+  for (std::size_t k = 0; k < r.frequencies_hz.size(); ++k)
+    for (int i = 0; i < np; ++i)
+      for (int j = 0; j < np; ++j) {
+        const cplx v = r.impedance[k](i, j);
+        std::printf("%14.6g %-12s %-12s %16.8e %16.8e %16.8e %10.4f\n", r.frequencies_hz[k],
+                    r.ports[i].c_str(), r.ports[j].c_str(), v.real(), v.imag(), std::abs(v), phase_deg(v));
+      }
+}
+
+int run(const ImpedanceOptions& o) {
+  const Netlist nl = load_with_overrides(o.netlist, o.sets);
+  const std::vector<double> freqs = frequencies(o.freq);
+  const Network net = nl.build(default_registry());
+  // Solve everything first: a failure leaves no output file behind.
+  ImpedanceResult r;
+  solve_all(o.netlist, [&] { r = port_impedance(net, split_list(o.ports), freqs); });
+  if (!o.quiet) print_table(r, o.netlist);
+  std::string json_text, csv_text;
+  if (!o.json_out.empty()) {
+    nlohmann::json out = to_json(r);
+    out["netlist"] = o.netlist;
+    out["parameters"] = parameters_json(nl);
+    out["units"] = {{"frequencies_hz", "Hz"}, {"impedance", "Pa s m^-3"}};
+    json_text = out.dump() + "\n";
+  }
+  if (!o.csv_out.empty()) csv_text = to_csv(r);
+  write_outputs({{o.json_out, json_text}, {o.csv_out, csv_text}});
+  return 0;
+}
+
+}  // namespace
+
+void add_impedance_command(CLI::App& app, CommandSet& commands) {
+  auto o = std::make_shared<ImpedanceOptions>();
+  CLI::App* cmd = app.add_subcommand("impedance", "Port impedance matrix Z(f) of a netlist (p = Z q)");
+  cmd->add_option("NETLIST", o->netlist, "Netlist JSON file")->required();
+  cmd->add_option("--ports", o->ports, "Port nodes N1,N2,...")->required();
+  add_frequency_options(cmd, o->freq);
+  add_set_option(cmd, o->sets);
+  add_json_option(cmd, o->json_out);
+  cmd->add_option("--csv", o->csv_out, "Write results as CSV to FILE");
+  cmd->add_flag("--quiet", o->quiet, "Do not print the table");
+  commands.add(cmd, [o] { return run(*o); });
+}
+
+}  // namespace hydronet::cli

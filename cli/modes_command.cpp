@@ -1,0 +1,85 @@
+// hydronet modes SYSTEM: natural frequencies, damping ratios and mode shapes.
+#include <cmath>
+#include <cstdio>
+
+#include <hydronet/analysis/results.hpp>
+#include <hydronet/components/register.hpp>
+#include "cli/cli_util.hpp"
+#include "cli/subcommands.hpp"
+
+namespace hydronet::cli {
+
+namespace {
+
+struct ModesOptions {
+  std::string system, json_out;
+  std::vector<std::string> sets;
+  bool undamped = false, quiet = false;
+  int segments = 0;
+};
+
+void print_table(const ModesOptions& o, const SystemModel& model, const std::vector<Mode>& modes) {
+  const VehicleModel& v = model.vehicle;
+  std::printf("# %s modes of %s (%d vehicle DOF%s)\n", o.undamped ? "undamped" : "damped", o.system.c_str(),
+              v.num_dofs(),
+              model.has_network() ? (", network lumped with " + std::to_string(model.lumped_segments) +
+                                     " segments per distributed line")
+                                        .c_str()
+                                  : "");
+  std::printf("%4s %12s %10s  %-18s %s\n", "#", "f [Hz]", "zeta", "dominant DOF", "shape (|x|, normalised)");
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    const Mode& m = modes[k];
+    std::string shape;
+    for (int j = 0; j < v.num_dofs(); ++j) {
+      if (std::abs(m.shape[j]) < 0.05) continue;
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%s%s %.2f", shape.empty() ? "" : ", ", v.dofs[j].c_str(),
+                    std::abs(m.shape[j]));
+      shape += buf;
+    }
+    // Rounding leaves |zeta| ~ 1e-12 on undamped modes: show 0.
+    const double zeta = std::abs(m.damping_ratio) < 5e-10 ? 0.0 : m.damping_ratio;
+    std::printf("%4zu %12.4f %10.4f  %-18s %s\n", k + 1, m.frequency_hz, zeta, m.dominant_dof.c_str(),
+                shape.c_str());
+  }
+}
+
+int run(const ModesOptions& o) {
+  const System sys = load_system(o.system, o.sets, o.segments);
+  BuildOptions build_opts;
+  build_opts.lossless = o.undamped;
+  const SystemModel model = sys.build(default_registry(), build_opts);
+  ModeOptions opts;
+  opts.undamped = o.undamped;
+  std::vector<Mode> modes;
+  solve_all(o.system, [&] { modes = compute_modes(model, opts); });
+  if (!o.quiet) print_table(o, model, modes);
+  if (!o.json_out.empty()) {
+    nlohmann::json out;
+    out["system"] = o.system;
+    out["undamped"] = o.undamped;
+    if (model.has_network()) out["lumped_segments"] = model.lumped_segments;
+    out["dofs"] = model.vehicle.dofs;
+    out["modes"] = modes_json(modes, model.vehicle.dofs, ModeDetail::Full);
+    write_outputs({{o.json_out, out.dump() + "\n"}});
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_modes_command(CLI::App& app, CommandSet& commands) {
+  auto o = std::make_shared<ModesOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("modes", "Natural frequencies, damping ratios and mode shapes of a system");
+  cmd->add_option("SYSTEM", o->system, "System JSON file (or a vehicle file)")->required();
+  cmd->add_flag("--undamped", o->undamped, "Undamped modes: no dampers, the network without its resistances");
+  cmd->add_option("--segments", o->segments, "Lumped segments per distributed line (default: the system's)")
+      ->check(CLI::Range(1, 1000));
+  add_set_option(cmd, o->sets);
+  add_json_option(cmd, o->json_out, "Write the modes as JSON to FILE");
+  cmd->add_flag("--quiet", o->quiet, "Do not print the table");
+  commands.add(cmd, [o] { return run(*o); });
+}
+
+}  // namespace hydronet::cli
