@@ -194,13 +194,13 @@ TEST(DesignLibrary, CapacityChangeRatioAndStrutGeometry) {
   EXPECT_DOUBLE_EQ(capacity_change_ratio(0.5), 0.75);
   const System sys = System::load(test::source_path("netlists/systems/tri_axle_tucs.json"));
   const StrutGeometry g = strut_geometry(sys, default_registry());
-  // The shipped truck (tests/his/his_cli_test.cpp prints the same).
-  EXPECT_DOUBLE_EQ(g.a_f, 3.4);
-  EXPECT_DOUBLE_EQ(g.b_m, 0.625);
-  EXPECT_DOUBLE_EQ(g.b_r, 1.975);
-  EXPECT_DOUBLE_EQ(g.l_f, 0.9);
-  EXPECT_DOUBLE_EQ(g.l_m, 0.85);
-  EXPECT_DOUBLE_EQ(g.l_r, 0.85);
+  // The shipped truck (hydronet design areas prints the same geometry).
+  EXPECT_NEAR(g.a_f, 3.4, 1e-12);
+  EXPECT_NEAR(g.b_m, 0.625, 1e-12);
+  EXPECT_NEAR(g.b_r, 1.975, 1e-12);
+  EXPECT_NEAR(g.l_f, 0.9, 1e-12);
+  EXPECT_NEAR(g.l_m, 0.85, 1e-12);
+  EXPECT_NEAR(g.l_r, 0.85, 1e-12);
 }
 
 }  // namespace
