@@ -2,10 +2,12 @@
 //   #include <hydronet/hydronet.hpp>   // link hydronet::hydronet
 // Layers (docs/architecture.md): base -> network -> vehicle -> analysis; the
 // component library sits on network. Include single headers to build less.
+// tools/check_layers.py checks that this lists every public header.
 #pragma once
 
 #include <hydronet/version.hpp>
 
+#include <hydronet/base/constants.hpp>
 #include <hydronet/base/diagnostics.hpp>
 #include <hydronet/base/expression.hpp>
 #include <hydronet/base/frequency_grid.hpp>
@@ -19,6 +21,7 @@
 #include <hydronet/network/fluid.hpp>
 #include <hydronet/network/linear_solver.hpp>
 #include <hydronet/network/netlist.hpp>
+#include <hydronet/network/netlist_check.hpp>
 #include <hydronet/network/network.hpp>
 #include <hydronet/network/reference_docs.hpp>
 #include <hydronet/network/registry.hpp>
@@ -36,7 +39,13 @@
 #include <hydronet/analysis/mode_stiffness.hpp>
 #include <hydronet/analysis/random_response.hpp>
 #include <hydronet/analysis/regression.hpp>
+#include <hydronet/analysis/results.hpp>
 #include <hydronet/analysis/road.hpp>
 #include <hydronet/analysis/sweep.hpp>
+#include <hydronet/analysis/sweep/evaluator.hpp>
+#include <hydronet/analysis/sweep/grid.hpp>
+#include <hydronet/analysis/sweep/result_io.hpp>
+#include <hydronet/analysis/sweep/runner.hpp>
+#include <hydronet/analysis/sweep/selection.hpp>
 
 #include <hydronet/components/register.hpp>

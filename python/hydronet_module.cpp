@@ -37,15 +37,9 @@ std::string fspath(const py::object& path) {
 
 cplx s_at(double f_hz) { return cplx(0.0, 2.0 * M_PI * f_hz); }
 
-// Frequencies as the CLI accepts them: finite and > 0 Hz.
+// Frequencies as the library checks them: finite and > 0 Hz.
 std::vector<double> frequencies(const std::vector<double>& freqs_hz) {
-  if (freqs_hz.empty()) throw InputError::for_field("freqs_hz", "freqs_hz: give at least one frequency");
-  for (double f : freqs_hz)
-    if (!(f > 0.0) || !std::isfinite(f))
-      throw InputError::for_field("freqs_hz",
-                                  "freqs_hz: frequency " + format_number(f) +
-                                      " violates 0 < frequency < inf [Hz] (s = 0 is singular "
-                                      "for any compliance; negative frequencies are not defined)");
+  check_frequencies(freqs_hz, "freqs_hz");
   return freqs_hz;
 }
 
@@ -283,18 +277,12 @@ py::dict response(const System& sys, std::optional<double> speed_kmh, const std:
     py::gil_scoped_release release;
     const SystemModel m = sys.build(default_registry());
     speed = speed_kmh ? *speed_kmh : m.operating_point.speed_kmh;
-    if (!(speed > 0) || !std::isfinite(speed))
-      throw InputError::for_field("speed_kmh",
-                                  "speed_kmh = " + format_number(speed) + ": the speed must be > 0");
+    check_speed_kmh(speed);
     const RoadInputs inputs(m.vehicle, RoadSpectrum::parse(road), speed / 3.6, parse_coherence(coherence));
     RandomResponseOptions ro;
     ro.f_min_hz = band_min_hz;
     ro.f_max_hz = band_max_hz;
     ro.tolerance = tolerance;
-    if (!(band_min_hz > 0 && band_min_hz < band_max_hz && std::isfinite(band_max_hz)))
-      throw InputError::for_field("band_hz", "band_hz: need 0 < low < high, both finite");
-    if (!(tolerance > 0 && tolerance < 1))
-      throw InputError::for_field("tolerance", "tolerance: need 0 < tolerance < 1");
     solve_all(sys.file(), [&] { r = random_response(m, inputs, ro); });
   }
   py::dict out, rms, loads, psd;
@@ -431,11 +419,29 @@ PYBIND11_MODULE(_hydronet, m) {
       .def(
           "check",
           [](const Netlist& nl) {
-            py::gil_scoped_release release;
-            (void)nl.build(default_registry());
-            (void)nl.fluid();
+            NetlistCheck c;
+            {
+              py::gil_scoped_release release;
+              c = check_netlist(nl, default_registry());
+            }
+            py::dict d, fluid;
+            d["description"] = c.description;
+            d["num_components"] = c.num_components;
+            d["components_by_type"] = c.components_by_type;
+            d["num_nodes"] = c.num_nodes;
+            d["unknowns"] = c.unknowns;
+            d["nonzeros"] = c.nonzeros;
+            fluid["density"] = c.density;
+            fluid["kinematic_viscosity"] = c.kinematic_viscosity;
+            fluid["bulk_modulus"] = c.bulk_modulus;
+            d["fluid"] = fluid;
+            d["single_connection_nodes"] = c.single_connection_nodes;
+            d["notes"] = c.notes;
+            return d;
           },
-          "Validates the netlist as `hydronet check` does; raises InputError with every problem.")
+          "Validates the netlist as `hydronet check` does: raises InputError with every problem, else "
+          "returns the summary (components by type, nodes, unknowns, non-zeros, fluid [SI]) and the "
+          "notes `hydronet check` prints.")
       .def("__repr__", [](const Netlist& nl) { return "<hydronet.Netlist '" + nl.file() + "'>"; });
 
   py::class_<System>(m, "System", "A vehicle, optionally with a netlist attached (docs/vehicle-format.md).")

@@ -71,6 +71,24 @@ def check(root):
     return problems
 
 
+def umbrella_problems(root):
+    """The umbrella core/hydronet.hpp must include every public header of core/."""
+    umbrella = os.path.join(root, "core", "hydronet.hpp")
+    if not os.path.exists(umbrella):
+        return []
+    with open(umbrella, encoding="utf-8") as f:
+        included = {m.group(2) for m in map(INCLUDE.match, f) if m}
+    problems = []
+    for layer in ("base", "network", "vehicle", "analysis"):
+        for dirpath, _, files in os.walk(os.path.join(root, "core", layer)):
+            for name in sorted(files):
+                if name.endswith(".hpp"):
+                    rel = os.path.relpath(os.path.join(dirpath, name), os.path.join(root, "core"))
+                    if "hydronet/" + rel.replace(os.sep, "/") not in included:
+                        problems.append(f"core/hydronet.hpp: does not include <hydronet/{rel}>")
+    return problems
+
+
 def self_test():
     with tempfile.TemporaryDirectory() as tmp:
         for d in ("core/base", "core/network", "components/hydraulic"):
@@ -100,7 +118,7 @@ def main(argv):
     if len(argv) != 2:
         print(__doc__, file=sys.stderr)
         return 2
-    problems = check(argv[1])
+    problems = check(argv[1]) + umbrella_problems(argv[1])
     for p in problems:
         print(p, file=sys.stderr)
     if problems:

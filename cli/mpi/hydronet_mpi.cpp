@@ -16,7 +16,7 @@
 #include <vector>
 
 #include <hydronet/analysis/sweep.hpp>
-#include "cli/commands.hpp"
+#include "cli/subcommands.hpp"
 
 namespace {
 

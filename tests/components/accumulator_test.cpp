@@ -11,8 +11,8 @@
 
 #include <Eigen/Core>
 
-#include <hydronet/network/fluid.hpp>
 #include <hydronet/network/ac_solver.hpp>
+#include <hydronet/network/fluid.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet {

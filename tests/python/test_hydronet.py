@@ -6,6 +6,7 @@ Run by ctest (python.module) with PYTHONPATH=<build>/python and HYDRONET_CLI=<bu
 """
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -33,11 +34,15 @@ def cli_json(tmp_path, *args):
 
 
 def cli_error(*args):
+    """The library's message as the CLI prints it: after "hydronet: error: ", and after the
+    flag the CLI names when the bad value came from one ("--set: ")."""
     p = subprocess.run([CLI, *args], capture_output=True, text=True)
     assert p.returncode == 2, p.stderr
     prefix = "hydronet: error: "
     assert p.stderr.startswith(prefix), p.stderr
-    return p.stderr[len(prefix):].rstrip("\n")
+    text = p.stderr[len(prefix):].rstrip("\n")
+    m = re.match(r"--[a-z-]+: ", text)
+    return text[m.end():] if m else text
 
 
 def as_complex(pairs):
@@ -191,10 +196,11 @@ def test_sweep_two_threads_equals_cli_one_job(tmp_path):
 
 def test_sweep_interrupted_by_ctrl_c_then_resumed(tmp_path):
     ckpt = str(tmp_path / "ckpt.jsonl")
-    vary = {"R_T": "0.1e9:10e9:60:log"}
+    n = 300
+    vary = {"R_T": f"0.1e9:10e9:{n}:log"}
     code = f"""
 import os, signal, threading, time, hydronet
-threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT)).start()
+threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT)).start()
 t = time.time()
 try:
     hydronet.sweep({TRUCK_HIS!r}, {vary!r}, metrics=["roll_angle"], jobs=2, checkpoint={ckpt!r})
@@ -208,7 +214,7 @@ except KeyboardInterrupt:
     assert p.stdout.startswith("interrupted after"), p.stdout + p.stderr
     assert float(p.stdout.split()[2]) < 10.0
     kept = len(open(ckpt).read().splitlines()) - 1  # a header, then one line per point
-    assert 0 < kept < 60
+    assert 0 < kept < n
     resumed = hydronet.sweep(TRUCK_HIS, vary, metrics=["roll_angle"], jobs=2, checkpoint=ckpt, resume=True)
     whole = hydronet.sweep(TRUCK_HIS, vary, metrics=["roll_angle"], jobs=1)
     assert same_bits(resumed.results, whole.results)
