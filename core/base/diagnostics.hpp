@@ -67,6 +67,8 @@ namespace hydronet {
 // " (did you mean 'x'?)" for the closest candidate within a small edit distance,
 // or "" when none is close.
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
+// A name that parameters and sub-circuits may have: [A-Za-z_][A-Za-z0-9_]*.
+bool is_identifier(const std::string& s);
 // "a, b, c"
 std::string join(const std::vector<std::string>& items, const std::string& sep = ", ");
 // "a,b,,c" -> {"a", "b", "", "c"} (empty fields kept).

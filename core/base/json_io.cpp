@@ -29,6 +29,24 @@ std::string json_pointer_escape(const std::string& key) {
   return out;
 }
 
+std::string show_json(const nlohmann::json& v) {
+  std::string s = v.dump();
+  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+}
+
+void check_keys(const nlohmann::json& obj, const std::vector<std::string>& allowed, const std::string& file,
+                const std::string& pointer, const std::string& component, Diagnostics& d,
+                const std::string& what) {
+  for (auto it = obj.begin(); it != obj.end(); ++it) {
+    bool ok = false;
+    for (const auto& a : allowed) ok = ok || a == it.key();
+    if (!ok)
+      d.error(file, pointer + "/" + json_pointer_escape(it.key()), component,
+              "unknown key '" + it.key() + "'" + (what.empty() ? "" : " in " + what) +
+                  did_you_mean(it.key(), allowed) + "; allowed: " + join(allowed));
+  }
+}
+
 namespace {
 
 using json = nlohmann::json;

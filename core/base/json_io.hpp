@@ -10,6 +10,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -30,5 +31,14 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file_
 void write_file_atomic(const std::string& path, const std::string& contents);
 
 std::string json_pointer_escape(const std::string& key);
+
+// A JSON value as a message shows it: its text, cut to 60 characters.
+std::string show_json(const nlohmann::json& v);
+
+// Reports every key of the object `obj` (at `pointer` of `file`) not in
+// `allowed`: "unknown key 'k'[ in WHAT] (did you mean ...?); allowed: ...".
+void check_keys(const nlohmann::json& obj, const std::vector<std::string>& allowed, const std::string& file,
+                const std::string& pointer, const std::string& component, Diagnostics& d,
+                const std::string& what = "");
 
 }  // namespace hydronet

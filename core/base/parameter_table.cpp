@@ -10,23 +10,12 @@ namespace hydronet {
 
 using nlohmann::json;
 
-namespace {
-bool is_identifier(const std::string& s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  for (char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
-  return true;
-}
-std::string show(const json& v) {
-  std::string s = v.dump();
-  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
-}
-}  // namespace
+namespace {}  // namespace
 
 void read_parameter_table(const json& ps, const std::string& file, bool override_existing,
                           ParameterTable& table, Diagnostics& d, const std::string& pointer) {
   if (!ps.is_object()) {
-    d.error(file, pointer, "", "parameters must be an object of NAME: number, got " + show(ps));
+    d.error(file, pointer, "", "parameters must be an object of NAME: number, got " + show_json(ps));
     return;
   }
   for (auto it = ps.begin(); it != ps.end(); ++it) {
@@ -57,7 +46,7 @@ void read_parameter_table(const json& ps, const std::string& file, bool override
       }
     } else {
       d.error(file, ptr, "",
-              "parameter " + it.key() + " = " + show(v) +
+              "parameter " + it.key() + " = " + show_json(v) +
                   " must be a number or {\"value\": number, \"doc\": text}");
       continue;
     }

@@ -19,13 +19,6 @@ using nlohmann::json;
 
 namespace {
 
-bool is_identifier(const std::string& s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  for (char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
-  return true;
-}
-
 // Component and node names: printable, no whitespace, no '$' (reserved for
 // parameter references) and no '/' (reserved for sub-circuit paths).
 bool is_name(const std::string& s) {
@@ -46,25 +39,6 @@ bool is_path_name(const std::string& s) {
       return false;
     if (slash == std::string::npos) return true;
     start = slash + 1;
-  }
-}
-
-std::string show(const json& v) {
-  std::string s = v.dump();
-  if (s.size() > 60) s = s.substr(0, 57) + "...";
-  return s;
-}
-
-void check_keys(const json& obj, const std::vector<std::string>& allowed, const std::string& file,
-                const std::string& pointer, const std::string& component, const std::string& what,
-                Diagnostics& d) {
-  for (auto it = obj.begin(); it != obj.end(); ++it) {
-    bool ok = false;
-    for (const auto& a : allowed) ok = ok || a == it.key();
-    if (!ok)
-      d.error(file, pointer + "/" + json_pointer_escape(it.key()), component,
-              "unknown key '" + it.key() + "' in " + what + did_you_mean(it.key(), allowed) +
-                  "; allowed: " + join(allowed));
   }
 }
 
@@ -105,16 +79,16 @@ Netlist Netlist::parse(const std::string& text, const std::string& file_label, c
 void Netlist::read_document(const json& doc, const std::string& file, const std::string& base_dir,
                             bool is_main, std::vector<std::string>& stack, Diagnostics& d) {
   if (!doc.is_object()) {
-    d.error(file, "", "", "a netlist must be a JSON object, got " + show(doc));
+    d.error(file, "", "", "a netlist must be a JSON object, got " + show_json(doc));
     return;
   }
   const std::vector<std::string> main_keys = {"$schema",    "description", "include",   "fluid",
                                               "parameters", "subcircuits", "components"};
   const std::vector<std::string> include_keys = {"$schema", "description", "include",
                                                  "fluid",   "parameters",  "subcircuits"};
-  check_keys(doc, is_main ? main_keys : include_keys, file, "", "",
-             is_main ? "a netlist" : "an included file (it may hold fluid, parameters, subcircuits, include)",
-             d);
+  check_keys(
+      doc, is_main ? main_keys : include_keys, file, "", "", d,
+      is_main ? "a netlist" : "an included file (it may hold fluid, parameters, subcircuits, include)");
 
   if (doc.contains("description")) {
     if (!doc["description"].is_string())
@@ -134,13 +108,13 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
 void Netlist::read_includes(const json& inc, const std::string& file, const std::string& base_dir,
                             std::vector<std::string>& stack, Diagnostics& d) {
   if (!inc.is_array()) {
-    d.error(file, "/include", "", "include must be an array of file paths, got " + show(inc));
+    d.error(file, "/include", "", "include must be an array of file paths, got " + show_json(inc));
     return;
   }
   for (std::size_t i = 0; i < inc.size(); ++i) {
     const std::string ptr = "/include/" + std::to_string(i);
     if (!inc[i].is_string() || inc[i].get<std::string>().empty()) {
-      d.error(file, ptr, "", "include entries must be file paths, got " + show(inc[i]));
+      d.error(file, ptr, "", "include entries must be file paths, got " + show_json(inc[i]));
       continue;
     }
     const fs::path p = fs::path(base_dir) / inc[i].get<std::string>();
@@ -206,7 +180,7 @@ void Netlist::read_fluid(const json& fluid, const std::string& file, Diagnostics
     d.error(file, "/fluid", "",
             "fluid is already defined in " + fluid_file_ + "; define it in one file only");
   } else if (!fluid.is_object()) {
-    d.error(file, "/fluid", "", "fluid must be an object, got " + show(fluid));
+    d.error(file, "/fluid", "", "fluid must be an object, got " + show_json(fluid));
   } else {
     fluid_ = fluid;
     fluid_file_ = file;
@@ -219,7 +193,7 @@ void Netlist::read_components(const json& doc, const std::string& file, Diagnost
   if (!doc.contains("components")) {
     d.error(file, "", "", "missing key 'components' (an array of {name, type, ports, params})");
   } else if (!doc["components"].is_array()) {
-    d.error(file, "/components", "", "components must be an array, got " + show(doc["components"]));
+    d.error(file, "/components", "", "components must be an array, got " + show_json(doc["components"]));
   } else if (doc["components"].empty()) {
     d.error(file, "/components", "", "the netlist has no components");
   } else {
@@ -239,8 +213,8 @@ void Netlist::read_subcircuit(const std::string& name, const json& def, const st
     d.error(file, ptr, "", "a sub-circuit must be an object {ports, parameters, components, doc}");
     return;
   }
-  check_keys(def, {"doc", "ports", "parameters", "components"}, file, ptr, "sub-circuit '" + name + "'",
-             "a sub-circuit", d);
+  check_keys(def, {"doc", "ports", "parameters", "components"}, file, ptr, "sub-circuit '" + name + "'", d,
+             "a sub-circuit");
   SubcircuitDef sc;
   sc.name = name;
   sc.file = file;
@@ -254,7 +228,7 @@ void Netlist::read_subcircuit(const std::string& name, const json& def, const st
       const json& p = def["ports"][i];
       if (!p.is_string() || !is_name(p.get<std::string>()) || p.get<std::string>() == kTankNode)
         d.error(file, ptr + "/ports/" + std::to_string(i), "sub-circuit '" + name + "'",
-                "a port must name an inner node (not 'tank'), got " + show(p));
+                "a port must name an inner node (not 'tank'), got " + show_json(p));
       else
         sc.ports.push_back(p.get<std::string>());
     }
@@ -409,8 +383,8 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
     const SubcircuitDef& sc = sc_it->second;
     const std::string name = c.contains("name") && c["name"].is_string() ? c["name"].get<std::string>() : "";
     const std::string label = "sub-circuit " + type + " '" + prefix + name + "'";
-    check_keys(c, {"name", "type", "ports", "params", "doc"}, e.file, e.pointer, label,
-               "a sub-circuit instance", d);
+    check_keys(c, {"name", "type", "ports", "params", "doc"}, e.file, e.pointer, label, d,
+               "a sub-circuit instance");
     if (!is_name(name)) {
       d.error(e.file, e.pointer + "/name", label, "an instance needs a name without spaces, '$' or '/'");
       continue;
@@ -473,7 +447,7 @@ std::string entry_name(const Expanded& entry, std::map<std::string, std::string>
     d.error(file, ptr, "", "missing key 'name'");
   } else if (!c["name"].is_string() || !valid_name(entry, c["name"].get<std::string>())) {
     d.error(file, ptr + "/name", "",
-            "name = " + show(c["name"]) + " must be a non-empty string without spaces, '$' or '/'");
+            "name = " + show_json(c["name"]) + " must be a non-empty string without spaces, '$' or '/'");
   } else {
     name = c["name"].get<std::string>();
     const auto first = names.emplace(name, ptr);
@@ -496,7 +470,7 @@ const ComponentType* entry_type(const Expanded& entry, const std::string& name, 
     return nullptr;
   }
   if (!c["type"].is_string()) {
-    d.error(file, ptr + "/type", "'" + name + "'", "type = " + show(c["type"]) + " must be a string");
+    d.error(file, ptr + "/type", "'" + name + "'", "type = " + show_json(c["type"]) + " must be a string");
     return nullptr;
   }
   const std::string type_name = c["type"].get<std::string>();
@@ -523,7 +497,8 @@ std::vector<std::string> entry_nodes(const Expanded& entry, const ComponentType&
     return nodes;
   }
   if (!c["ports"].is_object()) {
-    d.error(file, ptr + "/ports", label, "ports must be an object {PORT: NODE}, got " + show(c["ports"]));
+    d.error(file, ptr + "/ports", label,
+            "ports must be an object {PORT: NODE}, got " + show_json(c["ports"]));
     return nodes;
   }
   const json& ports = c["ports"];
@@ -541,7 +516,7 @@ std::vector<std::string> entry_nodes(const Expanded& entry, const ComponentType&
       d.error(file, ptr + "/ports", label, "missing port '" + pn + "' (" + type.ports[i].doc + ")");
     } else if (!ports[pn].is_string() || !valid_name(entry, ports[pn].get<std::string>())) {
       d.error(file, ptr + "/ports/" + pn, label,
-              "port " + pn + " = " + show(ports[pn]) +
+              "port " + pn + " = " + show_json(ports[pn]) +
                   " must name a node: a non-empty string without spaces, '$' or '/'");
     } else {
       nodes[i] = ports[pn].get<std::string>();
@@ -573,7 +548,8 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
     const std::string& file = entry.file;
     const std::string& ptr = entry.pointer;
     if (!c.is_object()) {
-      d.error(file, ptr, "", "a component must be an object {name, type, ports, params}, got " + show(c));
+      d.error(file, ptr, "",
+              "a component must be an object {name, type, ports, params}, got " + show_json(c));
       continue;
     }
     const std::size_t errors_before = d.size();
@@ -581,7 +557,7 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
     const std::string name = entry_name(entry, names, d);
     const ComponentType* type = entry_type(entry, name, registry, type_names, d);
     const std::string label = type ? type->name + " '" + name + "'" : "'" + name + "'";
-    check_keys(c, {"name", "type", "ports", "params", "doc"}, file, ptr, label, "a component", d);
+    check_keys(c, {"name", "type", "ports", "params", "doc"}, file, ptr, label, d, "a component");
     if (c.contains("doc") && !c["doc"].is_string())
       d.error(file, ptr + "/doc", label, "doc must be a string");
     if (!type) continue;

@@ -69,23 +69,6 @@ void Vehicle::set_from_string(const std::string& a) {
 
 namespace {
 
-std::string show(const json& v) {
-  std::string s = v.dump();
-  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
-}
-
-void check_keys(const json& obj, const std::vector<std::string>& allowed, const std::string& file,
-                const std::string& ptr, const std::string& label, Diagnostics& d) {
-  for (auto it = obj.begin(); it != obj.end(); ++it) {
-    bool ok = false;
-    for (const auto& a : allowed) ok = ok || a == it.key();
-    if (!ok)
-      d.error(
-          file, ptr + "/" + json_pointer_escape(it.key()), label,
-          "unknown key '" + it.key() + "'" + did_you_mean(it.key(), allowed) + "; allowed: " + join(allowed));
-  }
-}
-
 // A body's motion: heave, pitch, roll of its reference point as linear maps of x.
 struct BodyKinematics {
   std::string name, kind;
@@ -356,7 +339,7 @@ class Reader final : public BodyContext {
     VehicleModel m;
     m.file = file_;
     if (!doc_.is_object()) {
-      d_.error(file_, "", "", "a vehicle file must be a JSON object, got " + show(doc_));
+      d_.error(file_, "", "", "a vehicle file must be a JSON object, got " + show_json(doc_));
       return m;
     }
     check_keys(doc_,
@@ -389,7 +372,7 @@ class Reader final : public BodyContext {
   // BodyContext, for the body being read (its label in messages).
   int declare_dof(const json& v, const std::string& ptr) override {
     if (!v.is_string() || v.get<std::string>().empty()) {
-      d_.error(file_, ptr, label_, "a DOF name must be a non-empty string, got " + show(v));
+      d_.error(file_, ptr, label_, "a DOF name must be a non-empty string, got " + show_json(v));
       return -1;
     }
     const std::string name = v.get<std::string>();
@@ -444,7 +427,7 @@ class Reader final : public BodyContext {
                                           std::set<std::string>& names) {
     label_ = "";
     if (!b.is_object()) {
-      d_.error(file_, ptr, "", "a body must be an object, got " + show(b));
+      d_.error(file_, ptr, "", "a body must be an object, got " + show_json(b));
       return std::nullopt;
     }
     PendingBody p{&b, ptr, "", "", nullptr, {}};
@@ -460,8 +443,8 @@ class Reader final : public BodyContext {
       std::vector<std::string> known;
       for (const auto& k : kinds()) known.push_back(k.spec.name);
       d_.error(file_, ptr + "/kind", p.label,
-               "kind = " + show(b.contains("kind") ? b["kind"] : json()) + " must be one of: " + join(known) +
-                   (kind.empty() ? "" : did_you_mean(kind, known)));
+               "kind = " + show_json(b.contains("kind") ? b["kind"] : json()) +
+                   " must be one of: " + join(known) + (kind.empty() ? "" : did_you_mean(kind, known)));
       return std::nullopt;
     }
     check_body_keys(b, p.kind->keys(), ptr);
@@ -502,7 +485,8 @@ class Reader final : public BodyContext {
   // z of a point {"body": NAME, "x": m, "y": m} as a linear map of x.
   Eigen::VectorXd point(const json& j, const std::string& ptr, const std::string& label) {
     if (!j.is_object() || !j.contains("body") || !j["body"].is_string()) {
-      d_.error(file_, ptr, label, "a point must be {\"body\": NAME, \"x\": m, \"y\": m}, got " + show(j));
+      d_.error(file_, ptr, label,
+               "a point must be {\"body\": NAME, \"x\": m, \"y\": m}, got " + show_json(j));
       return zero();
     }
     check_keys(j, {"body", "x", "y"}, file_, ptr, label, d_);
@@ -615,7 +599,7 @@ class Reader final : public BodyContext {
         }
         if (t.road < 0) {
           d_.error(file_, ptr + "/road", label,
-                   "road = " + show(e.value("road", json())) + " names no road input" +
+                   "road = " + show_json(e.value("road", json())) + " names no road input" +
                        did_you_mean(road, road_names) + "; road inputs: " + join(road_names));
           continue;
         }
@@ -626,7 +610,7 @@ class Reader final : public BodyContext {
         m.tyres.push_back(t);
       } else {
         d_.error(file_, ptr + "/type", label,
-                 "type = " + show(e.value("type", json())) + " must be one of: " + join(types) +
+                 "type = " + show_json(e.value("type", json())) + " must be one of: " + join(types) +
                      (type.empty() ? "" : did_you_mean(type, types)));
       }
     }
