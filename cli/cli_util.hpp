@@ -51,14 +51,4 @@ std::string python_interpreter();
 int run_program(const std::vector<std::string>& args, bool quiet);
 double phase_deg(std::complex<double> z);
 
-// Runs the per-frequency solves; a singular network is reported against the netlist file.
-template <class F>
-void solve_all(const std::string& netlist, F&& solve) {
-  try {
-    solve();
-  } catch (const SingularError& e) {
-    throw InputError(netlist + ": " + e.what());
-  }
-}
-
 }  // namespace hydronet::cli

@@ -35,22 +35,10 @@ std::string fspath(const py::object& path) {
   return py::cast<std::string>(py::module_::import("os").attr("fspath")(path));
 }
 
-cplx s_at(double f_hz) { return cplx(0.0, 2.0 * M_PI * f_hz); }
-
 // Frequencies as the library checks them: finite and > 0 Hz.
 std::vector<double> frequencies(const std::vector<double>& freqs_hz) {
   check_frequencies(freqs_hz, "freqs_hz");
   return freqs_hz;
-}
-
-// A SingularError names the unknown; the CLI prefixes the input file.
-template <class F>
-void solve_all(const std::string& file, F&& solve) {
-  try {
-    solve();
-  } catch (const SingularError& e) {
-    throw InputError(file + ": " + e.what());
-  }
 }
 
 py::dict parameters_dict(const ParameterTable& table) {
@@ -67,75 +55,40 @@ CArray complex_array(const std::vector<py::ssize_t>& shape) { return CArray(shap
 CArray impedance(const Netlist& nl, const std::vector<std::string>& ports,
                  const std::vector<double>& freqs_hz) {
   const std::vector<double> freqs = frequencies(freqs_hz);
-  const auto nf = static_cast<py::ssize_t>(freqs.size());
-  std::vector<Eigen::MatrixXcd> z(freqs.size());
+  ImpedanceResult r;
   {
     py::gil_scoped_release release;
     const Network net = nl.build(default_registry());
-    PortImpedance pz(net, ports);
-    solve_all(nl.file(), [&] {
-      for (std::size_t k = 0; k < freqs.size(); ++k) pz.compute(s_at(freqs[k]), z[k]);
-    });
+    solve_all(nl.file(), [&] { r = port_impedance(net, ports, freqs); });
   }
-  const auto np = static_cast<py::ssize_t>(ports.size());
+  const auto nf = static_cast<py::ssize_t>(freqs.size()), np = static_cast<py::ssize_t>(ports.size());
   CArray out = complex_array({nf, np, np});
   auto a = out.mutable_unchecked<3>();
   for (py::ssize_t k = 0; k < nf; ++k)
     for (py::ssize_t i = 0; i < np; ++i)
-      for (py::ssize_t j = 0; j < np; ++j) a(k, i, j) = z[k](i, j);
+      for (py::ssize_t j = 0; j < np; ++j) a(k, i, j) = r.impedance[k](i, j);
   return out;
 }
 
 CArray transfer(const Netlist& nl, const std::string& from, const std::vector<std::string>& to,
                 const std::vector<double>& freqs_hz) {
   const std::vector<double> freqs = frequencies(freqs_hz);
-  const auto nf = static_cast<py::ssize_t>(freqs.size());
-  std::vector<Eigen::VectorXcd> h(freqs.size());
+  TransferResult r;
   {
     py::gil_scoped_release release;
     const Network net = nl.build(default_registry());
-    TransferRatio tr(net, from, to);
-    solve_all(nl.file(), [&] {
-      for (std::size_t k = 0; k < freqs.size(); ++k) tr.compute(s_at(freqs[k]), h[k]);
-    });
+    solve_all(nl.file(), [&] { r = transfer_ratios(net, from, to, freqs); });
   }
-  const auto nt = static_cast<py::ssize_t>(to.size());
+  const auto nf = static_cast<py::ssize_t>(freqs.size()), nt = static_cast<py::ssize_t>(to.size());
   CArray out = complex_array({nf, nt});
   auto a = out.mutable_unchecked<2>();
   for (py::ssize_t k = 0; k < nf; ++k)
-    for (py::ssize_t i = 0; i < nt; ++i) a(k, i) = h[k](i);
+    for (py::ssize_t i = 0; i < nt; ++i) a(k, i) = r.transfer[k](i);
   return out;
 }
 
 // ---------------------------------------------------------------------------
 // System-level analyses
-
-// The outputs named (all when empty), in the vehicle's order; InputError on
-// an unknown name, with the candidates.
-std::vector<const OutputDef*> choose_outputs(const std::vector<OutputDef>& all,
-                                             const std::vector<std::string>& wanted) {
-  std::vector<const OutputDef*> chosen;
-  if (wanted.empty()) {
-    for (const auto& d : all) chosen.push_back(&d);
-    return chosen;
-  }
-  std::vector<std::string> names;
-  for (const auto& d : all) names.push_back(d.name);
-  Diagnostics diags;
-  for (const auto& name : wanted) {
-    const OutputDef* found = nullptr;
-    for (const auto& d : all)
-      if (d.name == name) found = &d;
-    if (!found)
-      diags.error("", "", "",
-                  "outputs: no output named '" + name + "'" + did_you_mean(name, names) +
-                      "; outputs: " + join(names));
-    else
-      chosen.push_back(found);
-  }
-  diags.throw_if_any();
-  return chosen;
-}
 
 std::vector<int> choose_roads(const VehicleModel& v, const std::vector<std::string>& wanted) {
   if (v.road_inputs.empty()) throw InputError(v.file + ": the vehicle has no road inputs to respond to");
@@ -161,40 +114,29 @@ std::vector<int> choose_roads(const VehicleModel& v, const std::vector<std::stri
 py::dict frf(const System& sys, const std::vector<std::string>& outputs,
              const std::vector<std::string>& inputs, const std::vector<double>& freqs_hz) {
   const std::vector<double> freqs = frequencies(freqs_hz);
-  std::optional<SystemModel> model;
-  std::vector<OutputDef> all;
-  std::vector<const OutputDef*> chosen;
+  FrfResult r;
   std::vector<int> roads;
-  std::vector<std::vector<Eigen::RowVectorXcd>> h(freqs.size());
+  std::vector<std::string> road_names;
   {
     py::gil_scoped_release release;
-    model.emplace(sys.build(default_registry()));
-    all = standard_outputs(model->vehicle);
-    chosen = choose_outputs(all, outputs);
-    roads = choose_roads(model->vehicle, inputs);
-    CoupledResponse resp(*model);
-    Eigen::MatrixXcd x;
-    solve_all(sys.file(), [&] {
-      for (std::size_t k = 0; k < freqs.size(); ++k) {
-        const cplx s = s_at(freqs[k]);
-        resp.compute(s, x);
-        for (const OutputDef* d : chosen) h[k].push_back(evaluate_output(*d, s, x));
-      }
-    });
+    const SystemModel model = sys.build(default_registry());
+    roads = choose_roads(model.vehicle, inputs);
+    for (int c : roads) road_names.push_back(model.vehicle.road_inputs[c].name);
+    solve_all(sys.file(), [&] { r = frequency_responses(model, outputs, "", freqs); });
   }
-  const auto nf = static_cast<py::ssize_t>(freqs.size()), no = static_cast<py::ssize_t>(chosen.size()),
+  const auto nf = static_cast<py::ssize_t>(freqs.size()), no = static_cast<py::ssize_t>(r.outputs.size()),
              nr = static_cast<py::ssize_t>(roads.size());
   CArray arr = complex_array({nf, no, nr});
   auto a = arr.mutable_unchecked<3>();
   for (py::ssize_t k = 0; k < nf; ++k)
     for (py::ssize_t o = 0; o < no; ++o)
-      for (py::ssize_t r = 0; r < nr; ++r) a(k, o, r) = h[k][o][roads[r]];
+      for (py::ssize_t c = 0; c < nr; ++c) a(k, o, c) = r.response[k][o][roads[c]];
   py::list onames, units, rnames;
-  for (const OutputDef* d : chosen) {
-    onames.append(d->name);
-    units.append(d->unit + " per m");
+  for (const OutputDef& d : r.outputs) {
+    onames.append(d.name);
+    units.append(d.unit + " per m");
   }
-  for (int r : roads) rnames.append(model->vehicle.road_inputs[r].name);
+  for (const auto& name : road_names) rnames.append(name);
   py::dict out;
   out["frequencies_hz"] = DArray(nf, freqs.data());
   out["outputs"] = onames;

@@ -31,6 +31,17 @@ class SingularError : public InputError {
   using InputError::InputError;
 };
 
+// Runs the solves of `solve`; a SingularError is reported as an InputError
+// against the input file (the netlist or system it came from).
+template <class F>
+void solve_all(const std::string& file, F&& solve) {
+  try {
+    solve();
+  } catch (const SingularError& e) {
+    throw InputError(file + ": " + e.what());
+  }
+}
+
 class AcSolver {
  public:
   explicit AcSolver(const Network& network, SolverKind kind = SolverKind::Klu);
