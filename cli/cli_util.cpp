@@ -82,7 +82,13 @@ void write_outputs(const std::vector<std::pair<std::string, std::string>>& files
       written.push_back(f.first);
     }
   } catch (...) {
-    for (const auto& w : written) std::remove(w.c_str());
+    // Only regular files this run wrote are removed again: never standard
+    // output ("-"), a device or FIFO written in place, or a link's target.
+    for (const auto& w : written) {
+      std::error_code ec;
+      if (w != "-" && std::filesystem::is_regular_file(std::filesystem::symlink_status(w, ec)))
+        std::remove(w.c_str());
+    }
     throw;
   }
 }

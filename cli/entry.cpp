@@ -65,6 +65,8 @@ int main_entry(int argc, char** argv, Distribution distribution) {
                           {"road", "--road"},
                           {"coherence", "--coherence"},
                           {"speed_kmh", "--speed-kmh"},
+                          {"band_hz", "--band-hz / --band-max-hz"},
+                          {"tolerance", "--tolerance"},
                           {"range", "--range"}});
     return 2;
   } catch (const std::exception& e) {

@@ -69,8 +69,10 @@ std::string sys_label(const std::string& path) { return std::filesystem::path(pa
 
 // Checks the options before any solve: a typo should not cost one.
 void validate(const ResponseOptions& o) {
-  if (!(o.f_min_hz > 0) || !(o.f_max_hz > o.f_min_hz) || !std::isfinite(o.f_max_hz))
-    throw InputError("--band-hz / --band-max-hz: need 0 < LOW < HIGH, both finite");
+  RandomResponseOptions band;
+  band.f_min_hz = o.f_min_hz;
+  band.f_max_hz = o.f_max_hz;
+  check_random_response_options(band);
   // speed_kmh = 0 means "the system's operating point" only when the option is absent.
   if (o.speed_given) check_speed_kmh(o.speed_kmh);
   (void)RoadSpectrum::parse(o.road);

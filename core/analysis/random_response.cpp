@@ -343,15 +343,18 @@ std::vector<MetricInfo> random_response_metrics(const VehicleModel& vehicle) {
   return out;
 }
 
+void check_random_response_options(const RandomResponseOptions& opt) {
+  if (!(opt.f_min_hz > 0) || !(opt.f_max_hz > opt.f_min_hz) || !std::isfinite(opt.f_max_hz))
+    throw InputError::for_field("band_hz", "need 0 < LOW < HIGH, both finite (got " +
+                                               format_number(opt.f_min_hz) + " .. " +
+                                               format_number(opt.f_max_hz) + " Hz)");
+  if (!(opt.tolerance > 0 && opt.tolerance < 1))
+    throw InputError::for_field("tolerance", "need 0 < TOL < 1 (got " + format_number(opt.tolerance) + ")");
+}
+
 RandomResponse random_response(const SystemModel& sys, const RoadInputs& road,
                                const RandomResponseOptions& opt) {
-  if (!(opt.f_min_hz > 0) || !(opt.f_max_hz > opt.f_min_hz) || !std::isfinite(opt.f_max_hz))
-    throw InputError::for_field("band_hz", "random response band " + format_number(opt.f_min_hz) + " .. " +
-                                               format_number(opt.f_max_hz) +
-                                               " Hz: need 0 < LOW < HIGH, both finite");
-  if (!(opt.tolerance > 0 && opt.tolerance < 1))
-    throw InputError::for_field("tolerance", "random response tolerance " + format_number(opt.tolerance) +
-                                                 ": need 0 < tolerance < 1");
+  check_random_response_options(opt);
   const Plan plan = make_plan(sys.vehicle);
   RandomResponse res;
   res.static_load = plan.static_load;

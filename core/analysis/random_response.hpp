@@ -50,6 +50,11 @@ struct RandomResponse {
   std::map<std::string, std::vector<double>> psd;  // one-sided [unit^2/Hz]
 };
 
+// The options a caller chose, checked before any solve (the one check):
+// InputError::for_field "band_hz" unless 0 < f_min_hz < f_max_hz, both finite,
+// or "tolerance" unless 0 < tolerance < 1.
+void check_random_response_options(const RandomResponseOptions& options);
+
 RandomResponse random_response(const SystemModel& system, const RoadInputs& road,
                                const RandomResponseOptions& options = {});
 

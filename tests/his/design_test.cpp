@@ -1,4 +1,4 @@
-// HIS design rules (Ding et al. 2016 sec. 5.2-5.3, core/design.hpp) against
+// HIS design rules (Ding et al. 2016 sec. 5.2-5.3, core/analysis/design.hpp) against
 // the paper's printed numbers and oracles written here:
 //  * accumulator capacity C = P_P V_P/(gamma P_W^2), the Fig. 7 numbers, the
 //    volume-change -> capacity-change rule, the P_W < P_P refusal;

@@ -70,13 +70,12 @@ SweepEvaluator::SweepEvaluator(SweepSpec spec, const Registry& registry)
       base_(System::load(spec_.system)),
       road_(RoadSpectrum::parse(spec_.road)),
       coherence_(parse_coherence(spec_.coherence)) {
-  if (spec_.speed_kmh && !(*spec_.speed_kmh > 0 && std::isfinite(*spec_.speed_kmh)))
-    throw InputError::for_field("speed_kmh",
-                                format_number(*spec_.speed_kmh) + ": the speed must be > 0 km/h");
-  if (!(spec_.f_min_hz > 0) || !(spec_.f_max_hz > spec_.f_min_hz) || !std::isfinite(spec_.f_max_hz))
-    throw InputError::for_field("band_hz", "need 0 < LOW < HIGH, both finite");
-  if (!(spec_.tolerance > 0 && spec_.tolerance < 1))
-    throw InputError::for_field("tolerance", "need 0 < TOL < 1");
+  if (spec_.speed_kmh) check_speed_kmh(*spec_.speed_kmh);
+  RandomResponseOptions options;
+  options.f_min_hz = spec_.f_min_hz;
+  options.f_max_hz = spec_.f_max_hz;
+  options.tolerance = spec_.tolerance;
+  check_random_response_options(options);
   for (const auto& a : spec_.sets) base_.set_from_string(a);
   check_variables();
   // The metrics from the system as given (built once: a broken system fails here, not per point).
