@@ -29,19 +29,27 @@ struct DesignOptions {
   std::string vary = "V_P";
   std::string range;
   bool table = false;
+  // The accumulator's options, to tell a value given from the default.
+  CLI::Option *pp_option = nullptr, *vp_option = nullptr, *pw_option = nullptr, *gamma_option = nullptr;
 };
 
-// A value given on the command line (> 0), else the netlist's parameter.
-double param_or(const System* sys, const std::string& name, double given, double fallback, bool required) {
-  if (given > 0) return given;
+// A value given on the command line (checked as given, whatever the system
+// holds), else the netlist's parameter named `name`. `field` is the library's
+// name of the value (accumulator_design).
+double param_or(const System* sys, const std::string& name, const std::string& field,
+                const CLI::Option* option, double given, double fallback, bool required) {
+  if (option && option->count() > 0) {
+    check_accumulator_input(field, given);
+    return given;
+  }
   if (sys && sys->netlist() && sys->netlist()->parameters().count(name))
     return sys->netlist()->parameters().at(name).value;
   if (required) {
-    const std::string option = name == "P_P"   ? "--precharge-pressure"
-                               : name == "V_P" ? "--precharge-volume"
-                               : name == "P_W" ? "--working-pressure"
-                                               : "--gamma";
-    throw InputError("give " + option + " (or a SYSTEM whose netlist defines " + name + ")");
+    const std::string flag = name == "P_P"   ? "--precharge-pressure"
+                             : name == "V_P" ? "--precharge-volume"
+                             : name == "P_W" ? "--working-pressure"
+                                             : "--gamma";
+    throw InputError("give " + flag + " (or a SYSTEM whose netlist defines " + name + ")");
   }
   return fallback;
 }
@@ -63,10 +71,10 @@ void print_capacity_tables(double pp, double gamma) {
 }
 
 json run_accumulator(const DesignOptions& o, const System* s) {
-  const double pp = param_or(s, "P_P", o.precharge_pressure, 0, true);
-  const double vp = param_or(s, "V_P", o.precharge_volume, 0, true);
-  const double pw = param_or(s, "P_W", o.working_pressure, 0, true);
-  const double gamma = param_or(s, "gamma", o.gamma, 1.4, false);
+  const double pp = param_or(s, "P_P", "precharge_pressure", o.pp_option, o.precharge_pressure, 0, true);
+  const double vp = param_or(s, "V_P", "precharge_volume", o.vp_option, o.precharge_volume, 0, true);
+  const double pw = param_or(s, "P_W", "working_pressure", o.pw_option, o.working_pressure, 0, true);
+  const double gamma = param_or(s, "gamma", "gamma", o.gamma_option, o.gamma, 1.4, false);
   const AccumulatorDesign a = accumulator_design(pp, vp, pw, gamma);
   std::printf("accumulator: P_P = %g Pa, V_P = %g m^3, P_W = %g Pa, gamma = %g\n", pp, vp, pw, gamma);
   std::printf("  capacity C            = %.6e m^3/Pa (the paper prints -C)\n", a.capacity);
@@ -194,10 +202,10 @@ void add_accumulator(CLI::App* design, DesignOptions& o) {
   CLI::App* c =
       design->add_subcommand("accumulator", "Capacity, volume- and capacity-change ratios, gas-volume rule");
   c->add_option("SYSTEM", o.system, "System whose netlist gives P_P, V_P, P_W, gamma and the cylinders");
-  c->add_option("--precharge-pressure", o.precharge_pressure, "P_P [Pa]");
-  c->add_option("--precharge-volume", o.precharge_volume, "V_P [m^3]");
-  c->add_option("--working-pressure", o.working_pressure, "P_W [Pa]");
-  c->add_option("--gamma", o.gamma, "Polytropic index (default 1.4)");
+  o.pp_option = c->add_option("--precharge-pressure", o.precharge_pressure, "P_P [Pa]");
+  o.vp_option = c->add_option("--precharge-volume", o.precharge_volume, "V_P [m^3]");
+  o.pw_option = c->add_option("--working-pressure", o.working_pressure, "P_W [Pa]");
+  o.gamma_option = c->add_option("--gamma", o.gamma, "Polytropic index (default 1.4)");
   c->add_option("--roll-angle-deg", o.roll_angle_deg,
                 "Body roll angle for the gas-volume rule [deg] (default 2)");
   c->add_flag("--table", o.table,

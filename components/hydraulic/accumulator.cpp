@@ -83,6 +83,7 @@ ComponentType accumulator_type() {
       return nullptr;
     }
     const double c = accumulator_capacity(p[pp], p[vp], p[pw], p[gamma], p[gas_law] == "polytropic");
+    if (!ctx.check_derived("capacity C", c, {vp.name(), pp.name(), pw.name(), gamma.name()})) return nullptr;
     return std::make_unique<Accumulator>(ctx.name(), c, ctx.options().lossless ? 0.0 : p[neck_r], p[neck_l]);
   });
 }

@@ -46,6 +46,10 @@ ComponentType orifice_type() {
     const double rho = ctx.fluid().density;
     const double q0 = by_flow ? std::abs(p[flow]) : cda * std::sqrt(2.0 * p[drop] / rho);
     const double r = ctx.options().lossless ? 0.0 : rho * q0 / (cda * cda);
+    const std::vector<std::string> from{area.name(), cd.name(), by_flow ? flow.name() : drop.name()};
+    if (!ctx.check_derived("C_d A", cda, from) || !ctx.check_derived("operating flow q0", q0, from, false) ||
+        !ctx.check_derived("resistance rho |q0|/(C_d A)^2", r, from, false))
+      return nullptr;
     return std::make_unique<SeriesBranch>("Orifice", ctx.name(), r, 0.0);
   });
 }

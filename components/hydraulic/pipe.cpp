@@ -146,13 +146,30 @@ std::unique_ptr<Component> make_pipe(const PipeParams& d, ComponentContext& ctx)
                                                                             : line::Friction::Dissipative;
   const int lumped_n =
       p[d.model] == "lumped" ? static_cast<int>(p[d.segments]) : ctx.options().distributed_as_lumped_segments;
+  // The line's totals, for either model (the distributed line is built from
+  // the same per-length terms): each must be a finite, non-zero number.
+  const double area = M_PI * dia * dia / 4.0;
+  const double r_total = 128.0 * fluid.dynamic_viscosity() * l / (M_PI * std::pow(dia, 4));
+  const double inert = (f == line::Friction::Dissipative ? 4.0 / 3.0 : 1.0) * fluid.density * l / area;
+  const double travel = l * std::sqrt(fluid.density / beta);  // l / c
+  const std::vector<std::string> geometry{d.length.name(), d.diameter.name()};
+  std::vector<std::string> wall = geometry;
+  if (p.given(d.bulk_modulus)) wall.push_back(d.bulk_modulus.name());
+  if (p.given(d.wall_thickness)) wall.insert(wall.end(), {d.wall_thickness.name(), d.wall_modulus.name()});
+  bool ok = ctx.check_derived("bulk modulus beta_e", beta, wall);
+  ok = ctx.check_derived("area pi d^2/4", area, {d.diameter.name()}) && ok;
+  ok = ctx.check_derived("inertance rho l/A", inert, geometry) && ok;
+  ok = ctx.check_derived("compliance A l/beta_e", area * l / beta, wall) && ok;
+  ok = ctx.check_derived("wave travel time l/c", travel, wall) && ok;
+  if (f != line::Friction::Lossless)
+    ok =
+        ctx.check_derived("resistance 128 mu l/(pi d^4)", r_total, geometry, fluid.kinematic_viscosity > 0) &&
+        ok;
+  if (!ok) return nullptr;
   if (lumped_n == 0)
     return std::make_unique<DistributedPipe>(
         ctx.name(), line::Geometry{l, dia / 2, fluid.density, fluid.kinematic_viscosity, beta}, f);
-  const double area = M_PI * dia * dia / 4.0;
-  const double r =
-      f == line::Friction::Lossless ? 0.0 : 128.0 * fluid.dynamic_viscosity() * l / (M_PI * std::pow(dia, 4));
-  const double inert = (f == line::Friction::Dissipative ? 4.0 / 3.0 : 1.0) * fluid.density * l / area;
+  const double r = f == line::Friction::Lossless ? 0.0 : r_total;
   return std::make_unique<LumpedPipe>(ctx.name(), r, inert, area * l / beta, lumped_n);
 }
 

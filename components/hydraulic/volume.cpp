@@ -41,6 +41,11 @@ ComponentType volume_type() {
   return t.done([=](ComponentContext& ctx) -> std::unique_ptr<Component> {
     const ParamValues& p = ctx.params();
     const double beta = p.given(bulk_modulus) ? p[bulk_modulus] : ctx.fluid().effective_bulk_modulus();
+    if (!ctx.check_derived("compliance V/beta", p[volume] / beta,
+                           p.given(bulk_modulus)
+                               ? std::vector<std::string>{volume.name(), bulk_modulus.name()}
+                               : std::vector<std::string>{volume.name()}))
+      return nullptr;
     const double c = ctx.options().rigid_fluid ? 0.0 : p[volume] / beta;
     return std::make_unique<Volume>(ctx.name(), c);
   });

@@ -118,6 +118,16 @@ std::unique_ptr<Component> make_cylinder(const CylinderParams& d, ComponentConte
   if (!cylinder_areas(d, ctx, st, sb)) return nullptr;
   const ParamValues& p = ctx.params();
   const double beta = p.given(d.bulk_modulus) ? p[d.bulk_modulus] : ctx.fluid().effective_bulk_modulus();
+  const bool by_bore = p.given(d.bore);
+  bool ok = ctx.check_derived("area S_top", st, {by_bore ? d.bore.name() : d.area_top.name()});
+  ok = ctx.check_derived("area S_bottom", sb, {by_bore ? d.rod.name() : d.area_bottom.name()}) && ok;
+  ok = ctx.check_derived("compliance dead_volume_top/beta", p[d.dead_top] / beta, {d.dead_top.name()},
+                         false) &&
+       ok;
+  ok = ctx.check_derived("compliance dead_volume_bottom/beta", p[d.dead_bottom] / beta,
+                         {d.dead_bottom.name()}, false) &&
+       ok;
+  if (!ok) return nullptr;
   const double keep = ctx.options().rigid_fluid ? 0.0 : 1.0;
   const bool lossless = ctx.options().lossless;
   return std::make_unique<Cylinder>(ctx.name(), st, sb, keep * p[d.dead_top] / beta,

@@ -8,19 +8,39 @@
 
 namespace hydronet {
 
+void check_accumulator_input(const std::string& field, double v) {
+  if (field == "gamma") {
+    if (!(v >= 1 && v <= 2))
+      throw InputError::for_field(field, "accumulator: gamma = " + format_number(v) +
+                                             " violates 1 <= gamma <= 2 (a gas's polytropic index)");
+    return;
+  }
+  if (!(v > 0) || !std::isnormal(v))
+    throw InputError::for_field(field, "accumulator: " + field + " = " + format_number(v) + " violates " +
+                                           field + " > 0 [" + (field == "precharge_volume" ? "m^3" : "Pa") +
+                                           "], finite and not subnormal");
+}
+
 AccumulatorDesign accumulator_design(double pp, double vp, double pw, double gamma) {
-  if (!(pp > 0) || !(vp > 0) || !(pw > 0) || !(gamma >= 1))
-    throw InputError(
-        "accumulator: precharge pressure, precharge volume and working pressure must be > 0, gamma >= 1");
+  check_accumulator_input("precharge_pressure", pp);
+  check_accumulator_input("precharge_volume", vp);
+  check_accumulator_input("working_pressure", pw);
+  check_accumulator_input("gamma", gamma);
   if (pw < pp)
-    throw InputError("accumulator: working pressure " + format_number(pw) +
-                     " Pa violates working pressure >= precharge pressure " + format_number(pp) +
-                     " Pa (the diaphragm would sit on its stop)");
+    throw InputError::for_field(
+        "working_pressure", "accumulator: working_pressure = " + format_number(pw) +
+                                " Pa violates working_pressure >= precharge_pressure = " + format_number(pp) +
+                                " Pa (the diaphragm would sit on its stop)");
   AccumulatorDesign d;
   d.capacity = accumulator_capacity(pp, vp, pw, gamma);
   d.gas_volume = pp * vp / pw;
   d.volume_change_ratio = 1.0 - d.gas_volume / vp;
   d.capacity_change_ratio = 1.0 - (d.gas_volume / vp) * (d.gas_volume / vp);
+  if (!std::isnormal(d.capacity) || !std::isnormal(d.gas_volume))
+    throw InputError("accumulator: precharge_pressure = " + format_number(pp) + ", precharge_volume = " +
+                     format_number(vp) + ", working_pressure = " + format_number(pw) + " give capacity " +
+                     format_number(d.capacity) + " m^3/Pa and gas volume " + format_number(d.gas_volume) +
+                     " m^3, not finite, non-zero numbers: the values are beyond any accumulator");
   return d;
 }
 

@@ -31,7 +31,11 @@ struct AccumulatorDesign {
   double volume_change_ratio = 0;    // eta_V [1]
   double capacity_change_ratio = 0;  // eta_C [1]
 };
-// Throws InputError when P_W < P_P or a value is not positive.
+// Throws InputError::for_field("precharge_pressure" | "precharge_volume" |
+// "working_pressure" | "gamma") when a value is not a finite number > 0
+// (gamma: in 1..2) or P_W < P_P; InputError when the results overflow.
+// One input of accumulator_design by its field: the same rule and message.
+void check_accumulator_input(const std::string& field, double value);
 AccumulatorDesign accumulator_design(double precharge_pressure, double precharge_volume,
                                      double working_pressure, double polytropic_index = 1.4);
 

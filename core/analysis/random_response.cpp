@@ -7,6 +7,7 @@
 
 #include <hydronet/analysis/iso2631.hpp>
 #include <hydronet/base/constants.hpp>
+#include <hydronet/base/frequency_grid.hpp>
 #include <hydronet/vehicle/coupled_response.hpp>
 #include <hydronet/vehicle/outputs.hpp>
 #include <hydronet/vehicle/wheel_stations.hpp>
@@ -117,8 +118,9 @@ std::vector<double> aligned_grid(double f_lo, double f_hi, int per_band) {
 // The outputs actually needed, stacked as matrices: y = C(s) X + W(s) w,
 // C = C0 + s C1 + s^2 C2 (n_used x n_dof), W = W0 + s W1 (n_used x n_road).
 struct OutputStack {
-  std::vector<int> used_of;  // Plan::defs index -> row, or -1
-  std::vector<int> used;     // row -> Plan::defs index
+  std::vector<int> used_of;        // Plan::defs index -> row, or -1
+  std::vector<int> used;           // row -> Plan::defs index
+  std::vector<std::string> names;  // row -> output name (for messages)
   Eigen::MatrixXd c0, c1, c2, w0, w1;
   int rows() const { return static_cast<int>(used.size()); }
 };
@@ -148,6 +150,7 @@ OutputStack stack_outputs(const Plan& plan, const std::vector<std::string>& psd_
   st.w1.resize(nu, nr);
   for (int u = 0; u < nu; ++u) {
     const OutputDef& d = plan.defs[st.used[u]];
+    st.names.push_back(d.name);
     st.c0.row(u) = d.c0.transpose();
     st.c1.row(u) = d.c1.transpose();
     st.c2.row(u) = d.c2.transpose();
@@ -216,6 +219,7 @@ class PsdEvaluator {
           nt_ == 1 ? std::norm(he_(u, 0))
                    : std::norm(he_(u, 0) + gamma * he_(u, 1)) + (1.0 - gamma * gamma) * std::norm(he_(u, 1));
       out[u] = g * acc;
+      if (!std::isfinite(out[u])) throw_non_finite(f, "the PSD of output '" + st_.names[u] + "'", out[u]);
     }
   }
 
@@ -299,6 +303,11 @@ std::map<std::string, double> rms_values(const Plan& plan, const OutputStack& st
     }
     now["a_w"] = std::sqrt(aw2);
   }
+  for (const auto& kv : now)
+    if (!std::isfinite(kv.second))
+      throw InputError("the RMS value of '" + kv.first + "' over " + format_number(opt.f_min_hz) + " .. " +
+                       format_number(opt.f_max_hz) + " Hz is " + format_number(kv.second) +
+                       " (the parameters are beyond the range the model computes in)");
   return now;
 }
 
@@ -344,9 +353,11 @@ std::vector<MetricInfo> random_response_metrics(const VehicleModel& vehicle) {
 }
 
 void check_random_response_options(const RandomResponseOptions& opt) {
-  if (!(opt.f_min_hz > 0) || !(opt.f_max_hz > opt.f_min_hz) || !std::isfinite(opt.f_max_hz))
-    throw InputError::for_field("band_hz", "need 0 < LOW < HIGH, both finite (got " +
-                                               format_number(opt.f_min_hz) + " .. " +
+  if (!(opt.f_min_hz >= kMinFrequencyHz) || !(opt.f_max_hz > opt.f_min_hz) ||
+      !(opt.f_max_hz <= kMaxFrequencyHz))
+    throw InputError::for_field("band_hz", "need " + format_number(kMinFrequencyHz) +
+                                               " <= LOW < HIGH <= " + format_number(kMaxFrequencyHz) +
+                                               " Hz (got " + format_number(opt.f_min_hz) + " .. " +
                                                format_number(opt.f_max_hz) + " Hz)");
   if (!(opt.tolerance > 0 && opt.tolerance < 1))
     throw InputError::for_field("tolerance", "need 0 < TOL < 1 (got " + format_number(opt.tolerance) + ")");

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include <hydronet/base/frequency_grid.hpp>
 #include <hydronet/network/ac_solver.hpp>
 #include <hydronet/vehicle/coupled_response.hpp>
 
@@ -40,6 +41,7 @@ cplx s_at(double f_hz) { return {0.0, 2.0 * M_PI * f_hz}; }
 
 ImpedanceResult port_impedance(const Network& network, const std::vector<std::string>& ports,
                                const std::vector<double>& frequencies_hz) {
+  check_frequencies(frequencies_hz, "frequencies_hz");
   PortImpedance pz(network, ports);
   ImpedanceResult r;
   r.frequencies_hz = frequencies_hz;
@@ -73,6 +75,7 @@ std::string to_csv(const ImpedanceResult& r) {
 TransferResult transfer_ratios(const Network& network, const std::string& from,
                                const std::vector<std::string>& to,
                                const std::vector<double>& frequencies_hz) {
+  check_frequencies(frequencies_hz, "frequencies_hz");
   TransferRatio tr(network, from, to);
   TransferResult r;
   r.frequencies_hz = frequencies_hz;
@@ -161,6 +164,7 @@ std::vector<OutputDef> chosen_outputs(const VehicleModel& v, const std::vector<s
 
 FrfResult frequency_responses(const SystemModel& system, const std::vector<std::string>& outputs,
                               const std::string& road, const std::vector<double>& frequencies_hz) {
+  check_frequencies(frequencies_hz, "frequencies_hz");
   const VehicleModel& v = system.vehicle;
   FrfResult r;
   r.frequencies_hz = frequencies_hz;
@@ -183,7 +187,13 @@ FrfResult frequency_responses(const SystemModel& system, const std::vector<std::
   for (std::size_t k = 0; k < frequencies_hz.size(); ++k) {
     const cplx s = s_at(frequencies_hz[k]);
     resp.compute(s, x);
-    for (const OutputDef& d : r.outputs) r.response[k].push_back(evaluate_output(d, s, x));
+    for (const OutputDef& d : r.outputs) {
+      r.response[k].push_back(evaluate_output(d, s, x));
+      const Eigen::RowVectorXcd& h = r.response[k].back();
+      require_finite(h.data(), static_cast<std::size_t>(h.size()), frequencies_hz[k], [&](std::size_t c) {
+        return "output '" + d.name + "' per m of road input '" + v.road_inputs[c].name + "'";
+      });
+    }
   }
   return r;
 }

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include <hydronet/base/constants.hpp>
+#include <hydronet/base/parameter.hpp>
+#include <hydronet/vehicle/system.hpp>
 
 namespace hydronet {
 
@@ -20,6 +22,12 @@ constexpr double iso8608_n_max_cycle_per_m = 2.83;
 // Wong, Theory of Ground Vehicles, "highway with gravel": S(n) = C n^-w, n in cycle/m.
 constexpr double gravel_coefficient_m3 = 4.4e-6;
 constexpr double gravel_waviness = 2.1;
+// What a road table may hold: wavelengths from 100 km to 0.1 mm, and PSDs up
+// to 1e3 m^3, 50 times ISO 8608 class H at the low end of its band (21 m^3 at
+// 0.011 cycle/m). Beyond these a value is a typing error, and 1e308 would
+// overflow the output PSDs.
+constexpr double table_n_min_cycle_per_m = 1e-5, table_n_max_cycle_per_m = 1e4;
+constexpr double table_psd_max_m3 = 1e3;
 }  // namespace
 
 RoadSpectrum RoadSpectrum::parse(const std::string& spec) {
@@ -64,8 +72,17 @@ RoadSpectrum RoadSpectrum::parse(const std::string& spec) {
         if (lineno == 1) continue;  // header
         throw InputError(path + ":" + std::to_string(lineno) + ": expected 'n_cycle_per_m,psd_m3'");
       }
-      if (!(n > 0) || !(g >= 0) || (!r.table_n_.empty() && n <= r.table_n_.back()))
-        throw InputError(path + ":" + std::to_string(lineno) + ": n must be > 0 and increasing, psd >= 0");
+      const std::string at = path + ":" + std::to_string(lineno) + ": ";
+      if (!(n >= table_n_min_cycle_per_m && n <= table_n_max_cycle_per_m))
+        throw InputError(at + "n_cycle_per_m = " + format_number(n) + " violates " +
+                         format_number(table_n_min_cycle_per_m) +
+                         " <= n_cycle_per_m <= " + format_number(table_n_max_cycle_per_m));
+      if (!(g >= 0 && g <= table_psd_max_m3) || !usable_real(g))
+        throw InputError(at + "psd_m3 = " + format_number(g) + " violates 0 <= psd_m3 <= " +
+                         format_number(table_psd_max_m3) + " (finite, not subnormal)");
+      if (!r.table_n_.empty() && n <= r.table_n_.back())
+        throw InputError(at + "n_cycle_per_m = " + format_number(n) + " must be above the previous row's " +
+                         format_number(r.table_n_.back()) + " (increasing)");
       r.table_n_.push_back(n);
       r.table_g_.push_back(g);
     }
@@ -94,8 +111,11 @@ double RoadSpectrum::spatial_psd(double n) const {
 }
 
 void check_speed_kmh(double speed_kmh) {
-  if (!(speed_kmh > 0 && std::isfinite(speed_kmh)))
-    throw InputError::for_field("speed_kmh", format_number(speed_kmh) + ": the speed must be > 0 km/h");
+  if (!OperatingPoint::valid_speed(speed_kmh))
+    throw InputError::for_field("speed_kmh", format_number(speed_kmh) + ": the speed must be " +
+                                                 format_number(OperatingPoint::min_speed_kmh) + " .. " +
+                                                 format_number(OperatingPoint::max_speed_kmh) +
+                                                 " km/h (a creep to above the land speed record)");
 }
 
 Coherence parse_coherence(const std::string& t) {
@@ -128,8 +148,11 @@ double isotropic_coherence(double n, double b, double w) {
 
 RoadInputs::RoadInputs(const VehicleModel& v, RoadSpectrum spectrum, double speed, Coherence coherence)
     : spectrum_(std::move(spectrum)), speed_(speed), coherence_(coherence) {
-  if (!(speed > 0 && std::isfinite(speed)))
-    throw InputError::for_field("speed_m_s", format_number(speed) + " m/s: the speed must be > 0");
+  if (!OperatingPoint::valid_speed(speed * kmh_per_m_per_s))
+    throw InputError::for_field("speed_m_s",
+                                format_number(speed) + " m/s: the speed must be " +
+                                    format_number(OperatingPoint::min_speed_kmh / kmh_per_m_per_s) + " .. " +
+                                    format_number(OperatingPoint::max_speed_kmh / kmh_per_m_per_s) + " m/s");
   if (v.road_inputs.empty()) throw InputError(v.file + ": the vehicle has no road inputs");
   double lead = -1e300;
   for (const auto& r : v.road_inputs) lead = std::max(lead, r.x);

@@ -14,12 +14,23 @@ bool to_number(const std::string& s, double& v) {
   return x.has_value();
 }
 
-void check_positive(double f, const std::string& field, const std::string& item) {
-  if (!(f > 0.0))
-    throw InputError::for_field(field,
-                                "frequency " + item +
-                                    " violates frequency > 0 Hz (s = 0 is "
-                                    "singular for any compliance; negative frequencies are not defined)");
+// The accepted range, as messages state it.
+std::string range_rule() {
+  return format_number(kMinFrequencyHz) + " Hz <= frequency <= " + format_number(kMaxFrequencyHz) +
+         " Hz (s = 0 is singular for any compliance; beyond these bounds the lumped models mean nothing and "
+         "s^2 times the parameters loses its digits or overflows)";
+}
+
+bool in_range(double f) { return f >= kMinFrequencyHz && f <= kMaxFrequencyHz; }
+
+void check_in_range(double f, const std::string& field, const std::string& item) {
+  if (!in_range(f)) throw InputError::for_field(field, "frequency " + item + " violates " + range_rule());
+}
+
+void check_count(std::size_t count, const std::string& field) {
+  if (count > static_cast<std::size_t>(kMaxFrequencies))
+    throw InputError::for_field(field, std::to_string(count) + " frequencies exceed the limit of " +
+                                           std::to_string(kMaxFrequencies) + " per analysis");
 }
 }  // namespace
 
@@ -29,19 +40,20 @@ std::vector<double> parse_frequency_list(const std::string& text, const std::str
     double v;
     if (!to_number(item, v))
       throw InputError::for_field(field, "'" + item + "' is not a number (expected F1,F2,... in Hz)");
-    check_positive(v, field, item);
+    check_in_range(v, field, item);
     out.push_back(v);
   }
+  check_count(out.size(), field);
   return out;
 }
 
 void check_frequencies(const std::vector<double>& freqs_hz, const std::string& field) {
   if (freqs_hz.empty()) throw InputError::for_field(field, field + ": give at least one frequency");
+  check_count(freqs_hz.size(), field);
   for (double f : freqs_hz)
-    if (!(f > 0.0) || !std::isfinite(f))
-      throw InputError::for_field(field, field + ": frequency " + format_number(f) +
-                                             " violates 0 < frequency < inf [Hz] (s = 0 is singular for any "
-                                             "compliance; negative frequencies are not defined)");
+    if (!in_range(f))
+      throw InputError::for_field(field,
+                                  field + ": frequency " + format_number(f) + " violates " + range_rule());
 }
 
 std::vector<double> linear_grid(double start, double stop, int count) {
@@ -67,10 +79,12 @@ std::vector<double> parse_frequency_sweep(const std::string& text, const std::st
     throw InputError::for_field(field, "START '" + parts[0] + "' is not a number");
   if (!to_number(parts[1], stop))
     throw InputError::for_field(field, "STOP '" + parts[1] + "' is not a number");
-  if (!to_number(parts[2], count) || std::floor(count) != count || count < 1 || count > 1e7)
-    throw InputError::for_field(field, "COUNT '" + parts[2] + "' must be an integer in 1..10000000");
-  check_positive(start, field, parts[0]);
-  check_positive(stop, field, parts[1]);
+  const std::string max_count = std::to_string(kMaxFrequencies);
+  if (!to_number(parts[2], count) || std::floor(count) != count || count < 1 || count > kMaxFrequencies)
+    throw InputError::for_field(field, "COUNT '" + parts[2] + "' must be an integer in 1.." + max_count +
+                                           " (the limit of frequencies per analysis)");
+  check_in_range(start, field, parts[0]);
+  check_in_range(stop, field, parts[1]);
   if (stop < start) throw InputError::for_field(field, "STOP " + parts[1] + " is below START " + parts[0]);
   const std::string mode = parts.size() == 4 ? parts[3] : "lin";
   if (mode == "log") return log_grid(start, stop, static_cast<int>(count));

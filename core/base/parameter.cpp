@@ -1,12 +1,20 @@
 #include <hydronet/base/parameter.hpp>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <hydronet/base/expression.hpp>
 #include <hydronet/base/json_io.hpp>
 
 namespace hydronet {
+
+bool usable_real(double v) { return v == 0.0 || std::isnormal(v); }
+
+std::string usable_real_rule(const std::string& name) {
+  return name + " is finite and 0 or of magnitude >= " + format_number(std::numeric_limits<double>::min()) +
+         " (a subnormal number has lost its digits)";
+}
 
 ParamSpec ParamSpec::real(std::string name, std::string unit, std::string doc) {
   ParamSpec p;
@@ -82,7 +90,7 @@ std::string ParamSpec::rule() const {
 }
 
 bool ParamSpec::satisfies(double v) const {
-  if (!std::isfinite(v)) return false;
+  if (!usable_real(v)) return false;
   if (lower.active && (lower.inclusive ? v < lower.value : v <= lower.value)) return false;
   if (upper.active && (upper.inclusive ? v > upper.value : v >= upper.value)) return false;
   if (kind == ParamKind::Integer && std::floor(v) != v) return false;
@@ -241,9 +249,10 @@ void read_number(const ParamSpec& spec, const nlohmann::json& j, const Where& wh
   if (have && !spec.satisfies(v.real)) {
     ParamValues tmp;
     tmp.set(spec.name, v);
-    diags.error(
-        where.file, v.pointer, where.component,
-        tmp.show(spec.name) + " violates " + (spec.rule().empty() ? spec.name + " is finite" : spec.rule()));
+    // A subnormal value passes "> 0" as written but breaks every product.
+    diags.error(where.file, v.pointer, where.component,
+                tmp.show(spec.name) + " violates " +
+                    (usable_real(v.real) ? spec.rule() : usable_real_rule(spec.name)));
     have = false;
   }
   if (!have)

@@ -27,6 +27,13 @@ namespace hydronet {
 
 enum class ParamKind { Real, Integer, Choice };
 
+// The rule every real parameter obeys, whatever its declaration: finite, and
+// 0 or normal (|v| >= DBL_MIN). A subnormal number (1e-320) passes "> 0" but
+// has lost its digits, and its products underflow to 0 or overflow on division.
+bool usable_real(double v);
+// "length is finite and 0 or of magnitude >= 2.2250738585072014e-308 (...)".
+std::string usable_real_rule(const std::string& name);
+
 struct Bound {
   bool active = false;
   double value = 0.0;

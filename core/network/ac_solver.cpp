@@ -5,6 +5,13 @@
 
 namespace hydronet {
 
+void throw_non_finite(double f_hz, const std::string& what, cplx value) {
+  throw SingularError("the result is not finite at f = " + format_number(f_hz) + " Hz: " + what + " = " +
+                      format_number(value.real()) + (value.imag() < 0 ? " - " : " + ") +
+                      format_number(std::abs(value.imag())) +
+                      "j (the parameters or the frequency are beyond the range the model computes in)");
+}
+
 AcSolver::AcSolver(const Network& network, SolverKind kind)
     : network_(network), values_(network.pattern().nnz()) {
   if (kind == SolverKind::Klu)
@@ -78,6 +85,11 @@ void PortImpedance::compute(cplx s, Eigen::MatrixXcd& z) {
   ac_.solve(rhs_.data(), np);
   for (int j = 0; j < np; ++j)
     for (int i = 0; i < np; ++i) z(i, j) = rhs_[static_cast<std::size_t>(j) * n + ports_[i]];
+  require_finite(z.data(), static_cast<std::size_t>(z.size()), std::abs(s) / (2.0 * M_PI),
+                 [&](std::size_t k) {
+                   const auto& u = ac_.network().unknowns();
+                   return "impedance Z(" + u[ports_[k % np]].name + ", " + u[ports_[k / np]].name + ")";
+                 });
 }
 
 TransferRatio::TransferRatio(const Network& network, const std::string& from,
@@ -94,6 +106,10 @@ void TransferRatio::compute(cplx s, Eigen::VectorXcd& h) {
   rhs_[from_] = 1.0;
   ac_.solve(rhs_.data(), 1);
   for (std::size_t k = 0; k < to_.size(); ++k) h[k] = rhs_[to_[k]] / rhs_[from_];
+  require_finite(h.data(), to_.size(), std::abs(s) / (2.0 * M_PI), [&](std::size_t k) {
+    const auto& u = ac_.network().unknowns();
+    return "transfer ratio p(" + u[to_[k]].name + ")/p(" + u[from_].name + ")";
+  });
 }
 
 }  // namespace hydronet

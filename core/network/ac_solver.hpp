@@ -12,6 +12,7 @@
 // shorted). Z is the inverse of the Schur complement of Y(s) onto the ports.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,19 @@ class SingularError : public InputError {
  public:
   using InputError::InputError;
 };
+
+// The backstop of every solve: a result that is not finite (parameters or a
+// frequency beyond what double arithmetic holds) is refused, never printed.
+// Throws SingularError "the result is not finite at f = ... Hz: <what> = ...".
+[[noreturn]] void throw_non_finite(double f_hz, const std::string& what, cplx value);
+// Checks values[0 .. count) and names the first bad one by name_of(i)
+// (called only on failure, so the loop allocates nothing).
+template <class NameOf>
+void require_finite(const cplx* values, std::size_t count, double f_hz, NameOf&& name_of) {
+  for (std::size_t i = 0; i < count; ++i)
+    if (!std::isfinite(values[i].real()) || !std::isfinite(values[i].imag()))
+      throw_non_finite(f_hz, name_of(i), values[i]);
+}
 
 // Runs the solves of `solve`; a SingularError is reported as an InputError
 // against the input file (the netlist or system it came from).

@@ -12,21 +12,28 @@ double Fluid::effective_bulk_modulus() const {
 
 const std::vector<ParamSpec>& Fluid::specs() {
   static const std::vector<ParamSpec> s = {
-      ParamSpec::real("density", "kg m^-3", "Fluid density rho").greater_than(0),
-      ParamSpec::real("kinematic_viscosity", "m^2 s^-1", "Kinematic viscosity nu").at_least(0),
-      ParamSpec::real("bulk_modulus", "Pa", "Bulk modulus of the air-free liquid").greater_than(0),
+      // Plausible ranges of a liquid (the models are for liquids): from
+      // liquefied gases (~400 kg m^-3) to mercury (13 600), from inviscid to
+      // pitch-like (10 m^2 s^-1), bulk moduli from foamy oil to beyond steel.
+      ParamSpec::real("density", "kg m^-3", "Fluid density rho").at_least(100).at_most(25000),
+      ParamSpec::real("kinematic_viscosity", "m^2 s^-1", "Kinematic viscosity nu").at_least(0).at_most(10),
+      ParamSpec::real("bulk_modulus", "Pa", "Bulk modulus of the air-free liquid")
+          .at_least(1e6)
+          .at_most(1e12),
       ParamSpec::real("entrained_air_fraction", "1", "Volume fraction of entrained air at operating_pressure")
           .with_default(0.0)
           .at_least(0)
           .less_than(1),
       ParamSpec::real("air_polytropic_index", "1", "Polytropic index of the entrained air")
           .with_default(1.4)
-          .at_least(1),
+          .at_least(1)
+          .at_most(2),
       ParamSpec::real("operating_pressure", "Pa",
                       "Absolute pressure at which entrained_air_fraction is given "
                       "(required when entrained_air_fraction > 0)")
           .optional()
-          .greater_than(0),
+          .at_least(1e3)
+          .at_most(1e9),
   };
   return s;
 }
@@ -48,8 +55,8 @@ Fluid Fluid::read(const nlohmann::json& obj, const Where& where, const Parameter
     f.entrained_air_fraction = 0.0;
   }
   // Keep the rest of the reader going with finite values when fields were bad.
-  if (!(f.density > 0)) f.density = 870.0;
-  if (!(f.bulk_modulus > 0)) f.bulk_modulus = 1.5e9;
+  if (!(f.density >= 100)) f.density = 870.0;
+  if (!(f.bulk_modulus >= 1e6)) f.bulk_modulus = 1.5e9;
   return f;
 }
 

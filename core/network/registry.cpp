@@ -1,5 +1,6 @@
 #include <hydronet/network/registry.hpp>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace hydronet {
@@ -8,6 +9,19 @@ void ComponentContext::error(const std::string& param, const std::string& messag
   failed_ = true;
   const std::string ptr = param.empty() ? where_.pointer : params_.at(param).pointer;
   diags_.error(where_.file, ptr, where_.component, message);
+}
+
+bool ComponentContext::check_derived(const std::string& quantity, double value,
+                                     const std::vector<std::string>& from, bool nonzero) {
+  const bool ok = std::isfinite(value) && (nonzero ? std::isnormal(value) : usable_real(value));
+  if (ok) return true;
+  std::vector<std::string> shown;
+  for (const auto& name : from) shown.push_back(params_.show(name));
+  error(from.empty() ? std::string() : from.front(),
+        quantity + " = " + format_number(value) + " from " + join(shown) + " is not a finite" +
+            (nonzero ? ", non-zero" : "") +
+            " number: the parameters are out of the range the model can compute with");
+  return false;
 }
 
 TypeDecl::TypeDecl(std::string name, std::string summary, std::string equations) {

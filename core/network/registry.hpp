@@ -59,6 +59,13 @@ class ComponentContext {
   void error(const Param<T>& param, const std::string& message) {
     error(param.name(), message);
   }
+  // A quantity the factory computes from its parameters (an area, a
+  // compliance, an inertance) must be finite and, when `nonzero`, of
+  // magnitude >= DBL_MIN, or the solve gets inf, NaN or a lost term. Else
+  // reports "<quantity> = <value> from <each parameter shown>: ..." against
+  // the first of `from` and returns false.
+  bool check_derived(const std::string& quantity, double value, const std::vector<std::string>& from,
+                     bool nonzero = true);
   bool failed() const { return failed_; }
 
  private:

@@ -89,6 +89,11 @@ void StrutStiffness::compute(cplx s, Eigen::MatrixXcd& k) {
       if (i < 0) continue;
       for (int j = 0; j < ns; ++j) k(i, j) += saved_[pos] * rhs_[static_cast<std::size_t>(j) * n + c];
     }
+  require_finite(k.data(), static_cast<std::size_t>(k.size()), std::abs(s) / (2.0 * M_PI),
+                 [&](std::size_t e) {
+                   return "strut stiffness K_H(" + network_.unknowns()[struts_[e % ns]].name + ", " +
+                          network_.unknowns()[struts_[e / ns]].name + ")";
+                 });
 }
 
 }  // namespace hydronet

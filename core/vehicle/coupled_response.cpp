@@ -42,13 +42,17 @@ void CoupledResponse::factor(cplx s) {
 }
 
 namespace {
-void check_finite(const Eigen::MatrixXcd& x, cplx s) {
-  // Partial-pivoting LU does not report singularity; a DOF nothing restrains
-  // shows up as non-finite values.
-  if (!x.allFinite())
-    throw SingularError(
-        "the vehicle's dynamic stiffness is singular at f = " + format_number(std::abs(s) / two_pi) +
-        " Hz (a DOF that no spring, damper, mass or strut acts on?)");
+// Partial-pivoting LU does not report singularity; a DOF nothing restrains
+// shows up as non-finite values, and so do numbers beyond double range. The
+// response of DOF i to excitation column c, named for the message.
+void check_finite(const Eigen::MatrixXcd& x, cplx s, const VehicleModel& v, bool road_columns) {
+  require_finite(x.data(), static_cast<std::size_t>(x.size()), std::abs(s) / two_pi, [&](std::size_t k) {
+    const std::size_t rows = static_cast<std::size_t>(x.rows()), c = k / rows;
+    return "the response of DOF '" + v.dofs[k % rows] + "' to " +
+           (road_columns && c < v.road_inputs.size() ? "road input '" + v.road_inputs[c].name + "'"
+                                                     : "excitation " + std::to_string(c)) +
+           " (a DOF that no spring, damper, mass or strut acts on, or numbers out of range?)";
+  });
 }
 }  // namespace
 
@@ -56,7 +60,7 @@ void CoupledResponse::compute(cplx s, Eigen::MatrixXcd& x) {
   factor(s);
   if (x.rows() != a_.rows() || x.cols() != b_.cols()) x.resize(a_.rows(), b_.cols());
   x.noalias() = lu_.solve(b_);
-  check_finite(x, s);
+  check_finite(x, s, sys_.vehicle, true);
 }
 
 void CoupledResponse::compute(cplx s, const Eigen::MatrixXcd& p, Eigen::MatrixXcd& x) {
@@ -65,7 +69,7 @@ void CoupledResponse::compute(cplx s, const Eigen::MatrixXcd& p, Eigen::MatrixXc
   bp_.noalias() = b_.lazyProduct(p);
   if (x.rows() != a_.rows() || x.cols() != p.cols()) x.resize(a_.rows(), p.cols());
   x.noalias() = lu_.solve(bp_);
-  check_finite(x, s);
+  check_finite(x, s, sys_.vehicle, false);
 }
 
 MonolithicResponse::MonolithicResponse(const SystemModel& system, SolverKind kind) : sys_(system) {
@@ -169,6 +173,7 @@ void MonolithicResponse::compute(cplx s, Eigen::MatrixXcd& x) {
   if (x.rows() != n_ || x.cols() != nr) x.resize(n_, nr);
   for (int r = 0; r < nr; ++r)
     for (int i = 0; i < n_; ++i) x(i, r) = rhs_[static_cast<std::size_t>(r) * nt + i];
+  check_finite(x, s, v, true);
 }
 
 }  // namespace hydronet

@@ -341,14 +341,53 @@ MatrixXd eliminate_algebraic(const Pencil& p, const Reduction& r, const Eigen::F
   return cs.asDiagonal() * recover;
 }
 
+// What variable z_i is, for messages: DOF names for displacements and
+// velocities (a velocity's E column is the DOF's mass), network unknown names
+// for the hydraulic part.
+struct VariableNames {
+  std::vector<std::string> dof_of;      // z_i -> DOF name ("" for hydraulic)
+  std::vector<std::string> unknown_of;  // z_i -> network unknown ("" for vehicle)
+  std::vector<std::string> inertia_of;  // z_i -> the body fields giving the DOF its inertia
+};
+
+// The variables of one direction in which E_dd gives nothing (its kernel):
+// "DOF 'hop_l' (body 'axle': mass = 40, roll_inertia = $I_u = 0)", "node 'acc'".
+std::string singular_directions(const Eigen::FullPivLU<MatrixXd>& elu, const Reduction& r,
+                                const VariableNames& names) {
+  const MatrixXd ker = elu.kernel();
+  if (ker.cols() == 0) return "";
+  const VectorXd k = ker.col(0).cwiseAbs();
+  const double big = k.maxCoeff();
+  std::vector<std::string> dofs, inertia, unknowns;
+  auto add = [](std::vector<std::string>& to, const std::string& s) {
+    if (!s.empty() && std::find(to.begin(), to.end(), s) == to.end()) to.push_back(s);
+  };
+  for (Eigen::Index i = 0; i < k.size(); ++i) {
+    if (!(k[i] > 1e-6 * big)) continue;
+    const int z = r.dif_var[static_cast<std::size_t>(i)];
+    add(dofs, names.dof_of[z].empty() ? "" : "'" + names.dof_of[z] + "'");
+    add(inertia, names.inertia_of[z]);
+    add(unknowns, names.unknown_of[z].empty() ? "" : "'" + names.unknown_of[z] + "'");
+  }
+  std::string out;
+  if (!dofs.empty())
+    out += ": no mass or inertia resists a motion of DOF " + join(dofs) +
+           (inertia.empty() ? "" : " (" + join(inertia, "; ") + ")");
+  if (!unknowns.empty())
+    out += std::string(out.empty() ? ":" : ";") + " no compliance acts on network unknown " + join(unknowns);
+  return out;
+}
+
 // The standard eigenproblem z_d' = E_dd^-1 A_dd z_d of the reduced pencil;
 // `recover` (empty without algebraic variables) gives z_a from z_d.
-MatrixXd standard_form(const Pencil& p, const Reduction& r, MatrixXd& recover) {
+MatrixXd standard_form(const Pencil& p, const Reduction& r, const VariableNames& names, MatrixXd& recover) {
   MatrixXd a_dd = submatrix(p.a, r.dif_eq, r.dif_var);
   const MatrixXd e_dd = submatrix(p.e, r.dif_eq, r.dif_var);
   Eigen::FullPivLU<MatrixXd> elu(e_dd);
   elu.setThreshold(1e-13);
-  if (!elu.isInvertible()) throw InputError("the coupled system's mass/compliance matrix is singular");
+  if (!elu.isInvertible())
+    throw InputError("the coupled system's mass/compliance matrix is singular" +
+                     singular_directions(elu, r, names));
   if (!r.alg_var.empty()) recover = eliminate_algebraic(p, r, elu, a_dd);
   return elu.solve(a_dd);
 }
@@ -480,12 +519,44 @@ std::vector<Mode> compute_modes(const VehicleModel& vehicle, const Network* netw
   normalise_rows(pencil);
   r.var_scale = equilibrate_variables(pencil, r);
 
+  VariableNames names;
+  const std::size_t nz = r.keep.size();
+  names.dof_of.assign(nz, "");
+  names.unknown_of.assign(nz, "");
+  names.inertia_of.assign(nz, "");
+  for (int j = 0; j < n; ++j)
+    for (int z : {j, n + j}) {
+      names.dof_of[z] = vehicle.dofs[j];
+      if (static_cast<std::size_t>(j) < vehicle.dof_inertia.size())
+        names.inertia_of[z] = vehicle.dof_inertia[j];
+    }
+  for (std::size_t h = 0; h < nb.hyd.size(); ++h)
+    names.unknown_of[2 * static_cast<std::size_t>(n) + h] = network->unknowns()[nb.hyd[h]].name;
+
   MatrixXd recover;  // z_alg = recover * z_dif
-  MatrixXd sys = standard_form(pencil, r, recover);
+  MatrixXd sys = standard_form(pencil, r, names, recover);
+  if (!sys.allFinite())
+    throw InputError(
+        "the coupled system's matrices overflow (an entry is not finite): the vehicle's or "
+        "the network's numbers are out of the range the modes can be computed in");
   const VectorXd d = balance(sys);
   Eigen::EigenSolver<MatrixXd> es(sys);
-  if (es.info() != Eigen::Success) throw std::runtime_error("eigenvalue computation did not converge");
-  return extract_modes(es, d, recover, r, stiff, vehicle, options.min_frequency_hz);
+  if (es.info() != Eigen::Success)
+    throw InputError(
+        "the eigenvalues of the coupled system did not converge: its masses, stiffnesses and "
+        "compliances span too wide a range (" +
+        std::to_string(sys.rows()) + " states, largest |entry| " + format_number(sys.cwiseAbs().maxCoeff()) +
+        " s^-1)");
+  std::vector<Mode> modes = extract_modes(es, d, recover, r, stiff, vehicle, options.min_frequency_hz);
+  for (const Mode& m : modes) {
+    bool finite = std::isfinite(m.frequency_hz) && std::isfinite(m.damping_ratio);
+    for (const auto& x : m.shape) finite = finite && std::isfinite(x.real()) && std::isfinite(x.imag());
+    if (!finite)
+      throw InputError("a mode of the coupled system is not finite (f = " + format_number(m.frequency_hz) +
+                       " Hz, dominant DOF '" + m.dominant_dof +
+                       "'): its masses, stiffnesses and compliances span too wide a range");
+  }
+  return modes;
 }
 
 }  // namespace hydronet

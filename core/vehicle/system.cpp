@@ -76,8 +76,12 @@ System System::load(const std::string& path) {
           d.error(path, "/operating_point/" + json_pointer_escape(it.key()), "",
                   "unknown key '" + it.key() + "'; allowed: speed_kmh");
       if (op.contains("speed_kmh")) {
-        if (!op["speed_kmh"].is_number() || !(op["speed_kmh"].get<double>() > 0))
-          d.error(path, "/operating_point/speed_kmh", "", "speed_kmh must be a number > 0");
+        if (!op["speed_kmh"].is_number() || !OperatingPoint::valid_speed(op["speed_kmh"].get<double>()))
+          d.error(path, "/operating_point/speed_kmh", "",
+                  "speed_kmh = " + show_json(op["speed_kmh"]) + " violates " +
+                      format_number(OperatingPoint::min_speed_kmh) +
+                      " <= speed_kmh <= " + format_number(OperatingPoint::max_speed_kmh) +
+                      " [km/h] (a creep to above the land speed record)");
         else
           s.op_.speed_kmh = op["speed_kmh"].get<double>();
       }

@@ -33,6 +33,12 @@ struct SystemBuildOptions : BuildOptions {
 
 struct OperatingPoint {
   double speed_kmh = 72.0;
+  // The speeds a road vehicle can have [km/h]: from a creep (below it the
+  // road's spatial frequencies f/v leave every road spectrum and the delays
+  // between axles overflow) to above the land speed record (1228 km/h).
+  static constexpr double min_speed_kmh = 0.1;
+  static constexpr double max_speed_kmh = 1500.0;
+  static bool valid_speed(double kmh) { return kmh >= min_speed_kmh && kmh <= max_speed_kmh; }
 };
 
 struct Attachment {

@@ -77,6 +77,24 @@ struct BodyKinematics {
   Eigen::VectorXd heave, pitch, roll;
 };
 
+// The ranges of a vehicle's numbers, beyond every road vehicle with margin
+// (the heaviest, a bucket-wheel excavator, is 1.4e7 kg; a steel block of 1 m^2
+// by 2 cm is 1e13 N/m stiff), so that the assembled matrices (masses and
+// stiffnesses times lever arms squared) stay finite and their eigenvalues
+// computable, whatever the file says.
+constexpr double kMaxCoordinate = 1e3;  // |x|, |y| [m]
+constexpr double kMaxMass = 1e8;        // [kg]
+constexpr double kMaxInertia = 1e10;    // [kg m^2]
+constexpr double kMaxStiffness = 1e13;  // [N m^-1]
+constexpr double kMaxDamping = 1e11;    // [N s m^-1]
+
+ParamSpec coordinate(const std::string& name, const std::string& doc) {
+  return ParamSpec::real(name, "m", doc).at_least(-kMaxCoordinate).at_most(kMaxCoordinate);
+}
+ParamList::Builder<double> coordinate(ParamList& p, const std::string& name, const std::string& doc) {
+  return p.real(name, "m", doc).at_least(-kMaxCoordinate).at_most(kMaxCoordinate);
+}
+
 // Reads the numeric fields of `obj` listed in specs (numbers or $NAME).
 ParamValues read_fields(const std::vector<ParamSpec>& specs, const json& obj, const std::string& file,
                         const std::string& ptr, const std::string& label, const ParameterTable& table,
@@ -140,10 +158,13 @@ const json& dof_name_schema() {
 }
 
 Param<double> declare_mass(ParamList& p, const std::string& where) {
-  return p.real("mass", "kg", "mass, " + where).with_default(0.0).at_least(0);
+  return p.real("mass", "kg", "mass, " + where).with_default(0.0).at_least(0).at_most(kMaxMass);
 }
 Param<double> declare_inertia(ParamList& p, const std::string& axis, const std::string& about) {
-  return p.real(axis + "_inertia", "kg m^2", axis + " inertia about " + about).with_default(0.0).at_least(0);
+  return p.real(axis + "_inertia", "kg m^2", axis + " inertia about " + about)
+      .with_default(0.0)
+      .at_least(0)
+      .at_most(kMaxInertia);
 }
 
 // The first pass of a kind with a single DOF named by "dof"; `missing` is
@@ -164,8 +185,8 @@ BodyKind rigid_kind() {
   k.mass = declare_mass(p, "at the reference point");
   k.pitch_inertia = declare_inertia(p, "pitch", "the reference point");
   k.roll_inertia = declare_inertia(p, "roll", "the reference point");
-  const Param<double> x = p.real("x", "m", "reference point x0").with_default(0.0);
-  const Param<double> y = p.real("y", "m", "reference point y0").with_default(0.0);
+  const Param<double> x = coordinate(p, "x", "reference point x0").with_default(0.0);
+  const Param<double> y = coordinate(p, "y", "reference point y0").with_default(0.0);
   k.spec.params = p.specs();
   static const char* motions[3] = {"heave", "pitch", "roll"};
   json dofs = {{"type", "object"},
@@ -212,7 +233,7 @@ BodyKind axle_kind() {
   k.roll_inertia = declare_inertia(p, "roll", "the axle centre");
   k.spec.params = p.specs();
   ParamList station_params;
-  const Param<double> y = station_params.real("y", "m", "wheel-station y");
+  const Param<double> y = coordinate(station_params, "y", "wheel-station y");
   const std::vector<ParamSpec> side_specs = station_params.specs();
   json station = {{"type", "object"},
                   {"required", {"dof", "y"}},
@@ -285,8 +306,8 @@ BodyKind beam_kind() {
   k.pitch_inertia = declare_inertia(p, "pitch", "the pivot");
   k.spec.params = p.specs();
   ParamList piv;
-  const Param<double> px = piv.real("x", "m", "pivot x");
-  const Param<double> py = piv.real("y", "m", "pivot y").with_default(0.0);
+  const Param<double> px = coordinate(piv, "x", "pivot x");
+  const Param<double> py = coordinate(piv, "y", "pivot y").with_default(0.0);
   const std::vector<ParamSpec> pivot_specs = piv.specs();
   k.spec.fields = {
       {"pivot",
@@ -352,6 +373,7 @@ class Reader final : public BodyContext {
     const int n = static_cast<int>(dofs_.size());
     m.dofs = dofs_;
     m.mass = mass_;
+    m.dof_inertia = dof_inertia_;
     m.damping = Eigen::MatrixXd::Zero(n, n);
     m.stiffness = Eigen::MatrixXd::Zero(n, n);
     read_roads(m);
@@ -361,7 +383,30 @@ class Reader final : public BodyContext {
     read_struts(m);
     read_wheel_stations(m);
     if (n == 0) d_.error(file_, "/bodies", "", "the vehicle has no degrees of freedom");
+    check_finite(m);
     return m;
+  }
+
+  // Every number is in range, but lever arms can still be extreme (an axle
+  // whose wheel stations are 1e-300 m apart): the assembled matrices must
+  // be finite, or every solve gets NaN.
+  void check_finite(const VehicleModel& m) {
+    const std::pair<const char*, const Eigen::MatrixXd*> mats[] = {{"mass", &m.mass},
+                                                                   {"stiffness", &m.stiffness},
+                                                                   {"damping", &m.damping},
+                                                                   {"road stiffness", &m.road_stiffness},
+                                                                   {"road damping", &m.road_damping}};
+    for (const auto& [what, mat] : mats)
+      for (Eigen::Index j = 0; j < mat->cols(); ++j)
+        for (Eigen::Index i = 0; i < mat->rows(); ++i)
+          if (!std::isfinite((*mat)(i, j))) {
+            d_.error(
+                file_, "", "",
+                std::string("the ") + what + " matrix entry of DOF '" + m.dofs[i] + "' is " +
+                    format_number((*mat)(i, j)) +
+                    ": the geometry gives an extreme lever arm (points or wheel stations almost together?)");
+            return;
+          }
   }
 
  private:
@@ -419,6 +464,7 @@ class Reader final : public BodyContext {
     const int n = static_cast<int>(dofs_.size());
     mass_ = Eigen::MatrixXd::Zero(n, n);
     gravity_ = Eigen::VectorXd::Zero(n);
+    dof_inertia_.assign(static_cast<std::size_t>(n), "");
     for (const auto& p : pending) place_body(p);
   }
 
@@ -463,6 +509,11 @@ class Reader final : public BodyContext {
     k.name = p.name;
     k.kind = kind.spec.name;
     const double mass = v[kind.mass];
+    std::string inertia = p.label + ": " + v.show(kind.mass);
+    for (const auto& axis : {kind.pitch_inertia, kind.roll_inertia})
+      if (axis) inertia += ", " + v.show(*axis);
+    for (int dof : p.dof)
+      if (dof >= 0) dof_inertia_[static_cast<std::size_t>(dof)] = inertia;
     mass_ += mass * k.heave * k.heave.transpose();
     add_rotary_inertia(p, v, kind.pitch_inertia, k.has_pitch, k.pitch, "pitch");
     add_rotary_inertia(p, v, kind.roll_inertia, k.has_roll, k.roll, "roll");
@@ -491,9 +542,9 @@ class Reader final : public BodyContext {
     }
     check_keys(j, {"body", "x", "y"}, file_, ptr, label, d_);
     const std::string body = j["body"].get<std::string>();
-    const ParamValues v = read_fields({ParamSpec::real("x", "m", "point x").with_default(0.0),
-                                       ParamSpec::real("y", "m", "point y").with_default(0.0)},
-                                      j, file_, ptr, label, table_, d_);
+    const ParamValues v = read_fields(
+        {coordinate("x", "point x").with_default(0.0), coordinate("y", "point y").with_default(0.0)}, j,
+        file_, ptr, label, table_, d_);
     if (body == "ground") return zero();
     auto it = bodies_.find(body);
     if (it == bodies_.end()) {
@@ -527,9 +578,8 @@ class Reader final : public BodyContext {
       check_keys(r[i], {"name", "x", "y"}, file_, ptr, "", d_);
       VehicleRoadInput in;
       in.name = r[i]["name"].get<std::string>();
-      const ParamValues v =
-          read_fields({ParamSpec::real("x", "m", "contact x"), ParamSpec::real("y", "m", "contact y")}, r[i],
-                      file_, ptr, "road input '" + in.name + "'", table_, d_);
+      const ParamValues v = read_fields({coordinate("x", "contact x"), coordinate("y", "contact y")}, r[i],
+                                        file_, ptr, "road input '" + in.name + "'", table_, d_);
       in.x = v.real("x");
       in.y = v.real("y");
       for (const auto& e : m.road_inputs)
@@ -566,9 +616,10 @@ class Reader final : public BodyContext {
       if (type == "spring" || type == "damper") {
         const char* key = type == "spring" ? "stiffness" : "damping";
         check_keys(e, {"name", "type", "a", "b", key}, file_, ptr, label, d_);
-        const ParamValues v =
-            read_fields({ParamSpec::real(key, type == "spring" ? "N m^-1" : "N s m^-1", key).at_least(0)}, e,
-                        file_, ptr, label, table_, d_);
+        const ParamValues v = read_fields({ParamSpec::real(key, type == "spring" ? "N m^-1" : "N s m^-1", key)
+                                               .at_least(0)
+                                               .at_most(type == "spring" ? kMaxStiffness : kMaxDamping)},
+                                          e, file_, ptr, label, table_, d_);
         if (!e.contains("a") || !e.contains("b")) {
           d_.error(file_, ptr, label, "a " + type + " needs points \"a\" and \"b\"");
           continue;
@@ -578,8 +629,11 @@ class Reader final : public BodyContext {
       } else if (type == "tyre") {
         check_keys(e, {"name", "type", "point", "road", "stiffness", "damping"}, file_, ptr, label, d_);
         const ParamValues v = read_fields(
-            {ParamSpec::real("stiffness", "N m^-1", "tyre stiffness").at_least(0),
-             ParamSpec::real("damping", "N s m^-1", "tyre damping").with_default(0.0).at_least(0)},
+            {ParamSpec::real("stiffness", "N m^-1", "tyre stiffness").at_least(0).at_most(kMaxStiffness),
+             ParamSpec::real("damping", "N s m^-1", "tyre damping")
+                 .with_default(0.0)
+                 .at_least(0)
+                 .at_most(kMaxDamping)},
             e, file_, ptr, label, table_, d_);
         if (!e.contains("point")) {
           d_.error(file_, ptr, label, "a tyre needs \"point\" (on a body) and \"road\" (a road input name)");
@@ -640,9 +694,9 @@ class Reader final : public BodyContext {
              point(s["body_point"], ptr + "/body_point", label);
       if (s["body_point"].is_object()) {
         Diagnostics ignore;  // already reported by point()
-        const ParamValues v = read_fields({ParamSpec::real("x", "m", "x").with_default(0.0),
-                                           ParamSpec::real("y", "m", "y").with_default(0.0)},
-                                          s["body_point"], file_, ptr, label, table_, ignore);
+        const ParamValues v =
+            read_fields({coordinate("x", "x").with_default(0.0), coordinate("y", "y").with_default(0.0)},
+                        s["body_point"], file_, ptr, label, table_, ignore);
         st.x = v.real("x");
         st.y = v.real("y");
       }
@@ -665,10 +719,10 @@ class Reader final : public BodyContext {
       return;
     }
     check_keys(w, {"corners", "a", "b", "b_wm", "b_wr"}, file_, ptr, "", d_);
-    const ParamValues v = read_fields({ParamSpec::real("a", "m", "CG to front axle").greater_than(0),
-                                       ParamSpec::real("b", "m", "CG to bogie pivot").greater_than(0),
-                                       ParamSpec::real("b_wm", "m", "pivot to middle axle").greater_than(0),
-                                       ParamSpec::real("b_wr", "m", "pivot to rear axle").greater_than(0)},
+    const ParamValues v = read_fields({coordinate("a", "CG to front axle").greater_than(0),
+                                       coordinate("b", "CG to bogie pivot").greater_than(0),
+                                       coordinate("b_wm", "pivot to middle axle").greater_than(0),
+                                       coordinate("b_wr", "pivot to rear axle").greater_than(0)},
                                       w, file_, ptr, "wheel_stations", table_, d_);
     WheelStations& ws = m.wheel_stations;
     double lateral[6] = {0, 0, 0, 0, 0, 0};
@@ -711,6 +765,7 @@ class Reader final : public BodyContext {
   std::vector<std::string> dofs_;
   Eigen::MatrixXd mass_;
   Eigen::VectorXd gravity_;
+  std::vector<std::string> dof_inertia_;
   std::map<std::string, BodyKinematics> bodies_;
   std::string label_;  // the body being read, for BodyContext's messages
 

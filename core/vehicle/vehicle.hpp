@@ -61,6 +61,9 @@ struct VehicleModel {
   std::vector<Eigen::VectorXd> axle_rolls;  // roll angle map of each "axle" body [rad per x]
   Eigen::VectorXd gravity_force;            // generalised gravity load, -g sum_b m_b heave_b [N, N m]
   ParameterTable parameters;
+  // Per DOF, the fields of the body that declares it and give it inertia
+  // ("body 'axle': mass = $m_u = 40, roll_inertia = $I_u = 0"), for messages.
+  std::vector<std::string> dof_inertia;
 
   int num_dofs() const { return static_cast<int>(dofs.size()); }
   int dof_index(const std::string& name) const;  // -1 if none

@@ -2,6 +2,7 @@
 // docs/system.schema.json): body kinds from their declarations (vehicle.cpp),
 // the rest of the format as docs/vehicle-format.md describes it. A second,
 // independent reader: tools/check_schema.py validates the shipped files.
+#include <hydronet/vehicle/system.hpp>
 #include <hydronet/vehicle/vehicle.hpp>
 
 namespace hydronet {
@@ -180,7 +181,12 @@ json system_schema() {
         {"operating_point",
          {{"type", "object"},
           {"additionalProperties", false},
-          {"properties", {{"speed_kmh", {{"type", "number"}, {"exclusiveMinimum", 0}, {"default", 72}}}}}}},
+          {"properties",
+           {{"speed_kmh",
+             {{"type", "number"},
+              {"minimum", OperatingPoint::min_speed_kmh},
+              {"maximum", OperatingPoint::max_speed_kmh},
+              {"default", 72}}}}}}},
         {"modes",
          {{"type", "object"},
           {"additionalProperties", false},

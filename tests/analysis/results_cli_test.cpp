@@ -53,7 +53,8 @@ TEST(LibraryErrors, NameFieldsNotFlags) {
   EXPECT_EQ(input_error([] { (void)parse_coherence("partial"); }).field(), "coherence");
   const InputError s = input_error([] { check_speed_kmh(-1); });
   EXPECT_EQ(s.field(), "speed_kmh");
-  EXPECT_EQ(std::string(s.what()), "-1: the speed must be > 0 km/h");
+  EXPECT_EQ(std::string(s.what()),
+            "-1: the speed must be 0.1 .. 1500 km/h (a creep to above the land speed record)");
   EXPECT_NO_THROW(check_speed_kmh(60));
   EXPECT_EQ(input_error([] { check_speed_kmh(INFINITY); }).field(), "speed_kmh");
   const Network net = Netlist::load(example()).build(default_registry());

@@ -187,17 +187,41 @@ TEST(CliImpedance, DuplicateAndEmptyPortsAreRefused) {
 
 TEST(CliImpedance, NonPositiveFrequenciesAreRefused) {
   expect_input_error(run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz=-5"}),
-                     "--freq-hz: frequency -5 violates frequency > 0 Hz");
+                     "--freq-hz: frequency -5 violates 1e-06 Hz <= frequency <= 1e+09 Hz");
   expect_input_error(run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1,0"}),
-                     "--freq-hz: frequency 0 violates frequency > 0 Hz");
+                     "--freq-hz: frequency 0 violates 1e-06 Hz <= frequency <= 1e+09 Hz");
   expect_input_error(run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1,x"}),
                      "--freq-hz: 'x' is not a number");
   expect_input_error(run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1,,2"}),
                      "--freq-hz: '' is not a number");
   expect_input_error(run_cli({"impedance", example(), "--ports", "chamber", "--sweep-hz", "-1:10:3"}),
-                     "--sweep-hz: frequency -1 violates frequency > 0 Hz");
+                     "--sweep-hz: frequency -1 violates 1e-06 Hz <= frequency <= 1e+09 Hz");
   expect_input_error(run_cli({"impedance", example(), "--ports", "chamber", "--sweep-hz", "0:10:3:log"}),
-                     "--sweep-hz: frequency 0 violates frequency > 0 Hz");
+                     "--sweep-hz: frequency 0 violates 1e-06 Hz <= frequency <= 1e+09 Hz");
+}
+
+// A frequency outside the accepted range used to print NaN with exit 0.
+TEST(CliImpedance, FrequenciesOutsideTheModelRangeAreRefused) {
+  const std::string rule = "violates 1e-06 Hz <= frequency <= 1e+09 Hz";
+  for (const char* f : {"1e308", "1e300", "1e-300", "2e9", "9e-7"})
+    expect_input_error(run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", f}),
+                       std::string("--freq-hz: frequency ") + f + " " + rule);
+  expect_input_error(
+      run_cli({"impedance", example(), "--ports", "chamber", "--sweep-hz", "1e-308:1e308:5:log"}),
+      "--sweep-hz: frequency 1e-308 " + rule);
+  expect_input_error(run_cli({"impedance", example(), "--ports", "chamber", "--sweep-hz", "1:1e308:5:log"}),
+                     "--sweep-hz: frequency 1e308 " + rule);
+  // The ends themselves are accepted.
+  const CliResult ends = run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1e-6,1e9"});
+  EXPECT_EQ(ends.exit_code, 0) << ends.err;
+  EXPECT_EQ(ends.out.find("nan"), std::string::npos) << ends.out;
+}
+
+TEST(CliImpedance, TooManyFrequenciesAreRefused) {
+  expect_input_error(run_cli({"impedance", example(), "--ports", "chamber", "--sweep-hz", "1:10:10000000"}),
+                     "--sweep-hz: COUNT '10000000' must be an integer in 1..100000");
+  expect_input_error(run_cli({"impedance", example(), "--ports", "chamber", "--sweep-hz", "1:10:100001"}),
+                     "--sweep-hz: COUNT '100001' must be an integer in 1..100000");
 }
 
 TEST(CliImpedance, MalformedSweepsAreRefused) {
@@ -241,6 +265,18 @@ TEST(CliImpedance, SetValueViolatingABoundIsReported) {
   expect_input_error(run_cli({"check", example(), "--set", "R_T=-1"}),
                      "/components/1/params/loss_coefficient: Valve 'ddv': loss_coefficient = "
                      "$R_T = -1 violates loss_coefficient >= 0");
+}
+
+// A subnormal length passes "> 0" but made every product NaN (exit 0).
+TEST(CliImpedance, SubnormalSetValueIsRefusedNamingTheComponent) {
+  expect_input_error(
+      run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1", "--set", "L_main=1e-320"}),
+      "/components/2/params/length: Pipe 'main_line': length = $L_main = 1e-320 violates length "
+      "is finite and 0 or of magnitude >= 2.2250738585072014e-308");
+  // In range one by one, but the line's inertance rho l/A overflows.
+  expect_input_error(
+      run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1", "--set", "L_main=1e306"}),
+      "Pipe 'main_line': inertance rho l/A = inf from length = $L_main = 1e+306, diameter = 0.02");
 }
 
 TEST(CliImpedance, SingularNetworkFailsNamingTheFileAndLeavesNoOutput) {

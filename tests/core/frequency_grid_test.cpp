@@ -46,6 +46,23 @@ TEST(FrequencyGrid, ListRefusesNonNumbersAndNonPositiveOrInfiniteFrequencies) {
     EXPECT_THROW(parse_frequency_list(bad), InputError) << "'" << bad << "'";
 }
 
+TEST(FrequencyGrid, RangeAndCountAreBounded) {
+  for (const char* bad : {"1e308", "1e300", "1e-300", "9.9e-7", "1.01e9"})
+    EXPECT_THROW(parse_frequency_list(bad), InputError) << "'" << bad << "'";
+  EXPECT_EQ(parse_frequency_list("1e-6,1e9"), (std::vector<double>{kMinFrequencyHz, kMaxFrequencyHz}));
+  EXPECT_EQ(parse_frequency_sweep("1:2:100000").size(), 100000u);
+  EXPECT_THROW(check_frequencies({1.0, 1e300}), InputError);
+  EXPECT_THROW(check_frequencies(std::vector<double>(100001, 1.0)), InputError);
+  EXPECT_NO_THROW(check_frequencies(std::vector<double>(100000, 1.0)));
+  try {
+    parse_frequency_sweep("1:10:10000000");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "sweep_hz");
+    EXPECT_NE(std::string(e.what()).find("1..100000"), std::string::npos) << e.what();
+  }
+}
+
 TEST(FrequencyGrid, ListMessageNamesTheBadItem) {
   try {
     parse_frequency_list("1,abc,3");
@@ -68,7 +85,8 @@ TEST(FrequencyGrid, SweepLinearByDefaultAndLogOnRequest) {
 
 TEST(FrequencyGrid, SweepRefusesMalformedRanges) {
   for (const char* bad : {"1:5", "1:5:5:log:x", "a:5:5", "1:b:5", "1:5:c", "1:5:2.5", "1:5:0", "1:5:-3",
-                          "1:5:2e7", "0:5:5", "-1:5:5", "1:0:5", "5:1:5", "1:5:5:exp"})
+                          "1:5:2e7", "1:5:100001", "1e-308:1e308:5:log", "1e-7:1:3", "1:2e9:3", "0:5:5",
+                          "-1:5:5", "1:0:5", "5:1:5", "1:5:5:exp"})
     EXPECT_THROW(parse_frequency_sweep(bad), InputError) << "'" << bad << "'";
 }
 

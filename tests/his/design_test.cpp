@@ -81,12 +81,24 @@ TEST(Design, AccumulatorReproducesThePaperNumbers) {
 
 TEST(Design, AccumulatorRefusesWorkingPressureBelowPrecharge) {
   const std::string e = error_of([] { accumulator_design(2e6, 3e-3, 1.5e6); });
-  EXPECT_NE(e.find("working pressure 1.5e+06 Pa violates working pressure >= precharge pressure 2e+06 Pa"),
-            std::string::npos)
+  EXPECT_NE(
+      e.find("working_pressure = 1.5e+06 Pa violates working_pressure >= precharge_pressure = 2e+06 Pa"),
+      std::string::npos)
       << e;
   EXPECT_FALSE(error_of([] { accumulator_design(0, 3e-3, 1e6); }).empty());
   EXPECT_FALSE(error_of([] { accumulator_design(1e6, -3e-3, 1e6); }).empty());
   EXPECT_FALSE(error_of([] { accumulator_design(1e6, 3e-3, 1e6, 0.5); }).empty());
+  // Not finite or subnormal: named by field, never a NaN capacity.
+  for (double bad : {std::nan(""), INFINITY, 1e-320}) {
+    EXPECT_NE(error_of([&] { accumulator_design(bad, 3e-3, 1e6); }).find("precharge_pressure = "),
+              std::string::npos);
+    EXPECT_NE(error_of([&] { accumulator_design(1e6, bad, 1e6); }).find("precharge_volume = "),
+              std::string::npos);
+    EXPECT_NE(error_of([&] { accumulator_design(1e6, 3e-3, bad); }).find("working_pressure = "),
+              std::string::npos);
+  }
+  // Each value in range, the capacity beyond double range.
+  EXPECT_FALSE(error_of([] { accumulator_design(1e-300, 1e-300, 1e300); }).empty());
 }
 
 // The areas the ratios describe, for S_fT: (S_fT, S_fB, S_iT, S_iB).

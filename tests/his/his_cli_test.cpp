@@ -176,9 +176,20 @@ TEST(HisCli, DesignAccumulator) {
 
   expect_input_error(run_cli({"design", "accumulator", "--precharge-pressure", "2e6", "--precharge-volume",
                               "3e-3", "--working-pressure", "1e6"}),
-                     "violates working pressure >= precharge pressure");
+                     "violates working_pressure >= precharge_pressure");
   expect_input_error(run_cli({"design", "accumulator", "--precharge-pressure", "2e6"}),
                      "give --precharge-volume");
+  // A value given is checked even when the system could supply it (these
+  // used to exit 0 with the system's values), and a bad value is named as bad.
+  expect_input_error(run_cli({"design", "accumulator", his_system(), "--precharge-volume", "-1"}),
+                     "--precharge-volume: accumulator: precharge_volume = -1 violates precharge_volume > 0");
+  expect_input_error(run_cli({"design", "accumulator", his_system(), "--working-pressure", "nan"}),
+                     "--working-pressure: accumulator: working_pressure = nan violates working_pressure > 0");
+  expect_input_error(run_cli({"design", "accumulator", his_system(), "--gamma", "0"}),
+                     "--gamma: accumulator: gamma = 0 violates 1 <= gamma <= 2");
+  expect_input_error(
+      run_cli({"design", "accumulator", "--precharge-pressure", "-5"}),
+      "--precharge-pressure: accumulator: precharge_pressure = -5 violates precharge_pressure > 0");
 }
 
 TEST(HisCli, DesignAreas) {

@@ -278,4 +278,33 @@ TEST(SystemCli, BadSystemFiles) {
       "no_such_vehicle.json");
 }
 
+namespace {
+
+// Numbers beyond the physical range: refused naming the parameter (k_s =
+// 1e308 used to print NaN shapes with exit 0, or fail with "internal error:
+// eigenvalue computation did not converge").
+TEST(SystemCli, OutOfRangeVehicleNumbersAreRefused) {
+  for (const char* sys : {"netlists/systems/quarter_car_strut.json", "netlists/systems/half_car_his.json"}) {
+    const test::CliResult r = run_cli({"modes", source_path(sys), "--set", "k_s=1e308"});
+    EXPECT_EQ(r.exit_code, 2) << sys << r.err << r.out;
+    EXPECT_NE(r.err.find("stiffness = $k_s = 1e+308 violates 0 <= stiffness <= 1e+13"), std::string::npos)
+        << sys << r.err;
+    EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  }
+}
+
+// A DOF without inertia is named with the body fields that should give it one.
+TEST(SystemCli, SingularMassMatrixNamesTheDofAndItsBody) {
+  const test::CliResult r =
+      run_cli({"modes", source_path("netlists/systems/half_car_his.json"), "--set", "I_u=0"});
+  EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
+  EXPECT_NE(
+      r.err.find("the coupled system's mass/compliance matrix is singular: no mass or inertia resists a "
+                 "motion of DOF 'hop_l', 'hop_r' (body 'axle': mass = $m_u = "),
+      std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("roll_inertia = $I_u = 0)"), std::string::npos) << r.err;
+}
+
+}  // namespace
 }  // namespace hydronet

@@ -152,9 +152,15 @@ TEST(ResponseCli, BadInputsExitTwoAndWriteNothing) {
       {{"--road", "iso8608:Z"}, "--road: iso8608:Z: expected gravel, iso8608:A..H or table:FILE"},
       {{"--road", "table:/nonexistent/road.csv"}, "cannot open road PSD table"},
       {{"--coherence", "partial"}, "--coherence: partial: expected isotropic, full or none"},
-      {{"--speed-kmh", "0"}, "--speed-kmh: 0: the speed must be > 0 km/h"},
-      {{"--speed-kmh", "-10"}, "--speed-kmh: -10: the speed must be > 0 km/h"},
-      {{"--band-hz", "90"}, "--band-hz / --band-max-hz: need 0 < LOW < HIGH"},
+      {{"--speed-kmh", "0"}, "--speed-kmh: 0: the speed must be 0.1 .. 1500 km/h"},
+      {{"--speed-kmh", "-10"}, "--speed-kmh: -10: the speed must be 0.1 .. 1500 km/h"},
+      {{"--band-hz", "90"}, "--band-hz / --band-max-hz: need 1e-06 <= LOW < HIGH <= 1e+09 Hz"},
+      // Numbers beyond the physical range used to print NaN with exit 0.
+      {{"--speed-kmh", "1e308"}, "--speed-kmh: 1e+308: the speed must be 0.1 .. 1500 km/h"},
+      {{"--road", "table:" + write_temp("huge_road.csv", "n_cycle_per_m,psd_m3\n0.01,1e308\n1,1e308\n")},
+       "huge_road.csv:2: psd_m3 = 1e+308 violates 0 <= psd_m3 <= 1000"},
+      {{"--road", "table:" + write_temp("far_road.csv", "0.01,1e-3\n1e308,1e-3\n")},
+       "far_road.csv:2: n_cycle_per_m = 1e+308 violates 1e-05 <= n_cycle_per_m <= 10000"},
   };
   int i = 0;
   for (const Case& c : cases) {
@@ -176,6 +182,20 @@ TEST(ResponseCli, BadInputsExitTwoAndWriteNothing) {
     EXPECT_FALSE(fs::exists(csv));
     EXPECT_FALSE(fs::exists(dir));
   }
+}
+
+// A system's operating point is bounded like the flag: 1e308 km/h used to
+// give NaN RMS values with exit 0.
+TEST(ResponseCli, SystemSpeedBeyondThePhysicalRangeIsRefused) {
+  const std::string sys = write_temp(
+      "fast_system.json", R"({"vehicle": ")" + source_path("netlists/vehicles/tri_axle_truck.json") +
+                              R"(", "operating_point": {"speed_kmh": 1e308}})");
+  const CliResult r = run_cli({"response", sys});
+  EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
+  EXPECT_TRUE(has(r.err,
+                  "fast_system.json: /operating_point/speed_kmh: speed_kmh = 1e+308 violates 0.1 <= "
+                  "speed_kmh <= 1500 [km/h]"))
+      << r.err;
 }
 
 }  // namespace

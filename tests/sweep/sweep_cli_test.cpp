@@ -372,7 +372,7 @@ TEST(SweepCli, BadInputExitsTwoAndWritesNothing) {
              {"--jobs: -1: need 1 to 256 (0: every core)"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--budget", "-2"}, {"--budget: need N >= 0"});
   expect_bad({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--speed-kmh", "-5"},
-             {"--speed-kmh: -5: the speed must be > 0 km/h"});
+             {"--speed-kmh: -5: the speed must be 0.1 .. 1500 km/h"});
   // --resume needs a checkpoint name.
   const CliResult r = run_cli({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--resume", "--quiet"});
   EXPECT_EQ(r.exit_code, 2);

@@ -765,9 +765,9 @@ TEST(SweepEvaluate, RejectsBadSpec) {
   EXPECT_TRUE(throws_field_error(make(band), "band_hz", {"0 < LOW < HIGH"}));
   SweepSpec slow = spec_of(quarter(), {});
   slow.speed_kmh = -5;
-  EXPECT_TRUE(throws_field_error(make(slow), "speed_kmh", {"-5: the speed must be > 0 km/h"}));
+  EXPECT_TRUE(throws_field_error(make(slow), "speed_kmh", {"-5: the speed must be 0.1 .. 1500 km/h"}));
   slow.speed_kmh = 0.0;  // no longer "the operating point": that is no value
-  EXPECT_TRUE(throws_field_error(make(slow), "speed_kmh", {"0: the speed must be > 0 km/h"}));
+  EXPECT_TRUE(throws_field_error(make(slow), "speed_kmh", {"0: the speed must be 0.1 .. 1500 km/h"}));
   SweepSpec tol = spec_of(quarter(), {});
   tol.tolerance = 1;
   EXPECT_TRUE(throws_field_error(make(tol), "tolerance", {"need 0 < TOL < 1"}));
