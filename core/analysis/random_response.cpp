@@ -357,8 +357,8 @@ void check_random_response_options(const RandomResponseOptions& opt) {
       !(opt.f_max_hz <= kMaxFrequencyHz))
     throw InputError::for_field("band_hz", "need " + format_number(kMinFrequencyHz) +
                                                " <= LOW < HIGH <= " + format_number(kMaxFrequencyHz) +
-                                               " Hz (got " + format_number(opt.f_min_hz) + " .. " +
-                                               format_number(opt.f_max_hz) + " Hz)");
+                                               " Hz, both finite (got " + format_number(opt.f_min_hz) +
+                                               " .. " + format_number(opt.f_max_hz) + " Hz)");
   if (!(opt.tolerance > 0 && opt.tolerance < 1))
     throw InputError::for_field("tolerance", "need 0 < TOL < 1 (got " + format_number(opt.tolerance) + ")");
 }

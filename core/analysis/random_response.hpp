@@ -51,7 +51,8 @@ struct RandomResponse {
 };
 
 // The options a caller chose, checked before any solve (the one check):
-// InputError::for_field "band_hz" unless 0 < f_min_hz < f_max_hz, both finite,
+// InputError::for_field "band_hz" unless kMinFrequencyHz <= f_min_hz < f_max_hz <=
+// kMaxFrequencyHz (frequency_grid.hpp),
 // or "tolerance" unless 0 < tolerance < 1.
 void check_random_response_options(const RandomResponseOptions& options);
 

@@ -23,11 +23,11 @@ constexpr double iso8608_n_max_cycle_per_m = 2.83;
 constexpr double gravel_coefficient_m3 = 4.4e-6;
 constexpr double gravel_waviness = 2.1;
 // What a road table may hold: wavelengths from 100 km to 0.1 mm, and PSDs up
-// to 1e3 m^3, 50 times ISO 8608 class H at the low end of its band (21 m^3 at
-// 0.011 cycle/m). Beyond these a value is a typing error, and 1e308 would
-// overflow the output PSDs.
+// to 1e10 m^3 (ISO 8608 class H extended to 1e-5 cycle/m is 2.6e7 m^3; a
+// synthetic white-velocity road reaches a few 1e4). Beyond these a value is a
+// typing error, and 1e308 overflows the output PSDs.
 constexpr double table_n_min_cycle_per_m = 1e-5, table_n_max_cycle_per_m = 1e4;
-constexpr double table_psd_max_m3 = 1e3;
+constexpr double table_psd_max_m3 = 1e10;
 }  // namespace
 
 RoadSpectrum RoadSpectrum::parse(const std::string& spec) {

@@ -279,6 +279,21 @@ TEST(CliImpedance, SubnormalSetValueIsRefusedNamingTheComponent) {
       "Pipe 'main_line': inertance rho l/A = inf from length = $L_main = 1e+306, diameter = 0.02");
 }
 
+// The backstop: every value in range, but Z = 2e308 (two valves of 1e308 in
+// series) overflows. Refused naming the file, the frequency and the port.
+TEST(CliImpedance, NonFiniteResultIsAnErrorNamingFrequencyAndPort) {
+  const std::string net = write_temp(
+      "huge_valves.json",
+      R"({"fluid": {"density": 870, "kinematic_viscosity": 3.2e-5, "bulk_modulus": 1.1e9}, "components": [)"
+      R"({"name": "a", "type": "Valve", "ports": {"a": "n", "b": "m"}, "params": {"loss_coefficient": 1e308}},)"
+      R"({"name": "b", "type": "Valve", "ports": {"a": "m", "b": "tank"}, "params": {"loss_coefficient": 1e308}}]})");
+  const std::string out = fresh_output("huge_valves_out.json");
+  const CliResult r = run_cli({"impedance", net, "--ports", "n", "--freq-hz", "1,2", "--json", out});
+  expect_input_error(r, "huge_valves.json: the result is not finite at f = 1 Hz: impedance Z(n, n) = inf");
+  EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(CliImpedance, SingularNetworkFailsNamingTheFileAndLeavesNoOutput) {
   const std::string net = singular_netlist();
   const std::string out = fresh_output("singular.json");

@@ -94,7 +94,7 @@ TEST(Volume, ParameterErrors) {
                  "0 <= entrained_air_fraction < 1"));
   EXPECT_TRUE(fails_with(volume(R"("volume":1e-3)", kOil + R"(,"air_polytropic_index":0.9)"),
                          "test.json: /fluid/air_polytropic_index: fluid: air_polytropic_index = 0.9 violates "
-                         "air_polytropic_index >= 1"));
+                         "1 <= air_polytropic_index <= 2"));
 }
 
 }  // namespace hydronet

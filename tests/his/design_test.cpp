@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -89,7 +90,7 @@ TEST(Design, AccumulatorRefusesWorkingPressureBelowPrecharge) {
   EXPECT_FALSE(error_of([] { accumulator_design(1e6, -3e-3, 1e6); }).empty());
   EXPECT_FALSE(error_of([] { accumulator_design(1e6, 3e-3, 1e6, 0.5); }).empty());
   // Not finite or subnormal: named by field, never a NaN capacity.
-  for (double bad : {std::nan(""), INFINITY, 1e-320}) {
+  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity(), 1e-320}) {
     EXPECT_NE(error_of([&] { accumulator_design(bad, 3e-3, 1e6); }).find("precharge_pressure = "),
               std::string::npos);
     EXPECT_NE(error_of([&] { accumulator_design(1e6, bad, 1e6); }).find("precharge_volume = "),

@@ -521,7 +521,7 @@ TEST(Vehicle, FileErrors) {
       vehicle_fails_with(vehicle(body + R"(,{"name":"b","kind":"beam","pitch_inertia":0,"dof":"beta"})"),
                          "bad.json: /bodies/1: body 'b': a beam needs \"pivot\""));
   EXPECT_TRUE(vehicle_fails_with(vehicle(R"({"name":"body","kind":"rigid","mass":-5,"dofs":{"heave":"z"}})"),
-                                 "mass = -5 violates mass >= 0"));
+                                 "mass = -5 violates 0 <= mass <= 1e+08"));
   EXPECT_TRUE(vehicle_fails_with(vehicle(R"({"name":"body","kind":"rigid","mas":5,"dofs":{"heave":"z"}})"),
                                  "bad.json: /bodies/0/mas: body 'body': unknown key 'mas'"));
   EXPECT_TRUE(vehicle_fails_with(vehicle(body, R"(,"struts":[])"

@@ -158,7 +158,7 @@ TEST(ResponseCli, BadInputsExitTwoAndWriteNothing) {
       // Numbers beyond the physical range used to print NaN with exit 0.
       {{"--speed-kmh", "1e308"}, "--speed-kmh: 1e+308: the speed must be 0.1 .. 1500 km/h"},
       {{"--road", "table:" + write_temp("huge_road.csv", "n_cycle_per_m,psd_m3\n0.01,1e308\n1,1e308\n")},
-       "huge_road.csv:2: psd_m3 = 1e+308 violates 0 <= psd_m3 <= 1000"},
+       "huge_road.csv:2: psd_m3 = 1e+308 violates 0 <= psd_m3 <= 1e+10"},
       {{"--road", "table:" + write_temp("far_road.csv", "0.01,1e-3\n1e308,1e-3\n")},
        "far_road.csv:2: n_cycle_per_m = 1e+308 violates 1e-05 <= n_cycle_per_m <= 10000"},
   };

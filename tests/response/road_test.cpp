@@ -118,7 +118,15 @@ TEST(RoadSpectrum, TableErrorsAreInputErrors) {
   const std::string one = write_temp("road/one_row.csv", "n,psd\n0.1,1e-4\n");
   EXPECT_TRUE(throws_input_error("table:" + one, "at least two rows"));
   const std::string negative = write_temp("road/negative.csv", "0.1,1e-4\n0.2,-1e-5\n");
-  EXPECT_TRUE(throws_input_error("table:" + negative, "psd >= 0"));
+  EXPECT_TRUE(throws_input_error("table:" + negative, ":2: psd_m3 = -1e-05 violates 0 <= psd_m3 <= 1e+10"));
+  // Values beyond any road used to give NaN responses.
+  const std::string huge = write_temp("road/huge.csv", "0.1,1e-4\n0.2,1e308\n");
+  EXPECT_TRUE(throws_input_error("table:" + huge, ":2: psd_m3 = 1e+308 violates 0 <= psd_m3 <= 1e+10"));
+  const std::string tiny = write_temp("road/tiny.csv", "0.1,1e-4\n0.2,1e-320\n");
+  EXPECT_TRUE(throws_input_error("table:" + tiny, "tiny.csv:2: "));  // subnormal, or not read as a number
+  const std::string far = write_temp("road/far.csv", "0.1,1e-4\n1e308,1e-4\n");
+  EXPECT_TRUE(throws_input_error("table:" + far,
+                                 ":2: n_cycle_per_m = 1e+308 violates 1e-05 <= n_cycle_per_m <= 10000"));
   const std::string garbage = write_temp("road/garbage.csv", "0.1,1e-4\nabc,def\n0.3,1e-5\n");
   EXPECT_TRUE(throws_input_error("table:" + garbage, ":2: expected 'n_cycle_per_m,psd_m3'"));
 }

@@ -762,7 +762,7 @@ TEST(SweepEvaluate, RejectsBadSpec) {
   EXPECT_THROW(SweepEvaluator(road, default_registry()), InputError);
   SweepSpec band = spec_of(quarter(), {});
   band.f_max_hz = 0.1;
-  EXPECT_TRUE(throws_field_error(make(band), "band_hz", {"0 < LOW < HIGH"}));
+  EXPECT_TRUE(throws_field_error(make(band), "band_hz", {"1e-06 <= LOW < HIGH <= 1e+09 Hz"}));
   SweepSpec slow = spec_of(quarter(), {});
   slow.speed_kmh = -5;
   EXPECT_TRUE(throws_field_error(make(slow), "speed_kmh", {"-5: the speed must be 0.1 .. 1500 km/h"}));
