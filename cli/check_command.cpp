@@ -19,8 +19,9 @@ struct CheckOptions {
 int run(const CheckOptions& o) {
   const Netlist nl = load_with_overrides(o.netlist, o.sets);
   const NetlistCheck c = check_netlist(nl, default_registry());
-  std::printf("%s: OK\n", o.netlist.c_str());
-  if (!c.description.empty()) std::printf("  %s\n", c.description.c_str());
+  // User text (file name, description, docs) without control characters.
+  std::printf("%s: OK\n", escape_text(o.netlist).c_str());
+  if (!c.description.empty()) std::printf("  %s\n", escape_text(c.description).c_str());
   std::printf("  components: %zu (", c.num_components);
   bool first = true;
   for (const auto& kv : c.components_by_type) {
@@ -36,9 +37,9 @@ int run(const CheckOptions& o) {
     for (const auto& kv : nl.parameters())
       std::printf("    %-16s = %-14s%s%s\n", kv.first.c_str(), format_number(kv.second.value).c_str(),
                   kv.second.overridden ? " (--set)" : "",
-                  kv.second.doc.empty() ? "" : ("  " + kv.second.doc).c_str());
+                  kv.second.doc.empty() ? "" : ("  " + escape_text(kv.second.doc)).c_str());
   }
-  for (const auto& note : c.notes) std::printf("  note: %s\n", note.c_str());
+  for (const auto& note : c.notes) std::printf("  note: %s\n", escape_text(note).c_str());
   return 0;
 }
 

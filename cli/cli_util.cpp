@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <cmath>
@@ -69,6 +70,40 @@ json parameters_json(const Netlist& nl) {
   json p = json::object();
   for (const auto& kv : nl.parameters()) p[kv.first] = kv.second.value;
   return p;
+}
+
+namespace {
+// What identifies the file a path names: device and inode when it exists,
+// else the absolute path with '.', '..' and links of its existing part resolved.
+struct FileIdentity {
+  bool device = false;  // a device or FIFO: written in place, never in conflict
+  std::string key;
+};
+FileIdentity file_identity(const std::string& path) {
+  namespace fs = std::filesystem;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    if (!S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) return {true, ""};
+    return {false, std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino)};
+  }
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  return {false, (ec ? fs::path(path).lexically_normal() : p).string()};
+}
+}  // namespace
+
+void check_distinct_outputs(const std::vector<OutputFile>& outputs) {
+  std::vector<std::pair<FileIdentity, const OutputFile*>> seen;
+  for (const OutputFile& o : outputs) {
+    if (o.path.empty() || o.path == "-") continue;
+    const FileIdentity id = file_identity(o.path);
+    if (id.device) continue;
+    for (const auto& [other_id, other] : seen)
+      if (other_id.key == id.key)
+        throw InputError(o.option + " " + o.path + ": the same file as " + other->option + " " + other->path +
+                         "; give each output its own file");
+    seen.emplace_back(id, &o);
+  }
 }
 
 // Writes every output, or none: when a later file cannot be written the

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <hydronet/base/diagnostics.hpp>
+#include <hydronet/base/json_io.hpp>
 #include <hydronet/network/ac_solver.hpp>
 #include <hydronet/network/netlist.hpp>
 #include <hydronet/vehicle/system.hpp>
@@ -36,6 +37,15 @@ Netlist load_with_overrides(const std::string& path, const std::vector<std::stri
 // segments > 0 overrides the lumped segments per distributed line.
 System load_system(const std::string& path, const std::vector<std::string>& sets, int segments = 0);
 nlohmann::json parameters_json(const Netlist& nl);
+// An output file and the option that names it ("--csv", "out.csv").
+struct OutputFile {
+  std::string option;
+  std::string path;
+};
+// InputError when two outputs name one file: the same path spelled differently
+// (./out, dir/../out) or a link to it (device and inode when it exists). Empty
+// paths, "-" and devices (/dev/null) are never in conflict. Called before any work.
+void check_distinct_outputs(const std::vector<OutputFile>& outputs);
 // Writes every output, or none: when a later file cannot be written the
 // earlier ones are removed again, so a failed run leaves no output behind.
 void write_outputs(const std::vector<std::pair<std::string, std::string>>& files);

@@ -186,7 +186,7 @@ int run(const DesignOptions& o, Rule rule) {
   const json out = rule == Rule::Accumulator ? run_accumulator(o, s)
                    : rule == Rule::Areas     ? run_areas(o, s)
                                              : run_roll_frequency(o, *sys);
-  if (!o.json_out.empty()) write_outputs({{o.json_out, out.dump() + "\n"}});
+  if (!o.json_out.empty()) write_outputs({{o.json_out, dump_json(out) + "\n"}});
   return 0;
 }
 

@@ -11,12 +11,15 @@
 #include <vector>
 
 #include <hydronet/base/diagnostics.hpp>
+#include <hydronet/base/json_io.hpp>
 #include <hydronet/version.hpp>
 #include "cli/subcommands.hpp"
 
 namespace hydronet::cli {
 
 int main_entry(int argc, char** argv, Distribution distribution) {
+  // SIGINT/SIGTERM/SIGHUP during a write remove its temporary (sweep sets its own while it evaluates).
+  install_temporary_cleanup();
   CLI::App app{"hydronet: lumped-parameter hydraulic networks in the frequency domain"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "hydronet " HYDRONET_VERSION_STRING);
@@ -70,7 +73,7 @@ int main_entry(int argc, char** argv, Distribution distribution) {
                           {"range", "--range"}});
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "hydronet: internal error: " << e.what() << "\n";
+    std::cerr << "hydronet: internal error: " << escape_text(e.what(), /*keep_newlines=*/true) << "\n";
     return 1;
   }
 }

@@ -30,6 +30,7 @@ void print_table(const FrfResult& r, const std::string& system) {
 }
 
 int run(const FrfOptions& o) {
+  check_distinct_outputs({{"--json", o.json_out}, {"--csv", o.csv_out}});
   const System sys = load_system(o.system, o.sets);
   const std::vector<double> freqs = frequencies(o.freq);
   const SystemModel model = sys.build(default_registry());
@@ -40,7 +41,7 @@ int run(const FrfOptions& o) {
   if (!o.json_out.empty()) {
     nlohmann::json out = to_json(r);
     out["system"] = o.system;
-    json_text = out.dump() + "\n";
+    json_text = dump_json(out) + "\n";
   }
   if (!o.csv_out.empty()) csv_text = to_csv(r);
   write_outputs({{o.json_out, json_text}, {o.csv_out, csv_text}});

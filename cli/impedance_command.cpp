@@ -32,6 +32,7 @@ void print_table(const ImpedanceResult& r, const std::string& netlist) {
 }
 
 int run(const ImpedanceOptions& o) {
+  check_distinct_outputs({{"--json", o.json_out}, {"--csv", o.csv_out}});
   const Netlist nl = load_with_overrides(o.netlist, o.sets);
   const std::vector<double> freqs = frequencies(o.freq);
   const Network net = nl.build(default_registry());
@@ -45,7 +46,7 @@ int run(const ImpedanceOptions& o) {
     out["netlist"] = o.netlist;
     out["parameters"] = parameters_json(nl);
     out["units"] = {{"frequencies_hz", "Hz"}, {"impedance", "Pa s m^-3"}};
-    json_text = out.dump() + "\n";
+    json_text = dump_json(out) + "\n";
   }
   if (!o.csv_out.empty()) csv_text = to_csv(r);
   write_outputs({{o.json_out, json_text}, {o.csv_out, csv_text}});

@@ -61,7 +61,7 @@ int run(const ModesOptions& o) {
     if (model.has_network()) out["lumped_segments"] = model.lumped_segments;
     out["dofs"] = model.vehicle.dofs;
     out["modes"] = modes_json(modes, model.vehicle.dofs, ModeDetail::Full);
-    write_outputs({{o.json_out, out.dump() + "\n"}});
+    write_outputs({{o.json_out, dump_json(out) + "\n"}});
   }
   return 0;
 }

@@ -21,12 +21,13 @@ struct RegressOptions {
 int run(const RegressOptions& o) {
   bool any_fail = false, any_stale = false;
   for (const auto& file : o.golden_files) {
-    std::printf("%s\n  %-38s %-10s %-7s %-34s %11s %10s  %s\n", file.c_str(), "case", "analysis", "status",
-                "quantity", "worst/allow", "rel. dev.", "where");
+    std::printf("%s\n  %-38s %-10s %-7s %-34s %11s %10s  %s\n", escape_text(file).c_str(), "case", "analysis",
+                "status", "quantity", "worst/allow", "rel. dev.", "where");
     const std::vector<CaseResult> results =
         o.update ? update_golden_file(file, default_registry()) : run_golden_file(file, default_registry());
     for (const CaseResult& r : results) {
-      const std::string label = r.name.size() > 38 ? r.name.substr(0, 35) + "..." : r.name;
+      const std::string name = escape_text(r.name);  // user text: no control characters
+      const std::string label = name.size() > 38 ? name.substr(0, 35) + "..." : name;
       std::string status = !r.error.empty() ? "ERROR" : r.pass ? "pass" : "FAIL";
       if (o.update)
         status = "updated";

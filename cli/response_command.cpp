@@ -182,7 +182,7 @@ std::string response_json(const ResponseOptions& o, const std::vector<Run>& runs
     out["rms"] = systems[0]["rms"];
     out["modes"] = systems[0]["modes"];
   }
-  return out.dump(1) + "\n";
+  return dump_json(out, 1) + "\n";
 }
 
 // One row per system and frequency (the grids may differ after refinement).
@@ -208,14 +208,15 @@ std::string psd_csv(const std::vector<Run>& runs) {
 
 int run(const ResponseOptions& o) {
   validate(o);
-  std::vector<Run> runs{run_one(o.system, o.sets, o)};
-  if (!o.compare.empty()) runs.push_back(run_one(o.compare, o.sets, o));
-  print_tables(o, runs);
-  // Outputs, all built before any is written.
   const std::string csv_path = !o.csv_psd.empty() ? o.csv_psd
                                : !o.plot_dir.empty()
                                    ? (std::filesystem::path(o.plot_dir) / "psd.csv").string()
                                    : "";
+  check_distinct_outputs({{"--json", o.json_out}, {o.csv_psd.empty() ? "--plot" : "--csv-psd", csv_path}});
+  std::vector<Run> runs{run_one(o.system, o.sets, o)};
+  if (!o.compare.empty()) runs.push_back(run_one(o.compare, o.sets, o));
+  print_tables(o, runs);
+  // Outputs, all built before any is written.
   const std::string json_text = o.json_out.empty() ? "" : response_json(o, runs);
   const std::string csv_text = csv_path.empty() ? "" : psd_csv(runs);
   if (!o.plot_dir.empty()) make_output_dir(o.plot_dir, "--plot");

@@ -89,7 +89,7 @@ int run(const StiffnessOptions& o) {
     out["results"] = to_json(res);
     out["incompressible_limit"] = to_json(lim.numeric);
     if (lim.closed_form) out["paper_closed_form"] = to_json(*lim.closed_form);
-    write_outputs({{o.json_out, out.dump() + "\n"}});
+    write_outputs({{o.json_out, dump_json(out) + "\n"}});
   }
   return 0;
 }

@@ -47,6 +47,7 @@ extern "C" void on_signal(int sig) {
   // A second Ctrl-C ends the process at once; one that follows the first within
   // 0.5 s is the same interrupt (`timeout` signals the process and its group).
   if (now - g_first_signal_ns > 500000000LL) {
+    remove_live_temporaries();
     std::signal(sig, SIG_DFL);
     std::raise(sig);
   }
@@ -272,15 +273,22 @@ void print_selection(const SweepResult& r) {
   }
 }
 
+// The files of the output options (and the checkpoint), checked before any work.
+void check_outputs(const OutputOptions& o, const std::string& checkpoint = "") {
+  const std::string json_path = !o.json.empty() || o.plot_dir.empty()
+                                    ? o.json
+                                    : (std::filesystem::path(o.plot_dir) / "sweep.json").string();
+  check_distinct_outputs(
+      {{o.json.empty() ? "--plot" : "--json", json_path}, {"--csv", o.csv}, {"--checkpoint", checkpoint}});
+}
+
 // JSON, CSV and plots: all or nothing (a failed plot leaves no result behind).
 void write_result(const SweepResult& r, const OutputOptions& o) {
   std::string json_path = o.json;
   if (json_path.empty() && !o.plot_dir.empty())
     json_path = (std::filesystem::path(o.plot_dir) / "sweep.json").string();
   if (!o.plot_dir.empty()) make_output_dir(o.plot_dir, "--plot");
-  const std::string text =
-      json_path.empty() ? ""
-                        : r.to_json().dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  const std::string text = json_path.empty() ? "" : dump_json(r.to_json(), 1) + "\n";
   write_outputs({{json_path, text}, {o.csv, o.csv.empty() ? "" : r.to_csv()}});
   if (o.plot_dir.empty()) return;
   try {
@@ -370,6 +378,7 @@ int run_sweep(const SweepCommandOptions& o, bool speed_given, const Distribution
   ro.distribution = dist;
   ro.resume = o.resume;
   ro.checkpoint = checkpoint_name(o);
+  check_outputs(o.out, ro.checkpoint);
   if (o.resume && ro.checkpoint.empty())
     throw InputError("--resume: give --json, --csv or --checkpoint so that the checkpoint has a name");
   ro.cancel = &g_interrupted;
@@ -427,6 +436,7 @@ int run_sweep(const SweepCommandOptions& o, bool speed_given, const Distribution
 }
 
 int run_merge(const MergeOptions& o) {
+  check_outputs(o.out);
   std::vector<SweepResult> shards;
   for (const auto& f : o.inputs) shards.push_back(SweepResult::from_json(read_json_file(f), f));
   SweepResult merged = merge_sweep_results(shards, o.inputs);
@@ -434,6 +444,7 @@ int run_merge(const MergeOptions& o) {
 }
 
 int run_select(const SelectOptions& o) {
+  check_outputs(o.out);
   SweepResult r = SweepResult::from_json(read_json_file(o.input), o.input);
   if (r.shard.count > 1)
     throw InputError(o.input + ": a shard holds part of the sweep; merge the shards first (hydronet merge)");

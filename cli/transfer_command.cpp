@@ -40,7 +40,7 @@ int run(const TransferOptions& o) {
     nlohmann::json out = to_json(r);
     out["netlist"] = o.netlist;
     out["parameters"] = parameters_json(nl);
-    write_file_atomic(o.json_out, out.dump() + "\n");
+    write_file_atomic(o.json_out, dump_json(out) + "\n");
   }
   return 0;
 }

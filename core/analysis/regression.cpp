@@ -76,6 +76,15 @@ double frequency_ratio(double a, double b, const Tolerance& t) {
 
 namespace {
 
+// A number of a result; null (NaN written as JSON) reads as NaN, which never passes.
+double num(const json& j) {
+  return j.is_number() ? j.get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+std::complex<double> cnum(const json& j) {
+  return j.is_array() && j.size() == 2 ? std::complex<double>(num(j[0]), num(j[1]))
+                                       : std::complex<double>(num(json()), 0.0);
+}
+
 std::vector<std::string> string_list(const json& j, const std::string& where) {
   std::vector<std::string> out;
   if (!j.is_array()) throw InputError(where + ": expected an array of strings");
@@ -199,15 +208,19 @@ void compare_impedance(const json& exp, const json& act, Comparison& c) {
   const auto& ef = exp.at("frequencies_hz");
   const auto& af = act.at("frequencies_hz");
   if (ef != af) c.shape_fail("frequencies_hz", "the frequency list differs");
-  const auto ports = exp.at("ports");
+  const auto& ports = exp.at("ports");
+  if (ports != act.at("ports")) return c.shape_fail("ports", "the port list differs");
   const Tolerance t = c.tolerance("impedance");
-  for (std::size_t k = 0; k < std::min(ef.size(), af.size()); ++k)
+  const auto& ez = exp.at("impedance");
+  const auto& az = act.at("impedance");
+  const std::size_t n = std::min({ef.size(), af.size(), ez.size(), az.size()});
+  for (std::size_t k = 0; k < n; ++k)
     for (std::size_t i = 0; i < ports.size(); ++i)
       for (std::size_t j = 0; j < ports.size(); ++j) {
-        const auto a = complex_from_json(act["impedance"][k][i][j]);
-        const auto b = complex_from_json(exp["impedance"][k][i][j]);
+        const auto a = cnum(az[k][i][j]);
+        const auto b = cnum(ez[k][i][j]);
         c.note("impedance", deviation_ratio(a, b, t), std::abs(a - b) / std::abs(b),
-               "f = " + fmt(ef[k].get<double>()) + " Hz, Z(" + ports[i].get<std::string>() + "," +
+               "f = " + fmt(num(ef[k])) + " Hz, Z(" + ports[i].get<std::string>() + "," +
                    ports[j].get<std::string>() + ")");
       }
   if (exp.contains("peaks_hz")) {
@@ -217,8 +230,8 @@ void compare_impedance(const json& exp, const json& act, Comparison& c) {
     if (ep.size() != ap.size())
       c.shape_fail("peaks_hz", std::to_string(ap.size()) + " peaks, expected " + std::to_string(ep.size()));
     for (std::size_t k = 0; k < std::min(ep.size(), ap.size()); ++k)
-      c.note("peaks_hz", frequency_ratio(ap[k], ep[k], tp), relerr(ap[k], ep[k]),
-             "peak " + std::to_string(k + 1) + " at " + fmt(ep[k].get<double>()) + " Hz");
+      c.note("peaks_hz", frequency_ratio(num(ap[k]), num(ep[k]), tp), relerr(num(ap[k]), num(ep[k])),
+             "peak " + std::to_string(k + 1) + " at " + fmt(num(ep[k])) + " Hz");
   }
 }
 
@@ -252,12 +265,13 @@ void compare_modes(const json& exp, const json& act, Comparison& c) {
   const Tolerance t = c.tolerance("modes");
   for (std::size_t k = 0; k < std::min(em.size(), am.size()); ++k) {
     const std::string w = "mode " + std::to_string(k + 1) + " (" + em[k]["dominant_dof"].get<std::string>() +
-                          ", " + fmt(em[k]["frequency_hz"].get<double>()) + " Hz)";
-    c.note("frequency_hz", frequency_ratio(am[k]["frequency_hz"], em[k]["frequency_hz"], t),
-           relerr(am[k]["frequency_hz"], em[k]["frequency_hz"]), w);
-    const double da = am[k]["damping_ratio"], de = em[k]["damping_ratio"];
-    const double dr =
-        !std::isfinite(da) ? INFINITY : (std::abs(da - de) == 0 ? 0 : std::abs(da - de) / t.damping_absolute);
+                          ", " + fmt(num(em[k]["frequency_hz"])) + " Hz)";
+    const double fa = num(am[k]["frequency_hz"]), fe = num(em[k]["frequency_hz"]);
+    c.note("frequency_hz", frequency_ratio(fa, fe, t), relerr(fa, fe), w);
+    const double da = num(am[k]["damping_ratio"]), de = num(em[k]["damping_ratio"]);
+    const double dr = !std::isfinite(da) || !std::isfinite(de)
+                          ? INFINITY
+                          : (std::abs(da - de) == 0 ? 0 : std::abs(da - de) / t.damping_absolute);
     c.note("damping_ratio", dr, std::abs(da - de), w);
     c.note("dominant_dof", am[k]["dominant_dof"] == em[k]["dominant_dof"] ? 0.0 : INFINITY, 0,
            w + ": now " + am[k]["dominant_dof"].get<std::string>());
@@ -281,19 +295,23 @@ void compare_stiffness(const json& exp, const json& act, Comparison& c) {
       for (const char* kind : {"stiffness", "damping"}) {
         if (!er[k].contains(part)) continue;
         const std::string q = std::string(part) + "." + kind;
+        if (!ar[k].contains(part)) {
+          c.shape_fail(q, "no longer computed");
+          continue;
+        }
+        // check_expected made the matrices the same shape as the computed ones.
         const json& e = er[k][part][kind];
-        const json& a = ar[k].at(part).at(kind);
+        const json& a = ar[k][part][kind];
         // Entries that vanish by symmetry are judged against the matrix's largest entry.
         double scale = 0;
         for (const auto& row : e)
-          for (const auto& x : row) scale = std::max(scale, std::abs(x.get<double>()));
+          for (const auto& x : row) scale = std::max(scale, std::abs(num(x)));
         Tolerance t = c.tolerance(q);
         t.zero_floor = std::max(t.zero_floor, 1e-9 * scale);
         for (std::size_t i = 0; i < e.size(); ++i)
           for (std::size_t j = 0; j < e[i].size(); ++j)
-            c.note(q, deviation_ratio(a[i][j].get<double>(), e[i][j].get<double>(), t),
-                   relerr(a[i][j], e[i][j]),
-                   "f = " + fmt(exp["frequencies_hz"][k].get<double>()) + " Hz, (" + std::to_string(i) + "," +
+            c.note(q, deviation_ratio(num(a[i][j]), num(e[i][j]), t), relerr(num(a[i][j]), num(e[i][j])),
+                   "f = " + fmt(num(act["frequencies_hz"][k])) + " Hz, (" + std::to_string(i) + "," +
                        std::to_string(j) + ")");
       }
 }
@@ -320,25 +338,58 @@ void compare_response(const json& exp, const json& act, Comparison& c) {
     // Families (rms.sws.fl, rms.sws.fr, ...) are reported as one quantity.
     const auto dot = it.key().find('.');
     const std::string family = dot == std::string::npos ? q : "rms." + it.key().substr(0, dot);
-    c.note(family, deviation_ratio(a[it.key()].get<double>(), it->get<double>(), c.tolerance(q)),
-           relerr(a[it.key()], *it), dot == std::string::npos ? "" : it.key().substr(dot + 1));
+    c.note(family, deviation_ratio(num(a[it.key()]), num(*it), c.tolerance(q)),
+           relerr(num(a[it.key()]), num(*it)), dot == std::string::npos ? "" : it.key().substr(dot + 1));
   }
 }
 
 // The analyses a golden case can run: name -> computation, comparison and
 // the kind of input file. The one place that chooses an analysis by name.
+// An option of a case and the JSON type it must have ("ports": an array).
+struct OptionSpec {
+  const char* key;
+  JsonType type;
+};
+
 struct Analysis {
   const char* name;
   bool netlist_input;  // the input is a netlist (else a system or vehicle file)
   json (*compute)(const CaseInput&);
   void (*compare)(const json& expected, const json& actual, Comparison&);
+  std::vector<OptionSpec> options;
 };
 
 const Analysis kAnalyses[] = {
-    {"impedance", true, compute_impedance, compare_impedance},
-    {"modes", false, compute_modes_case, compare_modes},
-    {"stiffness", false, compute_stiffness_case, compare_stiffness},
-    {"response", false, compute_response_case, compare_response},
+    {"impedance",
+     true,
+     compute_impedance,
+     compare_impedance,
+     {{"ports", JsonType::array},
+      {"freq_hz", JsonType::array},
+      {"sweep_hz", JsonType::string},
+      {"peaks", JsonType::boolean},
+      {"set", JsonType::object}}},
+    {"modes",
+     false,
+     compute_modes_case,
+     compare_modes,
+     {{"undamped", JsonType::boolean},
+      {"segments", JsonType::integer},
+      {"max_frequency_hz", JsonType::number},
+      {"set", JsonType::object}}},
+    {"stiffness",
+     false,
+     compute_stiffness_case,
+     compare_stiffness,
+     {{"freq_hz", JsonType::array}, {"sweep_hz", JsonType::string}, {"set", JsonType::object}}},
+    {"response",
+     false,
+     compute_response_case,
+     compare_response,
+     {{"road", JsonType::string},
+      {"coherence", JsonType::string},
+      {"speed_kmh", JsonType::number},
+      {"set", JsonType::object}}},
 };
 
 std::string analysis_names() {
@@ -354,6 +405,116 @@ const Analysis& find_analysis(const std::string& name, const std::string& where)
   for (const Analysis& a : kAnalyses)
     if (name == a.name) return a;
   throw InputError(where + "/analysis: '" + name + "' must be " + analysis_names());
+}
+
+const std::vector<std::string> kCaseKeys{"name",    "analysis",  "input",
+                                         "options", "tolerance", "tolerance_by_quantity",
+                                         "why",     "expected",  "inputs_sha256"};
+
+// The golden file's own structure of case `ptr` (keys, types, the analysis and
+// its options), checked before any case runs: a malformed golden file is an
+// input error (exit 2), not a failed case.
+void check_case(const json& c, const std::string& file, const std::string& ptr, Diagnostics& d) {
+  if (!check_type(c, JsonType::object, file, ptr, d, "a case")) return;
+  check_keys(c, kCaseKeys, file, ptr, "", d, "a case");
+  const auto optional = [&](const char* key, JsonType t) {
+    return c.contains(key) && check_type(c[key], t, file, ptr + "/" + key, d, key);
+  };
+  (void)optional("name", JsonType::string);
+  (void)optional("why", JsonType::string);
+  (void)optional("expected", JsonType::object);
+  if (!c.contains("input"))
+    d.error(file, ptr, "", "a case needs \"input\" (a file, relative to the golden file)");
+  else
+    (void)optional("input", JsonType::string);
+  const Analysis* analysis = nullptr;
+  if (!c.contains("analysis")) {
+    d.error(file, ptr, "", "a case needs \"analysis\" (" + analysis_names() + ")");
+  } else if (optional("analysis", JsonType::string)) {
+    try {
+      analysis = &find_analysis(c["analysis"].get<std::string>(), file + ": " + ptr);
+    } catch (const InputError& e) {
+      d.error("", "", "", e.what());
+    }
+  }
+  if (optional("options", JsonType::object) && analysis != nullptr) {
+    const json& o = c["options"];
+    const std::string op = ptr + "/options";
+    std::vector<std::string> keys;
+    for (const OptionSpec& s : analysis->options) keys.push_back(s.key);
+    check_keys(o, keys, file, op, "", d, std::string("the options of ") + analysis->name);
+    for (const OptionSpec& s : analysis->options) {
+      if (!o.contains(s.key) || !check_type(o[s.key], s.type, file, op + "/" + s.key, d, s.key)) continue;
+      const json& v = o[s.key];
+      const std::string vp = op + "/" + s.key;
+      for (std::size_t k = 0; v.is_array() && k < v.size(); ++k)
+        (void)check_type(v[k], std::string(s.key) == "ports" ? JsonType::string : JsonType::number, file,
+                         vp + "/" + std::to_string(k), d, std::string("an entry of ") + s.key);
+      for (auto it = v.begin(); v.is_object() && it != v.end(); ++it)
+        (void)check_type(*it, JsonType::number, file, vp + "/" + json_pointer_escape(it.key()), d,
+                         "an override");
+    }
+  }
+  try {
+    if (c.contains("tolerance"))
+      (void)Tolerance::read(c["tolerance"], Tolerance{}, file + ": " + ptr + "/tolerance");
+  } catch (const InputError& e) {
+    d.error("", "", "", e.what());
+  }
+  if (optional("tolerance_by_quantity", JsonType::object))
+    for (auto it = c["tolerance_by_quantity"].begin(); it != c["tolerance_by_quantity"].end(); ++it) try {
+        (void)Tolerance::read(*it, Tolerance{},
+                              file + ": " + ptr + "/tolerance_by_quantity/" + json_pointer_escape(it.key()));
+      } catch (const InputError& e) {
+        d.error("", "", "", e.what());
+      }
+  if (optional("inputs_sha256", JsonType::object))
+    for (auto it = c["inputs_sha256"].begin(); it != c["inputs_sha256"].end(); ++it)
+      (void)check_type(*it, JsonType::string, file, ptr + "/inputs_sha256/" + json_pointer_escape(it.key()),
+                       d, "a hash");
+}
+
+// "a number", "an array", ... of a result value (null is a number: NaN).
+std::string result_kind(const json& j) {
+  if (j.is_number() || j.is_null()) return "a number";
+  if (j.is_string()) return "a string";
+  if (j.is_boolean()) return "true or false";
+  return j.is_array() ? "an array" : "an object";
+}
+
+// The expected values `e` (at `ptr`) have the shape of the computed `a`, so
+// that the comparison can read them: the same kind everywhere, matrices and
+// pairs of the same size (only the lists at the top, such as the frequencies
+// or the modes, may differ in length: the comparison reports that), every
+// computed key present except new quantities (keys of "rms") and "peaks_hz".
+void check_expected(const json& e, const json& a, const std::string& file, const std::string& ptr, int depth,
+                    Diagnostics& d) {
+  if (d.size() >= 20) return;  // enough to see that the block is broken
+  const std::string fix = " (rewrite the expected values by updating the golden file)";
+  if (result_kind(e) != result_kind(a)) {
+    d.error(file, ptr, "", "expected values: must be " + result_kind(a) + ", got " + show_json(e) + fix);
+    return;
+  }
+  if (a.is_array()) {
+    if (depth > 1 && e.size() != a.size()) {
+      d.error(file, ptr, "",
+              "expected values: " + std::to_string(e.size()) + " entries where the case computes " +
+                  std::to_string(a.size()) + fix);
+      return;
+    }
+    for (std::size_t k = 0; k < std::min(e.size(), a.size()); ++k)
+      check_expected(e[k], a[k], file, ptr + "/" + std::to_string(k), depth + 1, d);
+  } else if (a.is_object()) {
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      const std::string kp = ptr + "/" + json_pointer_escape(it.key());
+      if (e.contains(it.key()))
+        check_expected(e[it.key()], *it, file, kp, depth + 1, d);
+      else if (depth != 1 && !(depth == 0 && it.key() == "peaks_hz"))
+        d.error(file, kp, "", "expected values: missing" + fix);
+    }
+    if (depth == 0 && e.contains("peaks_hz") && !a.contains("peaks_hz"))
+      check_expected(e["peaks_hz"], json::array(), file, ptr + "/peaks_hz", 1, d);
+  }
 }
 
 std::vector<std::string> input_files(const json& c, const std::string& base_dir, const std::string& where) {
@@ -400,9 +561,13 @@ std::vector<CaseResult> process(const std::string& path, const Registry& registr
     throw InputError(path +
                      ": a golden file needs \"cases\": [{name, analysis, input, options, tolerance, "
                      "expected, inputs_sha256}]");
-  for (auto it = doc.begin(); it != doc.end(); ++it)
-    if (it.key() != "description" && it.key() != "cases" && it.key() != "$schema")
-      throw InputError(path + ": /" + it.key() + ": unknown key; allowed: description, cases");
+  Diagnostics malformed;  // problems of the golden file itself: exit 2, not a failed case
+  check_keys(doc, {"$schema", "description", "cases"}, path, "", "", malformed, "a golden file");
+  if (doc.contains("description"))
+    (void)check_type(doc["description"], JsonType::string, path, "/description", malformed, "description");
+  for (std::size_t i = 0; i < doc["cases"].size(); ++i)
+    check_case(doc["cases"][i], path, "/cases/" + std::to_string(i), malformed);
+  malformed.throw_if_any();
   const std::string base = fs::path(path).parent_path().string();
   std::vector<CaseResult> results;
   for (std::size_t i = 0; i < doc["cases"].size(); ++i) {
@@ -412,16 +577,6 @@ std::vector<CaseResult> process(const std::string& path, const Registry& registr
     r.file = path;
     r.name = c.value("name", "#" + std::to_string(i));
     r.analysis = c.value("analysis", "");
-    for (auto it = c.begin(); c.is_object() && it != c.end(); ++it) {
-      static const std::vector<std::string> keys{"name",    "analysis",  "input",
-                                                 "options", "tolerance", "tolerance_by_quantity",
-                                                 "why",     "expected",  "inputs_sha256"};
-      if (std::find(keys.begin(), keys.end(), it.key()) == keys.end())
-        throw InputError(where + "/" + it.key() + ": unknown key" + did_you_mean(it.key(), keys) +
-                         "; allowed: " + join(keys));
-    }
-    // An unknown analysis is a malformed golden file (exit 2), not a failed case.
-    if (!r.analysis.empty()) (void)find_analysis(r.analysis, where);
     try {
       const Tolerance tol = Tolerance::read(c.value("tolerance", json()), Tolerance{}, where + "/tolerance");
       const json per = c.value("tolerance_by_quantity", json::object());
@@ -436,7 +591,11 @@ std::vector<CaseResult> process(const std::string& path, const Registry& registr
         if (!hashes.count(it.key())) r.changed_inputs.push_back(it.key() + " (no longer read)");
       r.stale = !r.changed_inputs.empty();
       if (c.contains("expected")) {
-        r.quantities = compare_case(r.analysis, c["expected"], actual, tol, per);
+        // Updating replaces malformed values; otherwise they are an error of the file.
+        Diagnostics shape;
+        check_expected(c["expected"], actual, path, "/cases/" + std::to_string(i) + "/expected", 0, shape);
+        if (!update) malformed.append(shape);
+        if (shape.empty()) r.quantities = compare_case(r.analysis, c["expected"], actual, tol, per);
       } else if (!update) {
         throw InputError(where + ": no \"expected\" values yet; write them by updating the golden file");
       }
@@ -450,14 +609,14 @@ std::vector<CaseResult> process(const std::string& path, const Registry& registr
       r.pass = false;
       r.error = e.what();
     } catch (const nlohmann::json::exception& e) {
-      if (update) throw InputError(where + ": malformed expected values: " + e.what());
-      r.pass = false;
-      r.error =
-          where + ": malformed expected values (" + e.what() + "); rewrite them by updating the golden file";
+      // check_expected leaves none; a malformed golden file all the same.
+      throw InputError(where + ": malformed expected values (" + e.what() +
+                       "); rewrite them by updating the golden file");
     }
     results.push_back(r);
   }
-  if (update) write_file_atomic(path, doc.dump(1) + "\n");
+  malformed.throw_if_any();
+  if (update) write_file_atomic(path, dump_json(doc, 1) + "\n");
   return results;
 }
 

@@ -9,13 +9,88 @@
 
 namespace hydronet {
 
+namespace {
+
+// Length of the valid UTF-8 sequence at s[i] (1 to 4), or 0 when it is not one.
+std::size_t utf8_length(const std::string& s, std::size_t i) {
+  const auto at = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = at(i);
+  if (c < 0x80) return 1;
+  std::size_t n = 0;
+  unsigned char lo = 0x80, hi = 0xBF;  // range of the second byte
+  if (c >= 0xC2 && c <= 0xDF) {
+    n = 2;
+  } else if (c >= 0xE0 && c <= 0xEF) {
+    n = 3;
+    if (c == 0xE0) lo = 0xA0;  // no overlong forms
+    if (c == 0xED) hi = 0x9F;  // no surrogates
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    n = 4;
+    if (c == 0xF0) lo = 0x90;
+    if (c == 0xF4) hi = 0x8F;  // not above U+10FFFF
+  } else {
+    return 0;
+  }
+  if (i + n > s.size()) return 0;
+  if (at(i + 1) < lo || at(i + 1) > hi) return 0;
+  for (std::size_t k = 2; k < n; ++k)
+    if (at(i + k) < 0x80 || at(i + k) > 0xBF) return 0;
+  return n;
+}
+
+void append_hex(std::string& out, unsigned char c) {
+  static const char digits[] = "0123456789ABCDEF";
+  out += "\\x";
+  out += digits[c >> 4];
+  out += digits[c & 0xF];
+}
+
+std::string escape(const std::string& text, bool controls, bool keep_newlines) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const std::size_t n = utf8_length(text, i);
+    if (n == 0) {
+      append_hex(out, c);
+      ++i;
+      continue;
+    }
+    // C0 controls, DEL, and the C1 controls U+0080..U+009F (0xC2 0x80..0x9F).
+    const bool control = n == 1 ? (c < 0x20 || c == 0x7F)
+                                : n == 2 && c == 0xC2 && static_cast<unsigned char>(text[i + 1]) < 0xA0;
+    if (controls && control && !(keep_newlines && c == '\n')) {
+      if (c == '\n')
+        out += "\\n";
+      else if (c == '\r')
+        out += "\\r";
+      else if (c == '\t')
+        out += "\\t";
+      else
+        for (std::size_t k = 0; k < n; ++k) append_hex(out, static_cast<unsigned char>(text[i + k]));
+    } else {
+      out.append(text, i, n);
+    }
+    i += n;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string escape_text(const std::string& text, bool keep_newlines) {
+  return escape(text, true, keep_newlines);
+}
+
+std::string valid_utf8(const std::string& text) { return escape(text, false, false); }
+
 std::string Diagnostic::str() const {
   std::string out;
   if (!file.empty()) out += file + ": ";
   if (!pointer.empty()) out += pointer + ": ";
   if (!component.empty()) out += component + ": ";
   out += message;
-  return out;
+  return escape_text(out);
 }
 
 void Diagnostics::error(std::string file, std::string pointer, std::string component, std::string message) {
@@ -41,8 +116,10 @@ void Diagnostics::throw_if_any() const {
 
 InputError::InputError(const Diagnostics& d) : std::runtime_error(d.str()), diags_(d.items()) {}
 
+// A single message may hold the lines of another error it wraps: '\n' is kept.
 InputError::InputError(const std::string& single_message)
-    : std::runtime_error(single_message), diags_{{"", "", "", single_message}} {}
+    : std::runtime_error(escape_text(single_message, /*keep_newlines=*/true)),
+      diags_{{"", "", "", single_message}} {}
 
 InputError InputError::for_field(std::string field, const std::string& message) {
   InputError e(message);

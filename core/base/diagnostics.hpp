@@ -58,6 +58,17 @@ class InputError : public std::runtime_error {
   std::string field_;
 };
 
+// User text (a key, a name, a file name) as every message shows it: control
+// characters as \n, \r, \t or \xNN (NUL, ESC, C1 controls), and each byte of
+// invalid UTF-8 as \xNN, so a message never ends early at a NUL, never sends a
+// terminal escape sequence and is always valid UTF-8. Backslashes are kept, so
+// escaping an escaped text changes nothing (messages are wrapped again).
+// keep_newlines leaves '\n' (a message of several lines; JSON strings).
+// Diagnostic::str() and InputError apply it to every message.
+std::string escape_text(const std::string& text, bool keep_newlines = false);
+// Only the invalid UTF-8 bytes of `text` as \xNN (for JSON output).
+std::string valid_utf8(const std::string& text);
+
 // Formats a double the way messages show values: shortest round-trip form.
 std::string format_number(double v);
 

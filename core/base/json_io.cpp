@@ -1,10 +1,13 @@
 #include <hydronet/base/json_io.hpp>
 
 #include <fcntl.h>
+#include <limits.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -32,6 +35,76 @@ std::string json_pointer_escape(const std::string& key) {
 std::string show_json(const nlohmann::json& v) {
   std::string s = v.dump();
   return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+}
+
+namespace {
+// A copy of `v` with every string and key made valid UTF-8 (valid_utf8).
+nlohmann::json utf8_copy(const nlohmann::json& v) {
+  if (v.is_string()) return valid_utf8(v.get_ref<const std::string&>());
+  if (v.is_array()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& x : v) out.push_back(utf8_copy(x));
+    return out;
+  }
+  if (v.is_object()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (auto it = v.begin(); it != v.end(); ++it) out[valid_utf8(it.key())] = utf8_copy(it.value());
+    return out;
+  }
+  return v;
+}
+}  // namespace
+
+std::string dump_json(const nlohmann::json& v, int indent) {
+  try {
+    return v.dump(indent);
+  } catch (const nlohmann::json::type_error& e) {
+    if (e.id != 316) throw;  // 316: invalid UTF-8; rare, so the copy is made only then
+    return utf8_copy(v).dump(indent);
+  }
+}
+
+std::string json_type_name(JsonType t) {
+  switch (t) {
+    case JsonType::string:
+      return "a string";
+    case JsonType::number:
+      return "a number";
+    case JsonType::integer:
+      return "an integer";
+    case JsonType::boolean:
+      return "true or false";
+    case JsonType::array:
+      return "an array";
+    case JsonType::object:
+      return "an object";
+  }
+  return "";
+}
+
+bool has_type(const nlohmann::json& v, JsonType t) {
+  switch (t) {
+    case JsonType::string:
+      return v.is_string();
+    case JsonType::number:
+      return v.is_number();
+    case JsonType::integer:
+      return v.is_number_integer();
+    case JsonType::boolean:
+      return v.is_boolean();
+    case JsonType::array:
+      return v.is_array();
+    case JsonType::object:
+      return v.is_object();
+  }
+  return false;
+}
+
+bool check_type(const nlohmann::json& v, JsonType t, const std::string& file, const std::string& pointer,
+                Diagnostics& d, const std::string& what) {
+  if (has_type(v, t)) return true;
+  d.error(file, pointer, "", what + " must be " + json_type_name(t) + ", got " + show_json(v));
+  return false;
 }
 
 void check_keys(const nlohmann::json& obj, const std::vector<std::string>& allowed, const std::string& file,
@@ -237,6 +310,53 @@ std::string cannot_write(const std::string& path) {
   return path + ": cannot write file (" + std::strerror(errno) + ")";
 }
 
+// Live temporaries, readable from a signal handler: a fixed table of slots
+// (free -> claimed while the name is copied -> live), no allocation, lock-free atomics.
+constexpr int kSlots = 16;
+enum : int { kFree = 0, kClaimed = 1, kLive = 2 };
+std::atomic<int> g_state[kSlots];
+char g_name[kSlots][PATH_MAX];
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs lock-free atomics");
+
+int register_temporary(const std::string& name) {
+  if (name.size() >= PATH_MAX) return -1;
+  for (int i = 0; i < kSlots; ++i) {
+    int expected = kFree;
+    if (g_state[i].compare_exchange_strong(expected, kClaimed)) {
+      std::memcpy(g_name[i], name.c_str(), name.size() + 1);
+      g_state[i] = kLive;
+      return i;
+    }
+  }
+  return -1;  // more concurrent writes than slots: that temporary is not covered
+}
+
+void unregister_temporary(int slot) {
+  if (slot >= 0) g_state[slot] = kFree;
+}
+
+extern "C" void on_fatal_signal(int sig) {
+  remove_live_temporaries();
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
+// SIGINT and SIGTERM blocked while a temporary is created and registered, so
+// that no signal finds it created but not yet in the registry.
+class BlockTerminatingSignals {
+ public:
+  BlockTerminatingSignals() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&set, sig);
+    ::pthread_sigmask(SIG_BLOCK, &set, &old_);
+  }
+  ~BlockTerminatingSignals() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+
+ private:
+  sigset_t old_;
+};
+
 // The file a path finally names: symbolic links followed (a link's target is
 // replaced, never the link itself).
 std::string resolve_links(const std::string& path) {
@@ -252,6 +372,22 @@ std::string resolve_links(const std::string& path) {
 }
 
 }  // namespace
+
+void remove_live_temporaries() {
+  for (int i = 0; i < kSlots; ++i)
+    if (g_state[i].load() == kLive) ::unlink(g_name[i]);
+}
+
+void install_temporary_cleanup() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction old {};
+    if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler == SIG_IGN) continue;  // nohup
+    struct sigaction sa {};
+    sa.sa_handler = on_fatal_signal;
+    sigemptyset(&sa.sa_mask);
+    ::sigaction(sig, &sa, nullptr);
+  }
+}
 
 void write_file_atomic(const std::string& path, const std::string& contents) {
   if (path == "-") {  // standard output
@@ -282,8 +418,17 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
   const fs::path tp = target;
   const std::string dir = tp.has_parent_path() ? tp.parent_path().string() : ".";
   std::string tmp = dir + "/." + tp.filename().string() + ".hydronet-XXXXXX";
-  const int fd = ::mkstemp(tmp.data());
+  int fd = -1, slot = -1;
+  {
+    const BlockTerminatingSignals blocked;
+    fd = ::mkstemp(tmp.data());
+    if (fd >= 0) slot = register_temporary(tmp);
+  }
   if (fd < 0) throw InputError(cannot_write(path));
+  struct Unregister {
+    int slot;
+    ~Unregister() { unregister_temporary(slot); }  // after the rename or the unlink
+  } unregister{slot};
   mode_t mode = 0;
   if (exists) {
     mode = st.st_mode & 07777;

@@ -30,10 +30,34 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file_
 // Throws InputError when the file cannot be written.
 void write_file_atomic(const std::string& path, const std::string& contents);
 
+// The temporaries of write_file_atomic calls under way are kept in a registry.
+// remove_live_temporaries() unlinks them; it is async-signal-safe, for a signal
+// handler. install_temporary_cleanup() sets a handler for SIGINT, SIGTERM and
+// SIGHUP (where they are not ignored) that removes them and then dies of the
+// signal with its default action; programs call it once at start.
+void remove_live_temporaries();
+void install_temporary_cleanup();
+
 std::string json_pointer_escape(const std::string& key);
 
 // A JSON value as a message shows it: its text, cut to 60 characters.
 std::string show_json(const nlohmann::json& v);
+
+// The text of a JSON document for an output file. Strings and keys that are
+// not valid UTF-8 (a file name from the command line) are written with each
+// invalid byte as the four characters \xNN (valid_utf8), so the output is
+// always valid JSON and never an error.
+std::string dump_json(const nlohmann::json& v, int indent = -1);
+
+// The kinds of JSON value a reader asks for.
+enum class JsonType { string, number, integer, boolean, array, object };
+// "a string", "an integer", ...
+std::string json_type_name(JsonType t);
+bool has_type(const nlohmann::json& v, JsonType t);
+// True when `v` is of type `t`; otherwise reports "`what` must be a string, got 42"
+// at `pointer` of `file` and returns false.
+bool check_type(const nlohmann::json& v, JsonType t, const std::string& file, const std::string& pointer,
+                Diagnostics& d, const std::string& what);
 
 // Reports every key of the object `obj` (at `pointer` of `file`) not in
 // `allowed`: "unknown key 'k'[ in WHAT] (did you mean ...?); allowed: ...".

@@ -18,6 +18,22 @@ std::vector<std::string> SystemModel::strut_nodes() const {
   return out;
 }
 
+namespace {
+// Loads the file that `pointer` of the system file `path` names; its errors
+// also name the system file and the key ("in sys.json /vehicle: veh.json: ...").
+template <class F>
+auto load_referred(const std::string& path, const std::string& pointer, F load) {
+  try {
+    return load();
+  } catch (const InputError& e) {
+    std::string text;
+    for (const std::string& line : split(e.what(), '\n'))
+      text += (text.empty() ? "" : "\n") + ("in " + path + " " + pointer + ": ") + line;
+    throw InputError(text);
+  }
+}
+}  // namespace
+
 System System::load(const std::string& path) {
   const json doc = read_json_file(path);
   Diagnostics d;
@@ -42,13 +58,21 @@ System System::load(const std::string& path) {
   System s;
   s.file_ = path;
 
-  if (doc.contains("description") && doc["description"].is_string()) s.description_ = doc["description"];
-  if (!doc.contains("vehicle") || !doc["vehicle"].is_string())
+  if (doc.contains("description") &&
+      check_type(doc["description"], JsonType::string, path, "/description", d, "description"))
+    s.description_ = doc["description"];
+  if (!doc.contains("vehicle"))
     throw InputError(path + ": missing key 'vehicle' (path of a vehicle file, relative to this file)");
-  s.vehicle_ = Vehicle::load((base / doc["vehicle"].get<std::string>()).string());
+  const std::string file_path = "the path of a file, relative to this file,";
+  if (doc.contains("netlist"))
+    (void)check_type(doc["netlist"], JsonType::string, path, "/netlist", d, file_path);
+  (void)check_type(doc["vehicle"], JsonType::string, path, "/vehicle", d, file_path);
+  d.throw_if_any();
+  const std::string vehicle = (base / doc["vehicle"].get<std::string>()).string();
+  s.vehicle_ = load_referred(path, "/vehicle", [&] { return Vehicle::load(vehicle); });
   if (doc.contains("netlist")) {
-    if (!doc["netlist"].is_string()) throw InputError(path + ": /netlist: must be a file path");
-    s.netlist_ = Netlist::load((base / doc["netlist"].get<std::string>()).string());
+    const std::string netlist = (base / doc["netlist"].get<std::string>()).string();
+    s.netlist_ = load_referred(path, "/netlist", [&] { return Netlist::load(netlist); });
     if (!doc.contains("attach") || !doc["attach"].is_object())
       throw InputError(path + ": a system with a netlist needs \"attach\": {NETLIST_NODE: VEHICLE_STRUT}");
   }

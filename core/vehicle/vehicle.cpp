@@ -346,7 +346,8 @@ class Reader final : public BodyContext {
                {"$schema", "description", "parameters", "bodies", "elements", "road_inputs", "struts",
                 "wheel_stations"},
                file_, "", "", d_);
-    if (doc_.contains("description") && doc_["description"].is_string())
+    if (doc_.contains("description") &&
+        check_type(doc_["description"], JsonType::string, file_, "/description", d_, "description"))
       m.description = doc_["description"].get<std::string>();
     read_bodies();
     const int n = static_cast<int>(dofs_.size());

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include <hydronet/base/diagnostics.hpp>
+#include <hydronet/base/json_io.hpp>
 
 namespace hydronet {
 
@@ -187,6 +188,8 @@ SweepResult SweepResult::from_json(const json& doc, const std::string& file) {
       throw bad(ptr, "a variable needs a \"name\" and a non-empty \"values\" array");
     SweepVariable sv;
     sv.name = v["name"].get<std::string>();
+    if (v.contains("spec") && !v["spec"].is_string())
+      throw bad(ptr + "/spec", "must be a string, got " + show_json(v["spec"]));
     sv.spec = v.value("spec", sv.name);
     for (const auto& x : v["values"]) {
       if (!x.is_number()) throw bad(ptr + "/values", "values must be numbers");
