@@ -19,6 +19,8 @@ option(BUILD_SHARED_LIBS "Build the hydronet libraries as shared libraries" OFF)
 if(HYDRONET_BUILD_TESTS)
   enable_testing()  # before the subdirectories that register tests of their own (python/)
 endif()
+# HYDRONET_SANITIZE, HYDRONET_FUZZ: before any target, so that every one gets them.
+include(HydronetSanitize)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
@@ -37,8 +39,8 @@ target_compile_options(hydronet_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
   -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wconversion
   -Wno-sign-conversion
   # GCC 12 reports false positives inside inlined nlohmann-json and libstdc++ code at -O2
-  # (GCC bugs 105329, 105651); they are not in hydronet code.
-  -Wno-array-bounds -Wno-stringop-overflow -Wno-restrict)
+  # (GCC bugs 105329, 105651); they are not in hydronet code. (Clang: unknown options.)
+  "$<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds;-Wno-stringop-overflow;-Wno-restrict>")
 if(HYDRONET_WERROR)
   target_compile_options(hydronet_warnings INTERFACE -Werror)
 endif()
@@ -71,7 +73,9 @@ install(FILES core/hydronet.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hydronet
 add_subdirectory(cli)
 
 # The Python module, also on top (needs pybind11-dev and python3-numpy).
-option(HYDRONET_PYTHON "Build the Python module hydronet" ON)
+# Off in a sanitizer build (cmake/HydronetSanitize.cmake).
+include(CMakeDependentOption)
+cmake_dependent_option(HYDRONET_PYTHON "Build the Python module hydronet" ON "NOT HYDRONET_SANITIZED" OFF)
 if(HYDRONET_PYTHON)
   add_subdirectory(python)
 endif()
