@@ -18,11 +18,14 @@ list(REMOVE_DUPLICATES HYDRONET_CLI_TEST_SOURCES)
 list(REMOVE_ITEM HYDRONET_LIBRARY_TEST_SOURCES ${HYDRONET_CLI_TEST_SOURCES})
 list(FILTER HYDRONET_LIBRARY_TEST_SOURCES EXCLUDE REGEX "/alloc/")  # its own executable, below
 
-function(hydronet_add_gtest_executable target)
+function(hydronet_gtest_target target)
   add_executable(${target} ${ARGN} support/test_support.cpp)
   target_link_libraries(${target} PRIVATE hydronet::hydronet GTest::gtest GTest::gtest_main hydronet_warnings)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE HYDRONET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+function(hydronet_add_gtest_executable target)
+  hydronet_gtest_target(${target} ${ARGN})
   gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -30,6 +33,16 @@ hydronet_add_gtest_executable(hydronet_tests ${HYDRONET_LIBRARY_TEST_SOURCES})
 hydronet_add_gtest_executable(hydronet_cli_tests ${HYDRONET_CLI_TEST_SOURCES})
 target_compile_definitions(hydronet_cli_tests PRIVATE HYDRONET_CLI="$<TARGET_FILE:hydronet>")
 add_dependencies(hydronet_cli_tests hydronet)
+
+# A ThreadSanitizer build (tools/sanitize.sh) checks the threaded code, the
+# sweep runner: its tests in two executables of their own, run directly (not
+# in ctest), so only they and the CLI are built there.
+if(HYDRONET_SANITIZE MATCHES "thread")
+  hydronet_gtest_target(hydronet_sweep_tests sweep/sweep_runner_test.cpp sweep/sweep_test.cpp)
+  hydronet_gtest_target(hydronet_sweep_cli_tests sweep/sweep_cli_test.cpp)
+  target_compile_definitions(hydronet_sweep_cli_tests PRIVATE HYDRONET_CLI="$<TARGET_FILE:hydronet>")
+  add_dependencies(hydronet_sweep_cli_tests hydronet)
+endif()
 
 # Every shipped netlist validates against the generated JSON Schema.
 file(GLOB HYDRONET_SHIPPED_NETLISTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/netlists/circuits/*.json
@@ -88,14 +101,23 @@ foreach(study IN ITEMS rt-rb radar)
 endforeach()
 
 # "No allocation per frequency", counted: malloc is interposed for this whole
-# process, so it is its own executable.
-add_executable(hydronet_alloc_tests alloc/no_allocation_test.cpp)
-target_link_libraries(hydronet_alloc_tests PRIVATE hydronet::hydronet GTest::gtest GTest::gtest_main hydronet_warnings)
-target_compile_definitions(hydronet_alloc_tests PRIVATE HYDRONET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(hydronet_alloc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+# process, so it is its own executable. Not in a sanitizer build: the
+# sanitizer's allocator replaces the malloc these tests count.
+if(HYDRONET_SANITIZED)
+  message(STATUS "hydronet: tests/alloc (NoAllocation.*) left out: sanitizer build")
+else()
+  add_executable(hydronet_alloc_tests alloc/no_allocation_test.cpp)
+  target_link_libraries(hydronet_alloc_tests PRIVATE hydronet::hydronet GTest::gtest GTest::gtest_main hydronet_warnings)
+  target_compile_definitions(hydronet_alloc_tests PRIVATE HYDRONET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(hydronet_alloc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endif()
 add_test(NAME examples.design_sweep
   COMMAND example_design_sweep ${PROJECT_SOURCE_DIR}/netlists/systems/tri_axle_his.json)
 set_tests_properties(examples.design_sweep PROPERTIES PASS_REGULAR_EXPRESSION "resumed result equals the uninterrupted run.*best compromise R_A = ")
+
+# Fuzz targets of the readers (libFuzzer with HYDRONET_FUZZ, else plain
+# programs), their reproducers run as ctest cases.
+add_subdirectory(fuzz)
 
 # The layers only look down (docs/architecture.md): the include graph, and a
 # planted upward include that the check must report.
