@@ -4,7 +4,11 @@
 // best compromise over the saved JSON, and exit 2 with no output for bad input.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -16,6 +20,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -185,12 +190,12 @@ TEST(SweepCli, BudgetAndResume) {
   EXPECT_FALSE(fs::exists(ck));
 }
 
-// A real SIGINT ends a 64-point truck sweep (about 0.5 s on one thread) with
+// SIGINT during a sweep (hydronet run as a child process): the run ends with
 // exit 130 and a checkpoint holding the finished points; --resume then
-// completes it, byte-identical to an uninterrupted run. `timeout --foreground`
-// signals hydronet once (without --foreground timeout signals the process and
-// its group: two SIGINTs, and the second one ends hydronet at once by design);
-// --preserve-status passes hydronet's exit code through.
+// completes it, byte-identical to an uninterrupted run. The signal is sent
+// when the checkpoint holds its first point (the handler is installed and
+// the sweep is running), not after a fixed time, so a slow machine (a
+// sanitizer build) sees the same sequence as a fast one.
 TEST(SweepCli, InterruptedRunResumes) {
   const std::string dir = fresh_dir("sweep_cli/interrupt");
   const std::vector<std::string> grid = {
@@ -199,42 +204,55 @@ TEST(SweepCli, InterruptedRunResumes) {
       "--no-progress", "--quiet"};
   const std::string out = dir + "/run.json", ck = out + ".checkpoint";
   ASSERT_EQ(run_cli(cat(grid, {"--jobs", "2", "--json", dir + "/ref.json"})).exit_code, 0);
-  int code = -1;
-  std::string err;
-  double secs = 0;
-  // On a loaded machine the signal may come before the sweep started (no
-  // handler yet, no checkpoint): then try again with a longer timeout.
-  for (const char* after : {"0.25", "0.5"}) {
-    std::string cmd =
-        std::string("timeout --foreground --preserve-status -s INT ") + after + " '" + HYDRONET_CLI + "'";
-    for (const auto& a : grid) cmd += " '" + a + "'";
-    cmd += " --jobs 1 --json '" + out + "' >'" + dir + "/int.out' 2>'" + dir + "/int.err'";
-    const auto t0 = std::chrono::steady_clock::now();
-    const int status = std::system(cmd.c_str());
-    secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ASSERT_TRUE(WIFEXITED(status)) << "status " << status;
-    code = WEXITSTATUS(status);
-    err = slurp(dir + "/int.err");
-    if (code != 130 || has(err, "new points in")) break;
-    std::printf("[ sweep    ] SIGINT after %s s came before the sweep started; again\n", after);
-    fs::remove(ck);
+
+  std::vector<std::string> args = cat(cat({HYDRONET_CLI}, grid), {"--jobs", "1", "--json", out});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const std::string err_file = dir + "/int.err";
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, HYDRONET_CLI, &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  // Header line and one point line written (flushed per point), or the child gone.
+  const auto points_in_checkpoint = [&] {
+    const std::string text = fs::exists(ck) ? slurp(ck) : std::string();
+    return std::count(text.begin(), text.end(), '\n') - 1;
+  };
+  int status = 0;
+  bool exited = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(10);
+  while (points_in_checkpoint() < 1 && std::chrono::steady_clock::now() < deadline) {
+    if (waitpid(pid, &status, WNOHANG) == pid) {
+      exited = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  if (code == 0) {
-    // The machine finished 64 points before the signal: nothing was interrupted.
-    std::printf("[ sweep    ] not interrupted: the sweep finished in %.2f s\n", secs);
+  ASSERT_FALSE(exited) << "the sweep ended before a point was checkpointed (status " << status
+                       << "): " << slurp(err_file);
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "status " << status;
+  const std::string err = slurp(err_file);
+  if (WEXITSTATUS(status) == 0) {
+    // The remaining points finished between the first checkpoint line and the signal.
+    std::printf("[ sweep    ] not interrupted: the sweep finished before the signal arrived\n");
     EXPECT_EQ(slurp(out), slurp(dir + "/ref.json"));
     EXPECT_FALSE(fs::exists(ck));
     return;
   }
-  ASSERT_EQ(code, 130) << err;
+  ASSERT_EQ(WEXITSTATUS(status), 130) << err;
   EXPECT_TRUE(has(err, "continue with --resume")) << err;
   EXPECT_FALSE(fs::exists(out));
   ASSERT_TRUE(fs::exists(ck));
   const std::vector<std::string> lines = lines_of(slurp(ck));
   ASSERT_GE(lines.size(), 2u) << "no finished point in the checkpoint";
   EXPECT_LT(lines.size(), 65u);
-  std::printf("[ sweep    ] interrupted after %.2f s with %zu of 64 points in the checkpoint\n", secs,
-              lines.size() - 1);
+  std::printf("[ sweep    ] interrupted with %zu of 64 points in the checkpoint\n", lines.size() - 1);
   const CliResult fin = run_cli(cat(grid, {"--jobs", "2", "--json", out, "--resume"}));
   ASSERT_EQ(fin.exit_code, 0) << fin.err;
   EXPECT_EQ(slurp(out), slurp(dir + "/ref.json"));
