@@ -8,8 +8,8 @@
 # $FUZZ_BUILD_DIR/fuzz/TARGET/: corpus/ (seeded from the shipped files and
 # tests/fuzz/corpus|regressions/TARGET, grows run by run), findings/ (crashes,
 # timeouts, out-of-memory inputs) and log. Exits 1 when a run found something:
-# copy the input into tests/fuzz/regressions/TARGET/ once it is fixed (ctest
-# fuzz.TARGET runs it from then on).
+# keep the input in tests/fuzz/regressions/TARGET/open/, and move it up to
+# regressions/TARGET/ with the fix (ctest fuzz.TARGET runs it from then on).
 # Environment: FUZZ_PARALLEL=N runs N targets at once (all; default 1);
 # FUZZ_KEEP_GOING=1 goes on after a finding (libFuzzer -fork=1) to collect several.
 set -euo pipefail
@@ -51,7 +51,7 @@ max_len() {
     expression) echo 256 ;; road_table) echo 2048 ;; *) echo 4096 ;;
   esac
 }
-timeout_s() { case $1 in golden | system) echo 30 ;; *) echo 10 ;; esac; }
+timeout_s() { case $1 in golden) echo 60 ;; system) echo 30 ;; *) echo 10 ;; esac; }
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:symbolize=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}

@@ -10,7 +10,10 @@ set(seeds_netlist netlists/circuits/*.json netlists/common/*.json netlists/examp
     tests/invalid/*.json tests/invalid/includes/*.json)
 set(seeds_vehicle netlists/vehicles/*.json)
 set(seeds_system netlists/systems/*.json)
-set(seeds_golden tests/golden/*.golden.json)
+# Not roll_resistant_tri_axle.golden.json: its random-road case takes tens of
+# seconds under ASan, a fuzzing timeout, not a finding.
+set(seeds_golden tests/golden/half_car_and_quarter_car.golden.json tests/golden/strut_accumulator_line.golden.json
+    tests/golden/tri_axle_tucs.golden.json)
 # Seeds that run whole analyses: fuzz seeds, but already run as the golden.* tests.
 set(HYDRONET_FUZZ_SEEDS_NOT_IN_CTEST golden)
 
@@ -36,8 +39,8 @@ foreach(name IN LISTS HYDRONET_FUZZ_TARGETS)
   if(patterns)
     file(GLOB shipped CONFIGURE_DEPENDS ${patterns})
   endif()
-  file(GLOB own CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}/*)
-  file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/*)
+  file(GLOB own LIST_DIRECTORIES false CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}/*)
+  file(GLOB regressions LIST_DIRECTORIES false CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/*)
   # The seed list tools/fuzz.sh copies into its corpus (one file a line).
   list(JOIN shipped "\n" lines)
   list(JOIN own "\n" own_lines)
