@@ -64,7 +64,9 @@ TEST(RegressionWorkflow, UpdatePassFailStale) {
       R"({"cases": [{"name": "x", "analysis": "impedance", "input": "net.json", "expectd": {}}]})");
   r = test::run_cli({"regress", bad});
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
-  EXPECT_NE(r.err.find("expectd: unknown key (did you mean 'expected'?)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/cases/0/expectd: unknown key 'expectd' in a case (did you mean 'expected'?)"),
+            std::string::npos)
+      << r.err;
 }
 
 }  // namespace
