@@ -67,7 +67,8 @@ int main_entry(int argc, char** argv, Distribution distribution) {
                           {"speed_kmh", "--speed-kmh"},
                           {"band_hz", "--band-hz / --band-max-hz"},
                           {"tolerance", "--tolerance"},
-                          {"range", "--range"}});
+                          {"range", "--range"},
+                          {"lumped_segments", "--segments"}});
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "hydronet: internal error: " << e.what() << "\n";

@@ -32,7 +32,7 @@ void print_table(const FrfResult& r, const std::string& system) {
 int run(const FrfOptions& o) {
   const System sys = load_system(o.system, o.sets);
   const std::vector<double> freqs = frequencies(o.freq);
-  const SystemModel model = sys.build(default_registry());
+  const SystemModel model = sys.build(default_registry(), SystemBuildOptions::frequency_domain());
   FrfResult r;
   solve_all(o.system, [&] { r = frequency_responses(model, split_list(o.outputs), o.road, freqs); });
   if (!o.quiet) print_table(r, o.system);

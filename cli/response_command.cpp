@@ -47,7 +47,7 @@ Run run_one(const std::string& path, const std::vector<std::string>& sets, const
       // With --compare an override may belong to one system only.
     }
   }
-  const SystemModel m = sys.build(default_registry());
+  const SystemModel m = sys.build(default_registry(), SystemBuildOptions::frequency_domain());
   Run run;
   run.file = path;
   run.speed_kmh = o.speed_kmh > 0 ? o.speed_kmh : m.operating_point.speed_kmh;

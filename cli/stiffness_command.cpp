@@ -70,7 +70,7 @@ void print_limit(const IncompressibleLimitCheck& lim) {
 int run(const StiffnessOptions& o) {
   const System sys = load_system(o.system, o.sets);
   const std::vector<double> freqs = parse_frequency_list(o.freq_list.empty() ? "1" : o.freq_list);
-  const SystemModel model = sys.build(default_registry());
+  const SystemModel model = sys.build(default_registry(), SystemBuildOptions::frequency_domain());
   if (!sys.netlist()) throw InputError(o.system + ": the system has no netlist: nothing adds stiffness");
   std::vector<ModeStiffnessResult> res;
   solve_all(o.system, [&] { res = added_mode_stiffness(model, freqs); });

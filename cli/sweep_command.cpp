@@ -188,6 +188,7 @@ int report(const InputError& e) {
                         {"budget", "--budget"},
                         {"shard", "--shard"},
                         {"resume", "--resume"},
+                        {"checkpoint", "--checkpoint"},
                         {"limits", "--limit"},
                         {"group_by", "--group-by"},
                         {"selection_metrics", "--select-metrics"}});

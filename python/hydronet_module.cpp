@@ -119,7 +119,7 @@ py::dict frf(const System& sys, const std::vector<std::string>& outputs,
   std::vector<std::string> road_names;
   {
     py::gil_scoped_release release;
-    const SystemModel model = sys.build(default_registry());
+    const SystemModel model = sys.build(default_registry(), SystemBuildOptions::frequency_domain());
     roads = choose_roads(model.vehicle, inputs);
     for (int c : roads) road_names.push_back(model.vehicle.road_inputs[c].name);
     solve_all(sys.file(), [&] { r = frequency_responses(model, outputs, "", freqs); });
@@ -195,7 +195,7 @@ py::dict stiffness(const System& sys, const std::vector<double>& freqs_hz) {
   {
     py::gil_scoped_release release;
     if (!sys.netlist()) throw InputError(sys.file() + ": the system has no netlist: nothing adds stiffness");
-    const SystemModel model = sys.build(default_registry());
+    const SystemModel model = sys.build(default_registry(), SystemBuildOptions::frequency_domain());
     solve_all(sys.file(), [&] { res = added_mode_stiffness(model, freqs); });
   }
   py::dict out;
@@ -217,7 +217,7 @@ py::dict response(const System& sys, std::optional<double> speed_kmh, const std:
   double speed = 0;
   {
     py::gil_scoped_release release;
-    const SystemModel m = sys.build(default_registry());
+    const SystemModel m = sys.build(default_registry(), SystemBuildOptions::frequency_domain());
     speed = speed_kmh ? *speed_kmh : m.operating_point.speed_kmh;
     check_speed_kmh(speed);
     const RoadInputs inputs(m.vehicle, RoadSpectrum::parse(road), speed / 3.6, parse_coherence(coherence));

@@ -27,7 +27,7 @@ AccumulatorDesign accumulator_design(double pp, double vp, double pw, double gam
 double capacity_change_ratio(double eta_v) { return 1.0 - (1.0 - eta_v) * (1.0 - eta_v); }
 
 StrutGeometry strut_geometry(const System& system, const Registry& registry) {
-  const SystemModel m = system.build(registry);
+  const SystemModel m = system.build(registry, SystemBuildOptions::frequency_domain());
   const WheelStations& ws = m.vehicle.wheel_stations;
   if (!ws.defined)
     throw InputError(system.file() + ": the vehicle declares no wheel_stations (corners fl..rr)");
@@ -59,7 +59,7 @@ GasVolumeCheck gas_volume_check(const System& system, const Registry& registry, 
   if (!system.netlist()) throw InputError(system.file() + ": the system has no netlist");
   BuildOptions opts;
   opts.rigid_fluid = true;
-  const SystemModel model = system.build(registry, opts);
+  const SystemModel model = system.build(registry, SystemBuildOptions::frequency_domain(opts));
   std::string why;
   const auto cf = paper_closed_form(model, *system.netlist(), &why);
   if (!cf) throw InputError(system.file() + ": the gas-volume rule needs the HIS pattern: " + why);
@@ -168,7 +168,7 @@ IncompressibleLimitCheck incompressible_limit_check(const System& system, const 
   if (!system.netlist()) throw InputError(system.file() + ": the system has no netlist");
   BuildOptions opts;
   opts.rigid_fluid = true;
-  const SystemModel limit = system.build(registry, opts);
+  const SystemModel limit = system.build(registry, SystemBuildOptions::frequency_domain(opts));
   IncompressibleLimitCheck c;
   c.numeric = added_mode_stiffness(limit, frequencies_hz);
   c.closed_form = paper_closed_form(limit, *system.netlist(), &c.why_no_closed_form);

@@ -268,7 +268,8 @@ json compute_stiffness_case(const CaseInput& c) {
   const System sys = load_case_system(c);
   const std::vector<double> freqs = frequency_option(c.options, c.where);
   return {{"frequencies_hz", freqs},
-          {"results", to_json(added_mode_stiffness(sys.build(c.registry), freqs))}};
+          {"results", to_json(added_mode_stiffness(
+                          sys.build(c.registry, SystemBuildOptions::frequency_domain()), freqs))}};
 }
 
 void compare_stiffness(const json& exp, const json& act, Comparison& c) {
@@ -300,7 +301,7 @@ void compare_stiffness(const json& exp, const json& act, Comparison& c) {
 
 json compute_response_case(const CaseInput& c) {
   const System sys = load_case_system(c);
-  const SystemModel m = sys.build(c.registry);
+  const SystemModel m = sys.build(c.registry, SystemBuildOptions::frequency_domain());
   const double speed = c.options.value("speed_kmh", m.operating_point.speed_kmh);
   check_speed_kmh(speed);
   const RoadInputs road(m.vehicle, RoadSpectrum::parse(c.options.value("road", std::string("gravel"))),

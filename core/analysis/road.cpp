@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include <hydronet/base/constants.hpp>
+#include <hydronet/base/json_io.hpp>
 
 namespace hydronet {
 
@@ -50,8 +50,12 @@ RoadSpectrum RoadSpectrum::parse(const std::string& spec) {
   }
   if (spec.rfind("table:", 0) == 0) {
     const std::string path = spec.substr(6);
-    std::ifstream in(path);
-    if (!in) throw InputError::for_field("road", path + ": cannot open road PSD table");
+    std::istringstream in;
+    try {
+      in.str(read_text_file(path, "road PSD table"));  // a regular file within the size limit
+    } catch (const InputError& e) {
+      throw InputError::for_field("road", e.what());
+    }
     std::string line;
     int lineno = 0;
     while (std::getline(in, line)) {

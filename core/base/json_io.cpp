@@ -51,9 +51,7 @@ namespace {
 
 using json = nlohmann::json;
 
-// Deeper nesting than any netlist needs; nlohmann-json's dump() and copies
-// recurse, so unbounded nesting would overflow the stack.
-constexpr std::size_t kMaxNesting = 200;
+constexpr auto kMaxNesting = static_cast<std::size_t>(kMaxJsonNesting);
 
 // "line:col" of a 1-based byte position (nlohmann-json's error position).
 std::string line_col(const std::string& text, std::size_t byte) {
@@ -201,22 +199,79 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file_
   return doc;
 }
 
-nlohmann::json read_json_file(const std::string& path) {
+std::string show_path(const std::string& path) {
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (char c : path) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      out += "\\x";
+      out += hex[u >> 4];
+      out += hex[u & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+void check_path_text(const std::string& path, const std::string& label) {
+  const std::string where = label.empty() ? "" : label + ": ";
+  if (path.empty()) throw InputError(where + "the file path is empty");
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const auto u = static_cast<unsigned char>(path[i]);
+    if (u < 0x20 || u == 0x7f)
+      throw InputError(where + show_path(path) + ": the file path contains the control character " +
+                       show_path(std::string(1, path[i])) + " at byte " + std::to_string(i + 1) +
+                       (u == 0 ? " (a NUL would cut the path short)" : "") +
+                       "; file names must be printable");
+  }
+}
+
+std::string read_text_file(const std::string& path, const std::string& what) {
+  check_path_text(path);
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat of the open
+  // file (not stat of the name) so that what is checked is what is read.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) throw InputError(path + ": cannot open " + what);
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw InputError(path + ": cannot open file");
-  if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not a JSON file");
+  if (::fstat(fd, &st) != 0) throw InputError(path + ": cannot open " + what);
+  if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not a " + what);
   // A device, FIFO or socket may never end (/dev/zero) or be read only once.
   if (!S_ISREG(st.st_mode)) throw InputError(path + ": is not a regular file (a device, FIFO or socket)");
+  auto too_big = [&](unsigned long long bytes) {
+    return InputError(path + ": is " + std::to_string(bytes) + " bytes, more than the limit of " +
+                      std::to_string(kMaxInputFileBytes) + " bytes on an input file");
+  };
   if (static_cast<unsigned long long>(st.st_size) > kMaxInputFileBytes)
-    throw InputError(path + ": is " + std::to_string(st.st_size) + " bytes, more than the limit of " +
-                     std::to_string(kMaxInputFileBytes) + " bytes on an input file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
+    throw too_big(static_cast<unsigned long long>(st.st_size));
+  // Read to the end (the file may have changed since fstat), never past the limit.
   std::string text(static_cast<std::size_t>(st.st_size), '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (in.bad() || in.gcount() != static_cast<std::streamsize>(text.size()))
-    throw InputError(path + ": cannot read file");
-  return parse_json_text(text, path);
+  std::size_t done = 0;
+  while (true) {
+    char probe = 0;
+    const bool full = done == text.size();
+    const ssize_t n = full ? ::read(fd, &probe, 1) : ::read(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw InputError(path + ": cannot read " + what);
+    if (n == 0) break;
+    if (full) {  // the file grew
+      if (text.size() >= kMaxInputFileBytes) throw too_big(kMaxInputFileBytes + 1);
+      text.resize(std::min<std::size_t>(std::max<std::size_t>(2 * text.size(), 4096), kMaxInputFileBytes));
+      text[done] = probe;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  text.resize(done);
+  return text;
+}
+
+nlohmann::json read_json_file(const std::string& path) {
+  return parse_json_text(read_text_file(path, "file"), path);
 }
 
 namespace {

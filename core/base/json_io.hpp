@@ -15,16 +15,28 @@
 #include <nlohmann/json.hpp>
 
 #include <hydronet/base/diagnostics.hpp>
+#include <hydronet/base/limits.hpp>
 
 namespace hydronet {
 
-// Input files larger than this are refused (a netlist of a million components is ~150 MB).
-constexpr unsigned long long kMaxInputFileBytes = 1ull << 31;
+// The whole of an input file. Throws InputError on a path with a NUL or other
+// control character (a C string would silently cut it short), a missing or
+// unreadable file, one that is not a regular file (a directory; a device such
+// as /dev/zero, a FIFO or a socket, which may never end or block on open) and
+// one over kMaxInputFileBytes (limits.hpp). Every input file is read through it.
+// `what` names the file in messages ("PATH: cannot open WHAT").
+std::string read_text_file(const std::string& path, const std::string& what = "file");
 
-// Throws InputError on a missing/unreadable file, a file that is not a regular
-// file (a device such as /dev/zero, a FIFO), one over kMaxInputFileBytes, a
-// syntax error or a duplicate key. One pass, linear in the file's size.
+// read_text_file, then parse: also a syntax error or a duplicate key. One pass,
+// linear in the file's size.
 nlohmann::json read_json_file(const std::string& path);
+
+// InputError unless `path` is usable as a file name: non-empty and free of
+// control characters (NUL, newline, ...). `label` starts the message (the
+// file and JSON pointer the path came from; "" for the path itself).
+void check_path_text(const std::string& path, const std::string& label = "");
+// The path as a message shows it: control characters as \xNN.
+std::string show_path(const std::string& path);
 nlohmann::json parse_json_text(const std::string& text, const std::string& file_label);
 
 // Throws InputError when the file cannot be written.

@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <set>
 
 #include <hydronet/base/json_io.hpp>
+#include <hydronet/base/limits.hpp>
 #include <hydronet/base/parameter_table.hpp>
 
 namespace hydronet {
@@ -53,14 +55,25 @@ std::string file_key(const fs::path& p) {
 
 }  // namespace
 
+// The files read so far while loading one netlist: each file is read once, so
+// the work is bounded by the files' total size whatever the include graph.
+struct IncludeState {
+  std::vector<std::string> stack;             // keys of the files being read, main file first
+  std::map<std::string, std::string> origin;  // key -> "FILE: /include/K" that included it
+  int files = 0;                              // included files read
+  bool over_limit = false;                    // kMaxIncludeFiles reached: stop reading includes
+};
+
 Netlist Netlist::load(const std::string& path) {
   const json doc = read_json_file(path);
   Netlist nl;
   nl.file_ = path;
   nl.files_.push_back(path);
   Diagnostics d;
-  std::vector<std::string> stack{file_key(path)};
-  nl.read_document(doc, path, fs::path(path).parent_path().string(), true, stack, d);
+  IncludeState inc;
+  inc.stack.push_back(file_key(path));
+  inc.origin[inc.stack.back()] = path + " (the main netlist)";
+  nl.read_document(doc, path, fs::path(path).parent_path().string(), true, inc, d);
   d.throw_if_any();
   return nl;
 }
@@ -70,14 +83,15 @@ Netlist Netlist::parse(const std::string& text, const std::string& file_label, c
   Netlist nl;
   nl.file_ = file_label;
   Diagnostics d;
-  std::vector<std::string> stack{file_label};
-  nl.read_document(doc, file_label, base_dir, true, stack, d);
+  IncludeState inc;
+  inc.stack.push_back(file_label);
+  nl.read_document(doc, file_label, base_dir, true, inc, d);
   d.throw_if_any();
   return nl;
 }
 
 void Netlist::read_document(const json& doc, const std::string& file, const std::string& base_dir,
-                            bool is_main, std::vector<std::string>& stack, Diagnostics& d) {
+                            bool is_main, IncludeState& includes, Diagnostics& d) {
   if (!doc.is_object()) {
     d.error(file, "", "", "a netlist must be a JSON object, got " + show_json(doc));
     return;
@@ -98,7 +112,7 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
   }
 
   // Includes first, so this file's own parameters override included ones.
-  if (doc.contains("include")) read_includes(doc["include"], file, base_dir, stack, d);
+  if (doc.contains("include")) read_includes(doc["include"], file, base_dir, includes, d);
   if (doc.contains("parameters")) read_parameter_table(doc["parameters"], file, is_main, parameters_, d);
   if (doc.contains("subcircuits")) read_subcircuits(doc["subcircuits"], file, d);
   if (doc.contains("fluid")) read_fluid(doc["fluid"], file, d);
@@ -106,7 +120,7 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
 }
 
 void Netlist::read_includes(const json& inc, const std::string& file, const std::string& base_dir,
-                            std::vector<std::string>& stack, Diagnostics& d) {
+                            IncludeState& state, Diagnostics& d) {
   if (!inc.is_array()) {
     d.error(file, "/include", "", "include must be an array of file paths, got " + show_json(inc));
     return;
@@ -117,8 +131,16 @@ void Netlist::read_includes(const json& inc, const std::string& file, const std:
       d.error(file, ptr, "", "include entries must be file paths, got " + show_json(inc[i]));
       continue;
     }
+    try {
+      check_path_text(inc[i].get<std::string>());  // a NUL would cut the path short
+    } catch (const InputError& e) {
+      d.error(file, ptr, "", e.what());
+      continue;
+    }
+    if (state.over_limit) return;
     const fs::path p = fs::path(base_dir) / inc[i].get<std::string>();
     const std::string key = file_key(p);
+    std::vector<std::string>& stack = state.stack;
     bool cycle = false;
     for (const auto& s : stack) cycle = cycle || s == key;
     if (cycle) {
@@ -128,6 +150,28 @@ void Netlist::read_includes(const json& inc, const std::string& file, const std:
                   "through the files it includes)");
       continue;
     }
+    const auto first = state.origin.find(key);
+    if (first != state.origin.end()) {
+      d.error(file, ptr, "",
+              "'" + p.string() + "' is already included by " + first->second +
+                  "; include each file once (its definitions would be read twice)");
+      continue;
+    }
+    if (stack.size() > static_cast<std::size_t>(kMaxIncludeDepth)) {
+      d.error(file, ptr, "",
+              "includes nested deeper than " + std::to_string(kMaxIncludeDepth) +
+                  " files (the limit on include chains); include the shared files from fewer levels");
+      continue;
+    }
+    if (state.files >= kMaxIncludeFiles) {
+      d.error(file, ptr, "",
+              "more than " + std::to_string(kMaxIncludeFiles) +
+                  " included files (the limit on a netlist's includes); merge the shared files");
+      state.over_limit = true;
+      return;
+    }
+    ++state.files;
+    state.origin[key] = file + ": " + ptr;
     json sub;
     try {
       sub = read_json_file(p.string());
@@ -148,7 +192,7 @@ void Netlist::read_includes(const json& inc, const std::string& file, const std:
     }
     stack.push_back(key);
     files_.push_back(p.string());
-    read_document(sub, p.string(), p.parent_path().string(), false, stack, d);
+    read_document(sub, p.string(), p.parent_path().string(), false, state, d);
     stack.pop_back();
   }
 }
@@ -251,7 +295,65 @@ struct Expanded {
   bool generated;               // inside a sub-circuit instance
 };
 
+// The state of one expansion (Netlist::build): the instances being expanded,
+// their parameter scopes, the flattened components, and what they cost
+// against kMaxNetlistComponents and kMaxExpansionBytes.
+struct Expansion {
+  struct Footprint {
+    long components = 0, bytes = 0;  // capped just past the limits
+  };
+  std::vector<std::string> stack;     // sub-circuits being expanded, outermost first
+  std::deque<ParameterTable> tables;  // instance scopes (stable addresses)
+  std::vector<Expanded> out;
+  long bytes = 0;                                     // generated JSON text and scopes, estimated
+  std::map<const ComponentEntry*, long> entry_bytes;  // text size of each sub-circuit entry, once
+  std::map<std::string, Footprint> footprints;        // what one instance of a sub-circuit expands to
+  std::set<std::string> in_progress;                  // footprints being computed (recursion)
+  bool stopped = false;                               // a limit was reached: expand no further
+};
+
 namespace {
+
+// An instance's parameter scope copies the enclosing names: its cost per name
+// in the expansion size.
+constexpr long kScopeEntryBytes = 128;
+
+// a + b for a, b in [0, cap + 1], saturating at cap + 1 (no overflow).
+long capped_add(long a, long b, long cap) { return a > cap - b ? cap + 1 : a + b; }
+
+long entry_text_bytes(Expansion& x, const ComponentEntry& e) {
+  auto [it, fresh] = x.entry_bytes.emplace(&e, 0L);
+  if (fresh) it->second = static_cast<long>(e.json.dump().size());
+  return it->second;
+}
+
+std::string entry_type_name(const json& c) {
+  return c.is_object() && c.contains("type") && c["type"].is_string() ? c["type"].get<std::string>() : "";
+}
+
+// What one instance of sub-circuit `name` expands to, computed once per
+// sub-circuit before anything is expanded, so that an instance nesting 10^16
+// components is refused at once. A lower bound: recursion (reported by
+// expand) and the enclosing scopes count nothing.
+Expansion::Footprint footprint(const std::string& name, const std::map<std::string, SubcircuitDef>& subs,
+                               const Registry& registry, Expansion& x, int depth) {
+  if (const auto it = x.footprints.find(name); it != x.footprints.end()) return it->second;
+  if (depth > kMaxSubcircuitDepth || !x.in_progress.insert(name).second) return {};
+  const SubcircuitDef& sc = subs.at(name);
+  Expansion::Footprint f;
+  f.bytes = std::min(static_cast<long>(sc.parameters.size()) * kScopeEntryBytes, kMaxExpansionBytes + 1);
+  for (const auto& e : sc.components) {
+    const std::string type = entry_type_name(e.json);
+    Expansion::Footprint g{1, entry_text_bytes(x, e)};
+    if (subs.count(type) && !registry.find(type)) g = footprint(type, subs, registry, x, depth + 1);
+    f.components =
+        capped_add(f.components, std::min(g.components, kMaxNetlistComponents + 1), kMaxNetlistComponents);
+    f.bytes = capped_add(f.bytes, std::min(g.bytes, kMaxExpansionBytes + 1), kMaxExpansionBytes);
+  }
+  x.in_progress.erase(name);
+  x.footprints[name] = f;
+  return f;
+}
 
 // An instance's ports {PORT: NODE} mapped to outer nodes (renamed by the
 // enclosing level); false after an error.
@@ -336,8 +438,8 @@ bool instance_scope(const ComponentEntry& e, const SubcircuitDef& sc, const std:
 // inside S looks there first, then in the enclosing scope.
 void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::string& prefix,
                      const std::map<std::string, std::string>& port_map, const ParameterTable* table,
-                     std::vector<std::string>& stack, std::deque<ParameterTable>& tables,
-                     std::vector<Expanded>& out, Diagnostics& d, const Registry& registry) const {
+                     Expansion& x, Diagnostics& d, const Registry& registry) const {
+  std::vector<std::string>& stack = x.stack;
   auto rename = [&](const std::string& node) {
     if (prefix.empty() || node == kTankNode) return node;
     auto it = port_map.find(node);
@@ -352,10 +454,22 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
             "duplicate component name '" + prefix + name + "' (already used by " + first_use +
                 "); component and instance names must be unique");
   };
+  // Limits: a few nested instances multiply, so count before copying.
+  const std::string too_many_components =
+      "more than " + std::to_string(kMaxNetlistComponents) +
+      " components (the limit on a netlist's components, sub-circuit instances expanded)";
+  const std::string too_many_bytes =
+      "more than " + std::to_string(kMaxExpansionBytes) +
+      " bytes of components and parameter scopes (the limit on the expansion of sub-circuit instances)";
+  auto over = [&](const std::string& file, const std::string& ptr, const std::string& label,
+                  const std::string& what) {
+    d.error(file, ptr, label, what + "; nothing is built");
+    x.stopped = true;
+  };
   for (const auto& e : entries) {
+    if (x.stopped) return;
     const json& c = e.json;
-    const std::string type =
-        c.is_object() && c.contains("type") && c["type"].is_string() ? c["type"].get<std::string>() : "";
+    const std::string type = entry_type_name(c);
     auto sc_it = subcircuits_.find(type);
     if (sc_it == subcircuits_.end() || registry.find(type)) {
       if (c.is_object() && c.contains("name") && c["name"].is_string()) {
@@ -366,17 +480,29 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
           continue;
         }
       }
-      Expanded x{c, e.file, e.pointer, table, !prefix.empty()};
+      if (static_cast<long>(x.out.size()) >= kMaxNetlistComponents) {
+        over(e.file, e.pointer, "", "the netlist has " + too_many_components);
+        return;
+      }
+      if (!prefix.empty()) {
+        const long ports = c.is_object() && c.contains("ports") ? static_cast<long>(c["ports"].size()) : 0;
+        x.bytes += entry_text_bytes(x, e) + static_cast<long>(prefix.size()) * (1 + ports);
+        if (x.bytes > kMaxExpansionBytes) {
+          over(e.file, e.pointer, "", "the sub-circuit instances expand to " + too_many_bytes);
+          return;
+        }
+      }
+      Expanded flat{c, e.file, e.pointer, table, !prefix.empty()};
       if (!prefix.empty() && c.is_object()) {
         if (c.contains("name") && c["name"].is_string()) {
           const std::string n = c["name"].get<std::string>();
-          if (is_name(n)) x.c["name"] = prefix + n;
+          if (is_name(n)) flat.c["name"] = prefix + n;
         }
         if (c.contains("ports") && c["ports"].is_object())
-          for (auto it = x.c["ports"].begin(); it != x.c["ports"].end(); ++it)
+          for (auto it = flat.c["ports"].begin(); it != flat.c["ports"].end(); ++it)
             if (it->is_string() && is_name(it->get<std::string>())) *it = rename(it->get<std::string>());
       }
-      out.push_back(std::move(x));
+      x.out.push_back(std::move(flat));
       continue;
     }
     // A sub-circuit instance.
@@ -395,20 +521,41 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
       continue;
     }
     instance_names.emplace(name, e.pointer);
-    if (std::find(stack.begin(), stack.end(), type) != stack.end() || stack.size() > 16) {
+    if (std::find(stack.begin(), stack.end(), type) != stack.end()) {
       d.error(e.file, e.pointer + "/type", label,
               "sub-circuit '" + type + "' instantiates itself (" + join(stack, " -> ") + " -> " + type + ")");
       continue;
     }
+    if (stack.size() >= static_cast<std::size_t>(kMaxSubcircuitDepth)) {
+      d.error(e.file, e.pointer + "/type", label,
+              "sub-circuit instances nested deeper than " + std::to_string(kMaxSubcircuitDepth) +
+                  " levels (the limit on sub-circuit nesting): " + join(stack, " -> ") + " -> " + type);
+      continue;
+    }
+    // What the instance expands to, before expanding it.
+    const Expansion::Footprint f =
+        footprint(type, subcircuits_, registry, x, static_cast<int>(stack.size()) + 1);
+    if (capped_add(static_cast<long>(x.out.size()), f.components, kMaxNetlistComponents) >
+        kMaxNetlistComponents) {
+      over(e.file, e.pointer + "/type", label, "the instance expands the netlist to " + too_many_components);
+      return;
+    }
+    // The scope copies the enclosing names: they count against the expansion size.
+    x.bytes = capped_add(x.bytes, static_cast<long>(table->size()) * kScopeEntryBytes, kMaxExpansionBytes);
+    if (capped_add(x.bytes, f.bytes, kMaxExpansionBytes) > kMaxExpansionBytes) {
+      over(e.file, e.pointer + "/type", label, "the instance expands to " + too_many_bytes);
+      return;
+    }
+    x.bytes += static_cast<long>(sc.parameters.size()) * kScopeEntryBytes;
     std::map<std::string, std::string> inner_ports;
     bool ok = instance_ports(e, sc, type, label, rename, inner_ports, d);
     // Parameter scope: enclosing names, then the sub-circuit's (instance values win).
-    tables.emplace_back(*table);
-    ParameterTable& scope = tables.back();
+    x.tables.emplace_back(*table);
+    ParameterTable& scope = x.tables.back();
     ok = instance_scope(e, sc, type, label, *table, scope, d) && ok;
     if (!ok) continue;
     stack.push_back(type);
-    expand(sc.components, prefix + name + "/", inner_ports, &scope, stack, tables, out, d, registry);
+    expand(sc.components, prefix + name + "/", inner_ports, &scope, x, d, registry);
     stack.pop_back();
   }
 }
@@ -538,12 +685,11 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
     if (registry.find(kv.first))
       d.error(kv.second.file, kv.second.pointer, "sub-circuit '" + kv.first + "'",
               "the name is a component type; rename the sub-circuit");
-  std::vector<Expanded> flat;
-  std::deque<ParameterTable> scopes;
-  std::vector<std::string> stack;
-  expand(components_, "", {}, &parameters_, stack, scopes, flat, d, registry);
+  Expansion expansion;
+  expand(components_, "", {}, &parameters_, expansion, d, registry);
+  if (expansion.stopped) d.throw_if_any();  // the components are incomplete: build nothing
 
-  for (const auto& entry : flat) {
+  for (const auto& entry : expansion.out) {
     const json& c = entry.c;
     const std::string& file = entry.file;
     const std::string& ptr = entry.pointer;

@@ -38,6 +38,8 @@ struct SubcircuitDef {
 };
 
 struct Expanded;
+struct Expansion;
+struct IncludeState;
 
 class Netlist {
  public:
@@ -70,14 +72,13 @@ class Netlist {
   void read_subcircuit(const std::string& name, const nlohmann::json& def, const std::string& file,
                        const std::string& ptr, Diagnostics& diags);
   void expand(const std::vector<ComponentEntry>& entries, const std::string& prefix,
-              const std::map<std::string, std::string>& port_map, const ParameterTable* table,
-              std::vector<std::string>& stack, std::deque<ParameterTable>& tables, std::vector<Expanded>& out,
+              const std::map<std::string, std::string>& port_map, const ParameterTable* table, Expansion& x,
               Diagnostics& diags, const Registry& registry) const;
   void read_document(const nlohmann::json& doc, const std::string& file, const std::string& base_dir,
-                     bool is_main, std::vector<std::string>& stack, Diagnostics& diags);
+                     bool is_main, IncludeState& includes, Diagnostics& diags);
   // Stages of read_document, in order.
   void read_includes(const nlohmann::json& inc, const std::string& file, const std::string& base_dir,
-                     std::vector<std::string>& stack, Diagnostics& diags);
+                     IncludeState& includes, Diagnostics& diags);
   void read_subcircuits(const nlohmann::json& subs, const std::string& file, Diagnostics& diags);
   void read_fluid(const nlohmann::json& fluid, const std::string& file, Diagnostics& diags);
   void read_components(const nlohmann::json& doc, const std::string& file, Diagnostics& diags);

@@ -10,6 +10,7 @@
 
 #include <hydronet/base/constants.hpp>
 #include <hydronet/base/diagnostics.hpp>
+#include <hydronet/base/limits.hpp>
 
 namespace hydronet {
 
@@ -455,6 +456,14 @@ std::vector<Mode> extract_modes(const Eigen::EigenSolver<MatrixXd>& es, const Ve
 std::vector<Mode> compute_modes(const SystemModel& system, const ModeOptions& options) {
   if (system.network && !system.lumped_network)
     throw std::logic_error("compute_modes: the system was built with skip_lumped_network");
+  // The modal problem is dense (memory ~ n^2, time ~ n^3 in its unknowns n).
+  const long unknowns =
+      2L * system.vehicle.num_dofs() + (system.lumped_network ? system.lumped_network->size() : 0);
+  if (unknowns > kMaxModalUnknowns)
+    throw InputError(system.file + ": with " + std::to_string(system.lumped_segments) +
+                     " lumped segments per line the modal problem has " + std::to_string(unknowns) +
+                     " unknowns, more than the limit of " + std::to_string(kMaxModalUnknowns) +
+                     " (a dense eigenproblem); use fewer lumped segments (modes.lumped_segments)");
   return compute_modes(system.vehicle, system.lumped_network.get(), system.attachments, options);
 }
 

@@ -1,9 +1,11 @@
 #include <hydronet/vehicle/system.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 
 #include <hydronet/base/json_io.hpp>
+#include <hydronet/base/limits.hpp>
 #include <hydronet/base/parameter_table.hpp>
 #include <hydronet/network/strut_stiffness.hpp>
 
@@ -85,11 +87,19 @@ System System::load(const std::string& path) {
   }
   if (doc.contains("modes")) {
     const json& m = doc["modes"];
-    if (!m.is_object() || (m.contains("lumped_segments") && !(m["lumped_segments"].is_number_integer() &&
-                                                              m["lumped_segments"].get<int>() >= 1)))
-      d.error(path, "/modes", "", "modes must be {\"lumped_segments\": integer >= 1}");
-    else if (m.contains("lumped_segments"))
-      s.lumped_segments_ = m["lumped_segments"].get<int>();
+    if (!m.is_object()) {
+      d.error(path, "/modes", "", "modes must be {\"lumped_segments\": N}, got " + show_json(m));
+    } else if (m.contains("lumped_segments")) {
+      // Read as a number first: get<int>() would wrap 4294967297 to 1.
+      const json& n = m["lumped_segments"];
+      const double x = n.is_number() ? n.get<double>() : 0.0;
+      if (!n.is_number() || !(x >= 1 && x <= kMaxLumpedSegments && x == std::floor(x)))
+        d.error(path, "/modes/lumped_segments", "",
+                "lumped_segments = " + show_json(n) + " must be a whole number from 1 to " +
+                    std::to_string(kMaxLumpedSegments) + " (the limit on lumped segments per line)");
+      else
+        s.lumped_segments_ = static_cast<int>(x);
+    }
   }
   d.throw_if_any();
   if (doc.contains("parameters")) {
@@ -146,6 +156,21 @@ void System::set_from_string(const std::string& assignment) {
   probe[name] = {};
   set_parameter_from_string(probe, file_, assignment);
   set(name, probe[name].value);
+}
+
+void System::set_lumped_segments(int n) {
+  if (n < 1 || n > kMaxLumpedSegments)
+    throw InputError::for_field("lumped_segments", file_ + ": lumped_segments = " + std::to_string(n) +
+                                                       " must be from 1 to " +
+                                                       std::to_string(kMaxLumpedSegments) +
+                                                       " (the limit on lumped segments per line)");
+  lumped_segments_ = n;
+}
+
+SystemBuildOptions SystemBuildOptions::frequency_domain(const BuildOptions& network) {
+  SystemBuildOptions o(network);
+  o.skip_lumped_network = true;
+  return o;
 }
 
 SystemModel System::build(const Registry& registry, const SystemBuildOptions& options) const {

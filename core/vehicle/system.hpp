@@ -26,9 +26,13 @@ namespace hydronet {
 struct SystemBuildOptions : BuildOptions {
   SystemBuildOptions() = default;
   SystemBuildOptions(const BuildOptions& network) : BuildOptions(network) {}  // NOLINT: implicit on purpose
-  // Skip the lumped realisation for modes (random-road responses and sweeps
-  // use the frequency-domain network alone).
+  // Skip the lumped realisation, which only modes need: every other analysis
+  // (frequency and random-road responses, stiffness, sweeps) uses the
+  // frequency-domain network alone, and the lumped one costs a network of
+  // lumped_segments per line.
   bool skip_lumped_network = false;
+  // The options of an analysis that does not need the lumped network.
+  static SystemBuildOptions frequency_domain(const BuildOptions& network = {});
 };
 
 struct OperatingPoint {
@@ -60,8 +64,9 @@ class System {
   // Overrides a parameter of the netlist and/or the vehicle (whichever defines it).
   void set(const std::string& name, double value);
   void set_from_string(const std::string& assignment);
-  // Lumped segments per distributed line for modal analysis.
-  void set_lumped_segments(int n) { lumped_segments_ = n; }
+  // Lumped segments per distributed line for modal analysis, 1 ..
+  // kMaxLumpedSegments (limits.hpp); InputError (field "lumped_segments") outside.
+  void set_lumped_segments(int n);
   // options.lossless: the network without its resistances (undamped modes);
   // options.rigid_fluid: ideal lines, no fluid compliance (the paper's lumped
   // incompressible limit).

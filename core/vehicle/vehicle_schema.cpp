@@ -4,6 +4,8 @@
 // independent reader: tools/check_schema.py validates the shipped files.
 #include <hydronet/vehicle/vehicle.hpp>
 
+#include <hydronet/base/limits.hpp>
+
 namespace hydronet {
 
 using nlohmann::json;
@@ -184,7 +186,9 @@ json system_schema() {
         {"modes",
          {{"type", "object"},
           {"additionalProperties", false},
-          {"properties", {{"lumped_segments", {{"type", "integer"}, {"minimum", 1}, {"default", 4}}}}}}}}}};
+          {"properties",
+           {{"lumped_segments",
+             {{"type", "integer"}, {"minimum", 1}, {"maximum", kMaxLumpedSegments}, {"default", 4}}}}}}}}}};
 }
 
 }  // namespace hydronet

@@ -98,14 +98,12 @@ SweepEvaluator::SweepEvaluator(SweepSpec spec, const Registry& registry)
 // Each variable once, with values, naming a parameter of the system (or speed_kmh > 0).
 void SweepEvaluator::check_variables() const {
   std::set<std::string> names;
-  double points = 1;
   for (const auto& v : spec_.variables) {
     auto bad = [&](const std::string& why) {
       return InputError::for_field("variables", v.spec + ": " + why);
     };
     if (!names.insert(v.name).second) throw bad("'" + v.name + "' is varied twice");
     if (v.values.empty()) throw bad("no values");
-    points *= static_cast<double>(v.values.size());
     if (v.name == "speed_kmh") {
       for (double x : v.values)
         if (!(x > 0)) throw bad("speed " + format_number(x) + " km/h must be > 0");
@@ -119,8 +117,8 @@ void SweepEvaluator::check_variables() const {
       throw bad(spec_.system + " (its netlist and vehicle) defines no parameter '" + v.name + "'" +
                 did_you_mean(v.name, defined) + "; parameters: " + join(defined) + ", or speed_kmh");
   }
-  if (points > 1e8)
-    throw InputError::for_field("variables", format_number(points) + " points is more than 1e8");
+  const std::string too_many = grid_size_problem(spec_.variables);
+  if (!too_many.empty()) throw InputError::for_field("variables", too_many);
 }
 
 SweepPoint SweepEvaluator::evaluate(long index) const {

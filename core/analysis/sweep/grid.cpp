@@ -1,9 +1,11 @@
 #include <hydronet/analysis/sweep/grid.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 
 #include <hydronet/base/diagnostics.hpp>
+#include <hydronet/base/limits.hpp>
 
 namespace hydronet {
 
@@ -18,8 +20,9 @@ std::vector<double> range_values(const std::string& rhs, const std::string& wher
   if (f.size() != 3 && f.size() != 4) throw bad("a range is START:STOP:COUNT or START:STOP:COUNT:log");
   const auto a = parse_number(f[0]), b = parse_number(f[1]), n = parse_number(f[2]);
   if (!a || !b) throw bad("START and STOP must be numbers");
-  if (!n || *n < 1 || *n != std::floor(*n) || *n > 1e6)
-    throw bad("COUNT '" + f[2] + "' must be a whole number from 1 to 1000000");
+  if (!n || *n < 1 || *n != std::floor(*n) || *n > static_cast<double>(kMaxSweepValues))
+    throw bad("COUNT '" + f[2] + "' must be a whole number from 1 to " + std::to_string(kMaxSweepValues) +
+              " (the limit on a variable's values)");
   const bool log = f.size() == 4;
   if (log && f[3] != "log") throw bad("the fourth field must be 'log', not '" + f[3] + "'");
   if (log && !(*a > 0 && *b > 0)) throw bad("a log range needs START > 0 and STOP > 0");
@@ -54,27 +57,44 @@ SweepVariable parse_sweep_variable(const std::string& text) {
   if (rhs.find(':') != std::string::npos) {
     v.values = range_values(rhs, where);
   } else {
-    for (std::string item : split(rhs, ',')) {
+    const std::vector<std::string> items = split(rhs, ',');
+    if (static_cast<long>(items.size()) > kMaxSweepValues)
+      throw bad(std::to_string(items.size()) + " values, more than the limit of " +
+                std::to_string(kMaxSweepValues) + " on a variable's values");
+    for (std::string item : items) {
       while (!item.empty() && std::isspace(static_cast<unsigned char>(item.back()))) item.pop_back();
       const auto x = parse_number(item);
       if (!x) throw bad("'" + item + "' is not a number");
       v.values.push_back(*x);
     }
   }
-  for (std::size_t i = 0; i < v.values.size(); ++i) {
+  for (std::size_t i = 0; i < v.values.size(); ++i)
     if (!std::isfinite(v.values[i])) throw bad("value " + std::to_string(i + 1) + " is not finite");
-    for (std::size_t k = 0; k < i; ++k)
-      if (v.values[k] == v.values[i])
-        throw bad("the value " + format_number(v.values[i]) +
-                  " occurs twice (its points would be computed twice)");
-  }
+  // Duplicates by sorting a copy: O(n log n) for a million values.
+  std::vector<double> sorted = v.values;
+  std::sort(sorted.begin(), sorted.end());
+  const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+  if (twice != sorted.end())
+    throw bad("the value " + format_number(*twice) + " occurs twice (its points would be computed twice)");
   return v;
 }
 
 long grid_num_points(const std::vector<SweepVariable>& variables) {
   long n = 1;
-  for (const auto& v : variables) n *= static_cast<long>(v.values.size());
+  for (const auto& v : variables) {
+    const long k = static_cast<long>(v.values.size());
+    if (k == 0) return 0;
+    n = n > kMaxSweepPoints / k ? kMaxSweepPoints + 1 : n * k;  // saturates, never overflows
+  }
   return n;
+}
+
+std::string grid_size_problem(const std::vector<SweepVariable>& variables) {
+  if (grid_num_points(variables) <= kMaxSweepPoints) return "";
+  std::string counts;
+  for (const auto& v : variables) counts += (counts.empty() ? "" : " x ") + std::to_string(v.values.size());
+  return counts + " points, more than the limit of " + std::to_string(kMaxSweepPoints) +
+         " points of a sweep; split the study into several sweeps";
 }
 
 std::vector<double> grid_point_values(const std::vector<SweepVariable>& variables, long index) {
@@ -109,8 +129,10 @@ Shard Shard::parse(const std::string& text) {
   auto bad = [&](const std::string& why) { return InputError::for_field("shard", text + ": " + why); };
   if (slash == std::string::npos) throw bad("expected I/N, e.g. 0/4");
   const auto i = parse_number(text.substr(0, slash)), n = parse_number(text.substr(slash + 1));
-  if (!i || !n || *i != std::floor(*i) || *n != std::floor(*n) || *n < 1 || *i < 0 || *i >= *n || *n > 1e6)
-    throw bad("need whole numbers 0 <= I < N");
+  if (!i || !n || *i != std::floor(*i) || *n != std::floor(*n) || *n < 1 || *i < 0 || *i >= *n ||
+      *n > static_cast<double>(kMaxSweepShards))
+    throw bad("need whole numbers 0 <= I < N <= " + std::to_string(kMaxSweepShards) +
+              " (the limit on shards)");
   return {static_cast<int>(*i), static_cast<int>(*n)};
 }
 

@@ -27,8 +27,12 @@ SweepVariable parse_sweep_variable(const std::string& text);
 // The variables' values at grid point `index` (last variable fastest).
 std::vector<double> grid_point_values(const std::vector<SweepVariable>& variables, long index);
 
-// Product of the variables' value counts (1 without variables).
+// Product of the variables' value counts (1 without variables); saturates at
+// kMaxSweepPoints + 1 (limits.hpp) instead of overflowing.
 long grid_num_points(const std::vector<SweepVariable>& variables);
+// "<n1> x <n2> ... points, more than the limit ..." when the grid has more
+// than kMaxSweepPoints points; "" otherwise.
+std::string grid_size_problem(const std::vector<SweepVariable>& variables);
 
 struct SweepSpec {
   std::string system;             // system (or vehicle) file

@@ -1,16 +1,20 @@
 #include <hydronet/analysis/sweep/result_io.hpp>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <system_error>
 
 #include <hydronet/base/diagnostics.hpp>
+#include <hydronet/base/json_io.hpp>
+#include <hydronet/base/limits.hpp>
 
 namespace hydronet {
 
@@ -21,6 +25,29 @@ namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+// The value of `j` when it is an integer from lo to hi (nlohmann's get<int>()
+// would wrap a larger one silently).
+std::optional<long> integer_in(const json& j, long lo, long hi) {
+  if (j.is_number_unsigned()) {
+    const auto u = j.get<std::uint64_t>();
+    if (u > static_cast<std::uint64_t>(std::numeric_limits<long>::max())) return std::nullopt;
+    const auto v = static_cast<long>(u);
+    return v >= lo && v <= hi ? std::optional<long>(v) : std::nullopt;
+  }
+  if (!j.is_number_integer()) return std::nullopt;
+  const auto v = j.get<std::int64_t>();
+  return v >= lo && v <= hi ? std::optional<long>(static_cast<long>(v)) : std::nullopt;
+}
+
+// One line of JSON, nesting bounded like every input (json_io).
+json parse_line(const std::string& line, const std::string& where) {
+  try {
+    return parse_json_text(line, where);
+  } catch (const InputError&) {
+    return json::value_t::discarded;
+  }
+}
 
 }  // namespace
 
@@ -40,7 +67,11 @@ SweepPoint sweep_point_from_json(const json& j, std::size_t nm, const std::strin
       !j["metrics"].is_array())
     throw bad("a point needs an integer \"index\" and a \"metrics\" array");
   SweepPoint p;
-  p.index = j["index"].get<long>();
+  const std::optional<long> index = integer_in(j["index"], 0, kMaxSweepPoints - 1);
+  if (!index)
+    throw bad("/index: " + show_json(j["index"]) + " is not a point index (0 to " +
+              std::to_string(kMaxSweepPoints - 1) + ", the limit on a sweep's points)");
+  p.index = *index;
   if (j["metrics"].size() != nm)
     throw bad("point " + std::to_string(p.index) + " has " + std::to_string(j["metrics"].size()) +
               " metrics, expected " + std::to_string(nm));
@@ -52,8 +83,13 @@ SweepPoint sweep_point_from_json(const json& j, std::size_t nm, const std::strin
     else
       throw bad("point " + std::to_string(p.index) + ": metric values must be numbers or null");
   }
-  if (j.contains("grid_points") && j["grid_points"].is_number_integer())
-    p.grid_points = j["grid_points"].get<int>();
+  if (j.contains("grid_points") && j["grid_points"].is_number_integer()) {
+    const std::optional<long> g = integer_in(j["grid_points"], 0, std::numeric_limits<int>::max());
+    if (!g)
+      throw bad("point " + std::to_string(p.index) + ": /grid_points: " + show_json(j["grid_points"]) +
+                " is not a count of frequency points");
+    p.grid_points = static_cast<int>(*g);
+  }
   if (j.contains("converged") && j["converged"].is_boolean()) p.converged = j["converged"].get<bool>();
   if (j.contains("error")) {
     if (!j["error"].is_string())
@@ -77,12 +113,8 @@ std::vector<SweepPoint> sweep_points_from_lines(const std::string& text, std::si
   while (start < text.size()) {
     const std::size_t end = text.find('\n', start);
     const std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    json j;
-    try {
-      j = json::parse(line);
-    } catch (const json::exception&) {
-      throw InputError(where + ": not a JSON line");
-    }
+    const json j = parse_line(line, where);
+    if (j.is_discarded()) throw InputError(where + ": not a JSON line");
     out.push_back(sweep_point_from_json(j, num_metrics, where));
     if (end == std::string::npos) break;
     start = end + 1;
@@ -201,8 +233,9 @@ SweepResult SweepResult::from_json(const json& doc, const std::string& file) {
     r.metrics.push_back(
         {key, units.contains(key) && units[key].is_string() ? units[key].get<std::string>() : ""});
   }
-  r.num_points = 1;
-  for (const auto& v : r.variables) r.num_points *= static_cast<long>(v.values.size());
+  const std::string too_many = grid_size_problem(r.variables);
+  if (!too_many.empty()) throw bad("/variables", "the variables give " + too_many);
+  r.num_points = grid_num_points(r.variables);
   if (doc.contains("num_points") && doc["num_points"] != r.num_points)
     throw bad("/num_points", "does not match the variables (" + std::to_string(r.num_points) + ")");
   if (doc.contains("shard")) {
@@ -210,9 +243,13 @@ SweepResult SweepResult::from_json(const json& doc, const std::string& file) {
     if (!sh.is_object() || !sh.value("index", json()).is_number_integer() ||
         !sh.value("count", json()).is_number_integer())
       throw bad("/shard", "expected {\"index\": I, \"count\": N}");
-    r.shard = {sh["index"].get<int>(), sh["count"].get<int>()};
-    if (r.shard.count < 1 || r.shard.index < 0 || r.shard.index >= r.shard.count)
-      throw bad("/shard", "need 0 <= index < count");
+    const std::optional<long> count = integer_in(sh["count"], 1, kMaxSweepShards);
+    if (!count)
+      throw bad("/shard/count", show_json(sh["count"]) + " must be from 1 to " +
+                                    std::to_string(kMaxSweepShards) + " (the limit on shards)");
+    const std::optional<long> index = integer_in(sh["index"], 0, *count - 1);
+    if (!index) throw bad("/shard/index", show_json(sh["index"]) + ": need 0 <= index < count");
+    r.shard = {static_cast<int>(*index), static_cast<int>(*count)};
   }
   std::set<long> seen;
   for (std::size_t k = 0; k < doc["points"].size(); ++k) {
@@ -277,8 +314,12 @@ SweepResult merge_sweep_results(const std::vector<SweepResult>& shards,
     slot = static_cast<int>(k);
   }
   std::vector<std::string> missing;
+  std::size_t num_missing = 0;
   for (std::size_t i = 0; i < seen_shard.size(); ++i)
-    if (seen_shard[i] < 0) missing.push_back(std::to_string(i) + "/" + std::to_string(a.shard.count));
+    if (seen_shard[i] < 0 && ++num_missing <= 10)
+      missing.push_back(std::to_string(i) + "/" + std::to_string(a.shard.count));
+  if (num_missing > missing.size())
+    missing.push_back("and " + std::to_string(num_missing - missing.size()) + " more");
   if (!missing.empty()) throw InputError("merge: shards " + join(missing) + " are missing");
   SweepResult out = a;
   out.shard = {0, 1};
@@ -295,15 +336,30 @@ SweepResult merge_sweep_results(const std::vector<SweepResult>& shards,
 
 // ---------------------------------------------------------------- checkpoints
 
+void check_checkpoint_path(const std::string& path) {
+  check_path_text(path, "checkpoint");
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return;  // a new checkpoint
+  if (S_ISDIR(st.st_mode))
+    throw InputError::for_field("checkpoint", path +
+                                                  ": is a directory; the checkpoint must be a file (name a "
+                                                  "file inside the directory)");
+  if (!S_ISREG(st.st_mode))
+    throw InputError::for_field("checkpoint",
+                                path +
+                                    ": is not a regular file (a device, FIFO or socket); the checkpoint "
+                                    "must be a regular file");
+}
+
 SweepCheckpoint::SweepCheckpoint(const std::string& path, const std::string& fingerprint, Shard shard)
     : path_(path) {
   namespace fs = std::filesystem;
   std::error_code ec;
+  check_checkpoint_path(path);
   const bool fresh = !fs::exists(path, ec) || fs::file_size(path, ec) == 0;
   if (!fresh) {
     // Drop a torn last line so that appended points start on a line of their own.
-    std::ifstream in(path, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string text = read_text_file(path, "checkpoint");
     const auto last = text.rfind('\n');
     const std::uintmax_t keep = last == std::string::npos ? 0 : last + 1;
     if (keep != text.size()) fs::resize_file(path, keep, ec);
@@ -332,25 +388,15 @@ void SweepCheckpoint::append(const SweepPoint& p) {
 
 std::vector<SweepPoint> SweepCheckpoint::read(const std::string& path, const std::string& fingerprint,
                                               Shard shard, std::size_t num_metrics, long num_points) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": the checkpoint is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read the checkpoint");
+  check_checkpoint_path(path);
+  const std::string text = read_text_file(path, "checkpoint");
+  // Whole lines only: a last line without its newline is torn (a killed process).
   std::vector<std::string> lines;
-  std::string line;
-  bool torn = false;
-  while (std::getline(in, line)) {
-    if (in.eof()) torn = true;  // no newline after the last line
-    lines.push_back(line);
-  }
-  if (torn) lines.pop_back();
+  for (std::size_t start = 0, end = 0; (end = text.find('\n', start)) != std::string::npos; start = end + 1)
+    lines.push_back(text.substr(start, end - start));
   if (lines.empty()) return {};
-  json head;
-  try {
-    head = json::parse(lines[0]);
-  } catch (const json::exception&) {
-    throw InputError(path + ":1: not a hydronet sweep checkpoint");
-  }
+  const json head = parse_line(lines[0], path + ":1");
+  if (head.is_discarded()) throw InputError(path + ":1: not a hydronet sweep checkpoint");
   const auto string_at = [&](const char* key) {
     return head.is_object() && head.contains(key) && head[key].is_string() ? head[key].get<std::string>()
                                                                            : "";
@@ -373,12 +419,9 @@ std::vector<SweepPoint> SweepCheckpoint::read(const std::string& path, const std
   std::set<long> seen;
   for (std::size_t k = 1; k < lines.size(); ++k) {
     const std::string where = path + ":" + std::to_string(k + 1);
-    json j;
-    try {
-      j = json::parse(lines[k]);
-    } catch (const json::exception&) {
+    const json j = parse_line(lines[k], where);
+    if (j.is_discarded())
       throw InputError(where + ": not a JSON line (a damaged checkpoint; delete it to start again)");
-    }
     SweepPoint p = sweep_point_from_json(j, num_metrics, where);
     if (p.index < 0 || (num_points >= 0 && p.index >= num_points))
       throw InputError(where + ": point " + std::to_string(p.index) + " is not a point of this sweep (0 .. " +

@@ -44,6 +44,11 @@ SweepResult merge_sweep_results(const std::vector<SweepResult>& shards,
 // JSON lines: a header {"checkpoint": "hydronet-sweep/1", "fingerprint", "shard"}
 // then one line per finished point, flushed as it is written. A torn last line
 // (a killed process) is ignored.
+// InputError (field "checkpoint") when `path` names a directory, a device, a
+// FIFO or a socket, or holds control characters; a missing file is fine (a new
+// checkpoint).
+void check_checkpoint_path(const std::string& path);
+
 class SweepCheckpoint {
  public:
   // Opens for appending; writes the header when the file is new or empty.

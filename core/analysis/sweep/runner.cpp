@@ -91,6 +91,7 @@ SweepRunner::SweepRunner(const SweepEvaluator& ev, SweepRunnerOptions options)
     throw InputError::for_field("resume",
                                 "there is no checkpoint to resume from (no checkpoint file is named)");
   std::error_code ec;
+  if (!checkpoint_.empty()) check_checkpoint_path(checkpoint_);  // a directory is not "an unfinished run"
   if (!checkpoint_.empty() && std::filesystem::exists(checkpoint_, ec)) {
     if (!options_.resume)
       throw InputError::for_field(
