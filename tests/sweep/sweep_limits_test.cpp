@@ -106,9 +106,12 @@ TEST(SweepLimits, ResultFilesDeclaringTooManyPointsOrShardsAreRefused) {
   EXPECT_TRUE(has(input_error([&] { (void)SweepResult::from_json(doc, "sh.json"); }).what(),
                   "sh.json: /shard/index: 4294967296: need 0 <= index < count"));
   doc = result_doc(1, 2);
+  doc["points"] = json::array({{{"index", 18446744073709551615ULL}, {"metrics", {1.0}}}});
+  EXPECT_TRUE(has(input_error([&] { (void)SweepResult::from_json(doc, "p.json"); }).what(),
+                  "p.json: /points/0: /index: 18446744073709551615 is not a point index (out of range)"));
   doc["points"] = json::array({{{"index", 9223372036854775807LL}, {"metrics", {1.0}}}});
   EXPECT_TRUE(has(input_error([&] { (void)SweepResult::from_json(doc, "p.json"); }).what(),
-                  "p.json: /points/0: /index: 9223372036854775807 is not a point index"));
+                  "p.json: /points/0: index out of range"));
   doc["points"] = json::array({{{"index", 0}, {"metrics", {1.0}}, {"grid_points", 4294967296LL}}});
   EXPECT_TRUE(has(input_error([&] { (void)SweepResult::from_json(doc, "p.json"); }).what(),
                   "/grid_points: 4294967296 is not a count of frequency points"));

@@ -67,10 +67,10 @@ SweepPoint sweep_point_from_json(const json& j, std::size_t nm, const std::strin
       !j["metrics"].is_array())
     throw bad("a point needs an integer \"index\" and a \"metrics\" array");
   SweepPoint p;
-  const std::optional<long> index = integer_in(j["index"], 0, kMaxSweepPoints - 1);
-  if (!index)
-    throw bad("/index: " + show_json(j["index"]) + " is not a point index (0 to " +
-              std::to_string(kMaxSweepPoints - 1) + ", the limit on a sweep's points)");
+  // The range of the sweep is the caller's check; here only what a long holds.
+  const std::optional<long> index =
+      integer_in(j["index"], std::numeric_limits<long>::min(), std::numeric_limits<long>::max());
+  if (!index) throw bad("/index: " + show_json(j["index"]) + " is not a point index (out of range)");
   p.index = *index;
   if (j["metrics"].size() != nm)
     throw bad("point " + std::to_string(p.index) + " has " + std::to_string(j["metrics"].size()) +
