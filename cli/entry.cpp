@@ -74,7 +74,8 @@ int main_entry(int argc, char** argv, Distribution distribution) {
                           {"precharge_pressure", "--precharge-pressure"},
                           {"precharge_volume", "--precharge-volume"},
                           {"working_pressure", "--working-pressure"},
-                          {"gamma", "--gamma"}});
+                          {"gamma", "--gamma"},
+                          {"lumped_segments", "--segments"}});
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "hydronet: internal error: " << escape_text(e.what(), /*keep_newlines=*/true) << "\n";

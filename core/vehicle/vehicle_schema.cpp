@@ -5,6 +5,8 @@
 #include <hydronet/vehicle/system.hpp>
 #include <hydronet/vehicle/vehicle.hpp>
 
+#include <hydronet/base/limits.hpp>
+
 namespace hydronet {
 
 using nlohmann::json;
@@ -190,7 +192,9 @@ json system_schema() {
         {"modes",
          {{"type", "object"},
           {"additionalProperties", false},
-          {"properties", {{"lumped_segments", {{"type", "integer"}, {"minimum", 1}, {"default", 4}}}}}}}}}};
+          {"properties",
+           {{"lumped_segments",
+             {{"type", "integer"}, {"minimum", 1}, {"maximum", kMaxLumpedSegments}, {"default", 4}}}}}}}}}};
 }
 
 }  // namespace hydronet
