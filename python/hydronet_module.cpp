@@ -324,7 +324,7 @@ py::str sweep(const std::string& system, const py::dict& vary, const std::vector
     if (status != SweepStatus::finished) throw InputError("sweep: stopped before every point was evaluated");
     result = runner.finish({});
   }
-  return py::str(result->to_json().dump());
+  return py::str(dump_json(result->to_json()));
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <hydronet/analysis/road.hpp>
 #include <hydronet/base/frequency_grid.hpp>
 #include <hydronet/base/json_io.hpp>
+#include <hydronet/base/limits.hpp>
 #include <hydronet/base/sha256.hpp>
 #include <hydronet/network/ac_solver.hpp>
 #include <hydronet/network/netlist.hpp>
@@ -243,7 +244,14 @@ System load_case_system(const CaseInput& c) {
 
 json compute_modes_case(const CaseInput& c) {
   System sys = load_case_system(c);
-  if (c.options.contains("segments")) sys.set_lumped_segments(c.options["segments"].get<int>());
+  if (c.options.contains("segments")) {
+    // Range-checked as a double first: get<int>() would wrap 4294967297 to 1.
+    const double n = c.options["segments"].get<double>();
+    if (!(n >= 1 && n <= kMaxLumpedSegments))
+      throw InputError(c.where + "/segments: " + show_json(c.options["segments"]) + " must be in 1.." +
+                       std::to_string(kMaxLumpedSegments) + " (the limit of lumped segments per line)");
+    sys.set_lumped_segments(static_cast<int>(n));
+  }
   const bool undamped = c.options.value("undamped", false);
   BuildOptions bo;
   bo.lossless = undamped;
