@@ -90,6 +90,12 @@ if(TARGET hydronet_mpi)
   # OpenMPI refuses root without these (CI containers run as root).
   set_tests_properties(mpi.sweep_two_ranks PROPERTIES
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  # Under LeakSanitizer OpenMPI's own start-up allocations are reported from its
+  # dlclose'd components ("<unknown module>", no name to suppress): memory errors
+  # are still checked, leaks not.
+  if(HYDRONET_SANITIZE MATCHES "address")
+    set_property(TEST mpi.sweep_two_ranks APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endif()
 endif()
 
 # The design-study figures regenerate from one command each (tools/design_study.sh).
