@@ -32,7 +32,15 @@ endif()
 set(HYDRONET_SANITIZED OFF)
 if(NOT HYDRONET_SANITIZE STREQUAL "")
   set(HYDRONET_SANITIZED ON)
-  add_compile_options(-fsanitize=${HYDRONET_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  # Line tables are enough for the reports' stack traces and compile and link
+  # much faster than full debug information (CI builds this tree twice).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set(hydronet_sanitize_debug -gline-tables-only)
+  else()
+    set(hydronet_sanitize_debug -g1)
+  endif()
+  add_compile_options(-fsanitize=${HYDRONET_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      ${hydronet_sanitize_debug})
   add_link_options(-fsanitize=${HYDRONET_SANITIZE} -fno-sanitize-recover=all)
   message(STATUS "hydronet: sanitizers ${HYDRONET_SANITIZE}; the Python module is off")
 endif()

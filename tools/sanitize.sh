@@ -19,7 +19,7 @@ jobs=$(nproc)
 
 # Same options as the CI release build; the sanitizer ones here.
 common=(-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
-        -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DPython3_EXECUTABLE=/usr/bin/python3
+        -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1" -DPython3_EXECUTABLE=/usr/bin/python3
         -DHYDRONET_BUILD_BENCHMARKS=OFF -DHYDRONET_WERROR="${HYDRONET_WERROR:-OFF}")
 export ASAN_OPTIONS="detect_leaks=1:check_initialization_order=1:strict_init_order=1"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp:print_suppressions=0"
