@@ -2,7 +2,7 @@
 # The sanitizer stage of CI (.ci/run runs it after the Release build, ctest and
 # clang-tidy); docs/reliability.md. Three steps, each timed:
 #   1. build-asan/: clang, AddressSanitizer + UndefinedBehaviorSanitizer (the
-#      first report aborts), -O1 -g with assertions, libFuzzer coverage
+#      first report aborts), -O1, line tables, assertions, libFuzzer coverage
 #      (-DHYDRONET_FUZZ=ON); the whole ctest suite, fuzz.* reproducers included.
 #   2. build-tsan/: ThreadSanitizer; the sweep tests (the only threaded code)
 #      and the CLI they run.
