@@ -1,7 +1,7 @@
 # The command-line tool: the commands in a library shared with the MPI driver.
 add_library(hydronet_cli STATIC
   check_command.cpp cli_util.cpp components_command.cpp design_command.cpp entry.cpp frf_command.cpp
-  impedance_command.cpp modes_command.cpp regress_command.cpp response_command.cpp stiffness_command.cpp
+  frequency_plot.cpp impedance_command.cpp modes_command.cpp regress_command.cpp response_command.cpp stiffness_command.cpp
   sweep_command.cpp transfer_command.cpp)
 target_include_directories(hydronet_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hydronet_cli PUBLIC hydronet::hydronet CLI11::CLI11 PRIVATE hydronet_warnings)

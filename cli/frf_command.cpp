@@ -1,9 +1,11 @@
 // hydronet frf SYSTEM: frequency responses of named outputs to each road input.
 #include <cstdio>
+#include <filesystem>
 
 #include <hydronet/analysis/results.hpp>
 #include <hydronet/components/register.hpp>
 #include "cli/cli_util.hpp"
+#include "cli/frequency_plot.hpp"
 #include "cli/subcommands.hpp"
 
 namespace hydronet::cli {
@@ -14,6 +16,7 @@ struct FrfOptions {
   std::string system, outputs, road, json_out, csv_out;
   std::vector<std::string> sets;
   FrequencyOptions freq;
+  PlotOptions plot;
   bool quiet = false;
 };
 
@@ -29,8 +32,33 @@ void print_table(const FrfResult& r, const std::string& system) {
       }
 }
 
+// "m" -> "m/m", "m s^-2" -> "(m s^-2)/m": the output per metre of road input.
+std::string per_metre(const std::string& unit) {
+  return unit.find_first_of(" /") == std::string::npos ? unit + "/m" : "(" + unit + ")/m";
+}
+
+// A Bode figure per output, a curve per road input.
+FrequencyPlot frf_plot(const FrfResult& r, const std::string& system) {
+  FrequencyPlot plot(r.frequencies_hz);
+  const std::string file = std::filesystem::path(system).filename().string();
+  for (std::size_t o = 0; o < r.outputs.size(); ++o) {
+    std::vector<ComplexSeries> series;
+    for (std::size_t i = 0; i < r.roads.size(); ++i) {
+      ComplexSeries s{"road " + r.roads[i], {}, false};
+      for (const auto& per_freq : r.response) s.values.push_back(per_freq[o][r.road_index[i]]);
+      series.push_back(std::move(s));
+    }
+    plot.add_complex("frf_" + r.outputs[o].name,
+                     "Response of " + r.outputs[o].name + " per metre of road input, " + file, "H",
+                     per_metre(r.outputs[o].unit), series);
+  }
+  return plot;
+}
+
 int run(const FrfOptions& o) {
-  check_distinct_outputs({{"--json", o.json_out}, {"--csv", o.csv_out}});
+  check_distinct_outputs({{"--json", o.json_out},
+                          {"--csv", o.csv_out},
+                          {"--plot", o.plot.dir.empty() ? "" : FrequencyPlot::data_path(o.plot.dir)}});
   const System sys = load_system(o.system, o.sets);
   const std::vector<double> freqs = frequencies(o.freq);
   const SystemModel model = sys.build(default_registry(), SystemBuildOptions::frequency_domain());
@@ -44,7 +72,8 @@ int run(const FrfOptions& o) {
     json_text = dump_json(out) + "\n";
   }
   if (!o.csv_out.empty()) csv_text = to_csv(r);
-  write_outputs({{o.json_out, json_text}, {o.csv_out, csv_text}});
+  const FrequencyPlot plot = o.plot.dir.empty() ? FrequencyPlot({}) : frf_plot(r, o.system);
+  draw_and_write(&plot, o.plot, {{o.json_out, json_text}, {o.csv_out, csv_text}});
   return 0;
 }
 
@@ -61,6 +90,7 @@ void add_frf_command(CLI::App& app, CommandSet& commands) {
   add_json_option(cmd, o->json_out);
   cmd->add_option("--csv", o->csv_out, "Write results as CSV to FILE");
   cmd->add_flag("--quiet", o->quiet, "Do not print the table");
+  add_plot_options(cmd, o->plot, "the responses (Bode: |H| and phase per output)");
   commands.add(cmd, [o] { return run(*o); });
 }
 

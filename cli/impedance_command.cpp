@@ -1,9 +1,12 @@
 // hydronet impedance NETLIST --ports ...: the port impedance matrix Z(f).
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 
 #include <hydronet/analysis/results.hpp>
 #include <hydronet/components/register.hpp>
 #include "cli/cli_util.hpp"
+#include "cli/frequency_plot.hpp"
 #include "cli/subcommands.hpp"
 
 namespace hydronet::cli {
@@ -14,6 +17,7 @@ struct ImpedanceOptions {
   std::string netlist, ports, json_out, csv_out;
   std::vector<std::string> sets;
   FrequencyOptions freq;
+  PlotOptions plot;
   bool quiet = false;
 };
 
@@ -31,8 +35,39 @@ void print_table(const ImpedanceResult& r, const std::string& netlist) {
       }
 }
 
+// A Bode figure per port pair i <= j; Z(j, i) beside Z(i, j),
+// dashed, only when the network is not reciprocal there.
+FrequencyPlot impedance_plot(const ImpedanceResult& r, const std::string& netlist) {
+  FrequencyPlot plot(r.frequencies_hz);
+  const std::string file = std::filesystem::path(netlist).filename().string();
+  const int np = static_cast<int>(r.ports.size());
+  for (int i = 0; i < np; ++i)
+    for (int j = i; j < np; ++j) {
+      ComplexSeries ij{"Z(" + r.ports[i] + ", " + r.ports[j] + ")", {}, false};
+      ComplexSeries ji{"Z(" + r.ports[j] + ", " + r.ports[i] + ")", {}, true};
+      double scale = 0, asym = 0;
+      for (const Eigen::MatrixXcd& z : r.impedance) {
+        ij.values.push_back(z(i, j));
+        ji.values.push_back(z(j, i));
+        scale = std::max(scale, std::abs(z(i, j)));
+        asym = std::max(asym, std::abs(z(i, j) - z(j, i)));
+      }
+      std::vector<ComplexSeries> series{ij};
+      if (asym > 1e-9 * scale) series.push_back(ji);
+      const std::string what = i == j ? "Driving-point impedance Z(" + r.ports[i] + ", " + r.ports[i] +
+                                            ") = p_" + r.ports[i] + " / q_" + r.ports[i]
+                                      : "Transfer impedance Z(" + r.ports[i] + ", " + r.ports[j] + ") = p_" +
+                                            r.ports[i] + " / q_" + r.ports[j];
+      plot.add_complex("impedance_" + r.ports[i] + "_" + r.ports[j], what + " of " + file, "Z", "Pa s/m^3",
+                       series);
+    }
+  return plot;
+}
+
 int run(const ImpedanceOptions& o) {
-  check_distinct_outputs({{"--json", o.json_out}, {"--csv", o.csv_out}});
+  check_distinct_outputs({{"--json", o.json_out},
+                          {"--csv", o.csv_out},
+                          {"--plot", o.plot.dir.empty() ? "" : FrequencyPlot::data_path(o.plot.dir)}});
   const Netlist nl = load_with_overrides(o.netlist, o.sets);
   const std::vector<double> freqs = frequencies(o.freq);
   const Network net = nl.build(default_registry());
@@ -49,7 +84,8 @@ int run(const ImpedanceOptions& o) {
     json_text = dump_json(out) + "\n";
   }
   if (!o.csv_out.empty()) csv_text = to_csv(r);
-  write_outputs({{o.json_out, json_text}, {o.csv_out, csv_text}});
+  const FrequencyPlot plot = o.plot.dir.empty() ? FrequencyPlot({}) : impedance_plot(r, o.netlist);
+  draw_and_write(&plot, o.plot, {{o.json_out, json_text}, {o.csv_out, csv_text}});
   return 0;
 }
 
@@ -65,6 +101,7 @@ void add_impedance_command(CLI::App& app, CommandSet& commands) {
   add_json_option(cmd, o->json_out);
   cmd->add_option("--csv", o->csv_out, "Write results as CSV to FILE");
   cmd->add_flag("--quiet", o->quiet, "Do not print the table");
+  add_plot_options(cmd, o->plot, "Z(f) (Bode: |Z| and phase per port pair)");
   commands.add(cmd, [o] { return run(*o); });
 }
 

@@ -178,14 +178,15 @@ py::list modes(const System& sys_in, bool undamped, int segments) {
   return out;
 }
 
-template <int N>
-DArray stack(const std::vector<ModeStiffnessResult>& rs,
-             Eigen::Matrix<double, N, N> ModeStiffnessResult::*m) {
-  DArray out({static_cast<py::ssize_t>(rs.size()), py::ssize_t{N}, py::ssize_t{N}});
+// One n x n matrix per frequency, stacked (n: the matrix's size).
+template <class Matrix>
+DArray stack(const std::vector<ModeStiffnessResult>& rs, Matrix ModeStiffnessResult::*m) {
+  const Eigen::Index n = rs.empty() ? 0 : (rs.front().*m).rows();
+  DArray out({static_cast<py::ssize_t>(rs.size()), static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(n)});
   auto a = out.mutable_unchecked<3>();
   for (std::size_t k = 0; k < rs.size(); ++k)
-    for (int i = 0; i < N; ++i)
-      for (int j = 0; j < N; ++j) a(static_cast<py::ssize_t>(k), i, j) = (rs[k].*m)(i, j);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < n; ++j) a(static_cast<py::ssize_t>(k), i, j) = (rs[k].*m)(i, j);
   return out;
 }
 
@@ -200,13 +201,14 @@ py::dict stiffness(const System& sys, const std::vector<double>& freqs_hz) {
   }
   py::dict out;
   out["frequencies_hz"] = DArray(static_cast<py::ssize_t>(freqs.size()), freqs.data());
-  out["body_order"] = std::vector<std::string>{"bounce", "pitch", "roll"};
-  out["body_stiffness"] = stack<3>(res, &ModeStiffnessResult::body_stiffness);
-  out["body_damping"] = stack<3>(res, &ModeStiffnessResult::body_damping);
+  // The body modes the vehicle has (a roll-plane half car: bounce, roll).
+  out["body_order"] = res.empty() ? std::vector<std::string>{} : res.front().body_modes;
+  out["body_stiffness"] = stack(res, &ModeStiffnessResult::body_stiffness);
+  out["body_damping"] = stack(res, &ModeStiffnessResult::body_damping);
   if (!res.empty() && res.front().has_wheel_stations) {
     out["wheel_station_order"] = std::vector<std::string>{"bounce", "pitch", "roll", "warp"};
-    out["wheel_station_stiffness"] = stack<4>(res, &ModeStiffnessResult::wheel_station_stiffness);
-    out["wheel_station_damping"] = stack<4>(res, &ModeStiffnessResult::wheel_station_damping);
+    out["wheel_station_stiffness"] = stack(res, &ModeStiffnessResult::wheel_station_stiffness);
+    out["wheel_station_damping"] = stack(res, &ModeStiffnessResult::wheel_station_damping);
   }
   return out;
 }

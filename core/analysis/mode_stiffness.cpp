@@ -9,17 +9,28 @@ namespace hydronet {
 
 namespace {
 
-Eigen::MatrixXd body_map(const SystemModel& sys) {
+// The body modes and the vehicle DOF each one moves.
+struct BodyMode {
+  const char* mode;
+  const char* dof;
+};
+constexpr BodyMode kBodyModes[] = {{"bounce", "heave"}, {"pitch", "pitch"}, {"roll", "roll"}};
+
+// T_B over the body modes the vehicle has (their names in `modes`).
+Eigen::MatrixXd body_map(const SystemModel& sys, std::vector<std::string>& modes) {
   const VehicleModel& v = sys.vehicle;
-  Eigen::MatrixXd t(static_cast<Eigen::Index>(sys.attachments.size()), 3);
-  const char* names[3] = {"heave", "pitch", "roll"};
-  for (int j = 0; j < 3; ++j) {
-    const int dof = v.dof_index(names[j]);
-    if (dof < 0)
-      throw InputError(v.file + ": the vehicle has no DOF named '" + names[j] + "' for the body modes");
+  std::vector<int> dofs;
+  for (const BodyMode& m : kBodyModes)
+    if (const int dof = v.dof_index(m.dof); dof >= 0) {
+      modes.emplace_back(m.mode);
+      dofs.push_back(dof);
+    }
+  Eigen::MatrixXd t(static_cast<Eigen::Index>(sys.attachments.size()),
+                    static_cast<Eigen::Index>(dofs.size()));
+  for (std::size_t j = 0; j < dofs.size(); ++j)
     for (std::size_t k = 0; k < sys.attachments.size(); ++k)
-      t(k, j) = v.struts[sys.attachments[k].strut].g[dof];
-  }
+      t(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)) =
+          v.struts[sys.attachments[k].strut].g[dofs[j]];
   return t;
 }
 
@@ -40,8 +51,14 @@ std::vector<int> corner_rows(const SystemModel& sys) {
 std::vector<ModeStiffnessResult> added_mode_stiffness(const SystemModel& sys,
                                                       const std::vector<double>& freqs_hz) {
   if (!sys.network) throw InputError(sys.file + ": the system has no netlist, so no added stiffness");
-  const Eigen::MatrixXd tb = body_map(sys);
+  std::vector<std::string> modes;
+  const Eigen::MatrixXd tb = body_map(sys, modes);
   const WheelStations& ws = sys.vehicle.wheel_stations;
+  if (modes.empty() && !ws.defined)
+    throw InputError(
+        sys.vehicle.file +
+        ": the vehicle has no DOF named heave, pitch or roll (body modes) and no wheel_stations: "
+        "no mode to give the added stiffness of");
   const std::vector<int> rows = ws.defined ? corner_rows(sys) : std::vector<int>{};
   StrutStiffness kh_of(*sys.network, sys.strut_nodes());
   Eigen::MatrixXcd kh;
@@ -51,7 +68,8 @@ std::vector<ModeStiffnessResult> added_mode_stiffness(const SystemModel& sys,
     kh_of.compute(cplx(0.0, w), kh);
     ModeStiffnessResult r;
     r.frequency_hz = f;
-    const Eigen::Matrix3cd kb = tb.transpose().cast<cplx>() * kh * tb.cast<cplx>();
+    r.body_modes = modes;
+    const Eigen::MatrixXcd kb = tb.transpose().cast<cplx>() * kh * tb.cast<cplx>();
     r.body_stiffness = kb.real();
     r.body_damping = kb.imag() / w;
     if (ws.defined) {
@@ -77,6 +95,9 @@ std::optional<PaperClosedForm> paper_closed_form(const SystemModel& sys, const N
   };
   const WheelStations& ws = sys.vehicle.wheel_stations;
   if (!sys.network || !ws.defined) return fail("needs a netlist and a vehicle with wheel_stations");
+  for (const BodyMode& m : kBodyModes)
+    if (sys.vehicle.dof_index(m.dof) < 0)
+      return fail(std::string("needs a vehicle with the DOFs heave, pitch and roll (no '") + m.dof + "')");
   const ParameterTable& p = netlist.parameters();
   for (const char* n : {"R_T", "R_B", "R_A", "P_P", "V_P", "P_W"})
     if (!p.count(n)) return fail(std::string("the netlist defines no parameter '") + n + "'");

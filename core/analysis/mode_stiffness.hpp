@@ -2,8 +2,9 @@
 // vehicle (Ding et al. 2016 eqs. 10-11 for the body, 15-19 for the wheel
 // stations), computed numerically from K_H(s) for any netlist + vehicle.
 //
-// Body modes [bounce, pitch, roll]: the struts deflect as delta = T_B q_B for
-// a body motion q_B = [heave, pitch, roll] with the axles held (T_B: the
+// Body modes, of [bounce, pitch, roll] those whose DOF (heave, pitch, roll) the
+// vehicle has (a roll-plane half car: bounce, roll): the struts deflect as
+// delta = T_B q_B for a body motion q_B with the axles held (T_B: the
 // vehicle's strut maps restricted to those DOFs); K_B(s) = T_B^T K_H(s) T_B.
 // Wheel-station modes [bounce, pitch, roll, warp] (vehicles declaring
 // wheel_stations): corner deflections delta = F_TCM^T z_M with the body held;
@@ -26,14 +27,15 @@ namespace hydronet {
 
 struct ModeStiffnessResult {
   double frequency_hz = 0;
-  Eigen::Matrix3d body_stiffness, body_damping;
+  std::vector<std::string> body_modes;           // the modes present, in the order above
+  Eigen::MatrixXd body_stiffness, body_damping;  // body_modes.size() square
   bool has_wheel_stations = false;
   Eigen::Matrix4d wheel_station_stiffness, wheel_station_damping;
 };
 
 // Numeric projection of the network's K_H at each frequency. Throws
-// InputError when the system has no network or the vehicle lacks a DOF named
-// heave, pitch or roll.
+// InputError when the system has no network, or when the vehicle has neither
+// a DOF named heave, pitch or roll nor wheel_stations (no mode to project on).
 std::vector<ModeStiffnessResult> added_mode_stiffness(const SystemModel& system,
                                                       const std::vector<double>& freqs_hz);
 
@@ -52,7 +54,8 @@ struct PaperClosedForm {
   double sum_s_hat = 0;                // sum of S^_i [m^2]
   double roll_term = 0;                // sum S~_i l_i [m^3]
 };
-// Returns nullopt with `why` set when the system does not fit the pattern.
+// Returns nullopt with `why` set when the system does not fit the pattern
+// (among others: a vehicle without all of heave, pitch and roll).
 std::optional<PaperClosedForm> paper_closed_form(const SystemModel& system, const Netlist& netlist,
                                                  std::string* why);
 
