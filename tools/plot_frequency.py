@@ -112,7 +112,7 @@ def nyquist(fig_data, f):
     ax.set_ylabel(label(f"Im {q}", unit))
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8, title="o: lowest, \u25a1: highest frequency", title_fontsize=7)
-    ax.set_title(fig_data["title"] + " (Nyquist)", fontsize=10, wrap=True)
+    fig.suptitle(fig_data["title"] + " (Nyquist)", fontsize=10, wrap=True)
     fig.tight_layout()
     return fig
 

@@ -28,6 +28,7 @@ import argparse
 import json
 import math
 import os
+import re
 import sys
 
 import matplotlib
@@ -36,7 +37,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import LogNorm, Normalize  # noqa: E402
-from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator  # noqa: E402
+from matplotlib.ticker import FixedLocator, FuncFormatter, MaxNLocator, NullLocator  # noqa: E402
 
 FORMAT = "hydronet-sweep/1"
 CITE = "Ding et al. 2016"
@@ -50,6 +51,44 @@ MAX_RADAR_OTHERS = 5
 
 class BadInput(Exception):
     pass
+
+
+# Units of the variables that are not netlist parameters.
+VARIABLE_UNITS = {"speed_kmh": "km/h"}
+# A unit at the end of a parameter's doc: "direction damper valves [kg s^-1 m^-4]".
+DOC_UNIT = re.compile(r"\[([^\]]+)\]")
+
+
+def parameter_units(system_path, sweep_path):
+    """Units of the system's parameters (the netlist's and the system's own), from
+    each parameter's "unit" or the [unit] in its doc; {} when the files cannot be
+    read (the sweep file may have moved away from its system)."""
+    units = {}
+    for base in (os.getcwd(), os.path.dirname(os.path.abspath(sweep_path))):
+        path = os.path.join(base, system_path) if system_path else ""
+        if os.path.isfile(path):
+            break
+    else:
+        return units
+    try:
+        with open(path) as f:
+            system = json.load(f)
+        files = [path]
+        if isinstance(system.get("netlist"), str):
+            files.insert(0, os.path.join(os.path.dirname(path), system["netlist"]))
+        for fp in files:
+            with open(fp) as f:
+                params = json.load(f).get("parameters", {}) or {}
+            for name, p in params.items():
+                if not isinstance(p, dict):
+                    continue
+                if isinstance(p.get("unit"), str) and p["unit"]:
+                    units[name] = p["unit"]
+                elif isinstance(p.get("doc"), str) and DOC_UNIT.search(p["doc"]):
+                    units[name] = DOC_UNIT.search(p["doc"]).group(1)
+    except (OSError, ValueError, AttributeError):
+        pass
+    return units
 
 
 def warn(msg):
@@ -118,7 +157,13 @@ class Sweep:
             raise BadInput(f"{path}: malformed variables/metrics/points: {e}")
         if not points:
             raise BadInput(f"{path}: no points")
-        self.units = d.get("units", {}) or {}
+        self.units = dict(d.get("units", {}) or {})
+        # The variables' units: from the sweep file when it has them, else from
+        # the parameters' declarations in the system's files.
+        declared = {**parameter_units(d.get("system"), path), **VARIABLE_UNITS}
+        for name in self.var_names:
+            if not self.units.get(name) and declared.get(name):
+                self.units[name] = declared[name]
         self.selection = d.get("selection")
         self.shape = [len(v) for v in self.var_values]
         nv, nm = len(self.var_names), len(self.metric_names)
@@ -248,6 +293,19 @@ def thin(vals, most=7):
     return vals[::step] if (len(vals) - 1) % step == 0 else vals[::step] + [vals[-1]]
 
 
+def contour_labels(ax, cs):
+    """Inline contour labels, none within 6 % of the axes' edges (where they
+    would be cut off by the frame)."""
+    texts = ax.clabel(cs, fmt=lambda v: f"{v:.3g}", fontsize=7)
+    ax.figure.canvas.draw()
+    to_axes = ax.transAxes.inverted()
+    for t in list(texts):
+        bb = t.get_window_extent()
+        (x0, y0), (x1, y1) = to_axes.transform((bb.x0, bb.y0)), to_axes.transform((bb.x1, bb.y1))
+        if min(x0, y0) < 0.06 or max(x1, y1) > 0.94:
+            t.remove()
+
+
 def var_axis(ax, sw, vi, axis):
     """Log scale when the variable is geometrically spaced (ticks at the swept values);
     tick labels in engineering form (0.5e9)."""
@@ -298,10 +356,10 @@ def plot_contours(sw, xi, yi, grid, note, outdir, written):
         fig, ax = plt.subplots(figsize=(7, 5.4))
         cf = ax.contourf(x, y, zm, levels=14, cmap="viridis")
         cs = ax.contour(x, y, zm, levels=cf.levels[::2], colors="k", linewidths=0.6)
-        ax.clabel(cs, fmt=lambda v: f"{v:.3g}", fontsize=7)
         fig.colorbar(cf, ax=ax, label=sw.metric_label(metric))
         var_axis(ax, sw, xi, "x")
         var_axis(ax, sw, yi, "y")
+        contour_labels(ax, cs)
         iy, ix = np.unravel_index(np.nanargmin(z), z.shape)
         ax.plot(x[ix], y[iy], marker="*", color="red", markersize=16, markeredgecolor="white", zorder=5,
                 clip_on=False)
@@ -332,12 +390,12 @@ def plot_rad_vs_pad_aw(sw, grid, note, outdir, written):
     try:
         cf = ax.tricontourf(pad, aw, rad, levels=14, cmap="viridis")
         cs = ax.tricontour(pad, aw, rad, levels=cf.levels[::2], colors="k", linewidths=0.6)
-        ax.clabel(cs, fmt=lambda v: f"{v:.3g}", fontsize=7)
     except (ValueError, RuntimeError) as e:
         warn(f"contour_roll_angle_vs_pad_aw: cannot triangulate ({e}); skipped")
         plt.close(fig)
         return
     fig.colorbar(cf, ax=ax, label=sw.metric_label("roll_angle"))
+    contour_labels(ax, cs)
     ax.scatter(pad, aw, s=8, c="k", label="sweep points", zorder=4)
     k = int(np.argmin(rad))
     ax.plot(pad[k], aw[k], marker="*", color="red", markersize=16, markeredgecolor="white", zorder=5,
@@ -373,13 +431,14 @@ def plot_dlc_sws_vs_rad(sw, xi, yi, grid, note, outdir, written):
                             s=18, zorder=2, edgecolors="none")
         ax.set_xlabel(sw.metric_label("roll_angle"))
         ax.set_ylabel(sw.metric_label(metric))
+        ax.xaxis.set_major_locator(MaxNLocator(5))  # RAD's 4-digit labels run together beyond 5
         ax.set_title(short(metric), fontsize=10)
         ax.grid(True, alpha=0.3)
     for ax in axes.ravel()[len(metrics):]:
         ax.set_visible(False)
     handles, labels = axes[0, 0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 6), fontsize=7,
-               title=f"lines: constant {sw.var_names[xi]}", title_fontsize=8)
+               title=f"lines: constant {sw.var_label(xi)}", title_fontsize=8)
     fig.suptitle(f"DLC and SWS against RAD (cf. {CITE}, Figs. 15-16){note}", fontsize=11)
     rows = math.ceil(len(labels) / 6)
     fig.tight_layout(rect=(0, 0.03 + 0.025 * rows, 0.88, 0.96))
@@ -472,25 +531,30 @@ def radar(sw, metrics, polys, title, stem, outdir, written):
         warn(f"{stem}: needs at least 3 metrics and one point; skipped")
         return
     ang = np.linspace(0, 2 * np.pi, n, endpoint=False)
-    fig = plt.figure(figsize=(9.5, 7))
-    ax = fig.add_axes((0.05, 0.08, 0.56, 0.78), projection="polar")
+    # The polar axes on the left, the legend in a column of its own beyond the
+    # spoke labels (which reach about 12 % of the axes' width past the circle).
+    fig = plt.figure(figsize=(11, 7))
+    ax = fig.add_axes((0.06, 0.08, 0.5, 0.76), projection="polar")
     ax.set_theta_offset(np.pi / 2)
     ax.set_theta_direction(-1)
+    # eta = 0 on a ring of its own, not the centre: a point that is worst in
+    # every index is still a visible polygon.
+    ax.set_rorigin(-0.25)
     for j, (label, eta, hi) in enumerate(polys):
         e = np.nan_to_num(np.asarray(eta, dtype=float), nan=0.0)
         a, r = np.append(ang, ang[0]), np.append(e, e[0])
         color = plt.get_cmap("tab20" if len(polys) > 10 else "tab10")(j % 20)
-        ax.plot(a, r, "-", color=color, linewidth=2.4 if hi else 1.2, label=label)
+        ax.plot(a, r, "-", color=color, linewidth=2.4 if hi else 1.2, label=label, marker="o", markersize=3)
         ax.fill(a, r, color=color, alpha=0.12 if hi else 0.04)
     ax.set_xticks(ang)
     ax.set_xticklabels([short(m) for m in metrics], fontsize=8)
     ax.tick_params(axis="x", pad=9)
     ax.set_ylim(0, 1)
-    ax.set_yticks([0.25, 0.5, 0.75, 1.0])
-    ax.set_yticklabels(["0.25", "0.5", "0.75", "1"], fontsize=7)
+    ax.set_yticks([0.0, 0.25, 0.5, 0.75, 1.0])
+    ax.set_yticklabels(["0", "0.25", "0.5", "0.75", "1"], fontsize=7)
     ax.set_rlabel_position(360.0 / n / 2)
-    fig.legend(*ax.get_legend_handles_labels(), loc="center left", bbox_to_anchor=(0.63, 0.5), fontsize=8,
-               title="$\\eta$ = (max - x)/(max - min)", title_fontsize=8)
+    fig.legend(*ax.get_legend_handles_labels(), loc="center left", bbox_to_anchor=(0.70, 0.5), fontsize=8,
+               title="$\\eta$ [1] = (max - x)/(max - min)", title_fontsize=8)
     fig.suptitle(title, fontsize=10)
     save(fig, outdir, stem, written)
 

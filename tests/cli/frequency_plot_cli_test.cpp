@@ -57,7 +57,11 @@ void expect_units(const std::string& dir, size_t figures) {
     expect_png(dir + "/" + f["files"][0].get<std::string>());
     EXPECT_FALSE(f["title"].get<std::string>().empty());
     for (const json& a : f["axes"]) {
-      EXPECT_EQ(a["xlabel"], "f [Hz]") << f.dump();
+      const bool nyquist = has(f["stem"], "_nyquist");
+      if (nyquist)
+        EXPECT_TRUE(has(a["xlabel"], "Re ") && has(a["xlabel"], "]")) << f.dump();
+      else
+        EXPECT_EQ(a["xlabel"], "f [Hz]") << f.dump();
       EXPECT_TRUE(has(a["ylabel"], "[") && has(a["ylabel"], "]")) << f.dump();
       EXPECT_FALSE(a["legend"].empty()) << f.dump();
     }
