@@ -20,30 +20,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from plot_common import BadInput, load_format, unit_tex  # noqa: E402  (tools/, beside this script)
 
 FORMAT = "hydronet-frequency-plot/1"
 FREQ_LABEL = "f [Hz]"
 PHASE_LABEL = "phase [deg]"
-
-
-class BadInput(Exception):
-    pass
-
-
-def unit_tex(unit):
-    """'Pa s/m^3' -> 'Pa s/m$^{3}$' (exponents raised, the rest as written)."""
-    out, i = [], 0
-    while i < len(unit):
-        if unit[i] == "^":
-            j = i + 1
-            while j < len(unit) and (unit[j] in "-+." or unit[j].isdigit()):
-                j += 1
-            out.append("$^{" + unit[i + 1:j] + "}$")
-            i = j
-        else:
-            out.append(unit[i])
-            i += 1
-    return "".join(out)
 
 
 def label(quantity, unit):
@@ -137,14 +118,7 @@ def real_panels(fig_data, f):
 
 
 def load(path):
-    try:
-        with open(path) as fh:
-            d = json.load(fh)
-    except (OSError, ValueError) as e:
-        raise BadInput(f"{path}: cannot read the plot data: {e}")
-    if not isinstance(d, dict) or d.get("format") != FORMAT:
-        got = d.get("format") if isinstance(d, dict) else type(d).__name__
-        raise BadInput(f"{path}: format is {got!r}, expected {FORMAT!r}")
+    d = load_format(path, FORMAT)
     if not isinstance(d.get("figures"), list) or not d["figures"]:
         raise BadInput(f"{path}: no figures")
     return d

@@ -36,6 +36,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from plot_common import BadInput, load_format, unit_tex  # noqa: E402  (tools/, beside this script)
 from matplotlib.colors import LogNorm, Normalize  # noqa: E402
 from matplotlib.ticker import FixedLocator, FuncFormatter, MaxNLocator, NullLocator  # noqa: E402
 
@@ -47,10 +48,6 @@ SHORT = {"roll_angle": "RAD", "pitch_angle": "PAD", "suspension_roll_angle": "SR
 PREFIX = {"sws": "SWS", "dlc": "DLC", "tyre_force": "TF"}
 MAX_RADAR = 12
 MAX_RADAR_OTHERS = 5
-
-
-class BadInput(Exception):
-    pass
 
 
 # Units of the variables that are not netlist parameters.
@@ -104,22 +101,6 @@ def short(metric):
     return metric
 
 
-def unit_tex(unit):
-    """'m s^-2' -> 'm s$^{-2}$'."""
-    out, i = [], 0
-    while i < len(unit):
-        if unit[i] == "^":
-            j = i + 1
-            while j < len(unit) and (unit[j] in "-+." or unit[j].isdigit()):
-                j += 1
-            out.append("$^{" + unit[i + 1:j] + "}$")
-            i = j
-        else:
-            out.append(unit[i])
-            i += 1
-    return "".join(out)
-
-
 def geometric(values):
     v = [float(x) for x in values]
     if len(v) < 3 or any(x <= 0 for x in v):
@@ -138,16 +119,7 @@ def fmt3(x):
 
 class Sweep:
     def __init__(self, path):
-        if not os.path.isfile(path):
-            raise BadInput(f"{path}: no such file")
-        try:
-            with open(path) as f:
-                d = json.load(f)
-        except (OSError, ValueError) as e:
-            raise BadInput(f"{path}: not a JSON file: {e}")
-        if not isinstance(d, dict) or d.get("format") != FORMAT:
-            got = d.get("format") if isinstance(d, dict) else type(d).__name__
-            raise BadInput(f"{path}: format is {got!r}, expected {FORMAT!r}")
+        d = load_format(path, FORMAT)
         try:
             self.var_names = [v["name"] for v in d["variables"]]
             self.var_values = [[float(x) for x in v["values"]] for v in d["variables"]]

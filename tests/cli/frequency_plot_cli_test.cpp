@@ -251,9 +251,9 @@ TEST(FrequencyPlotCli, HalfCarStiffnessChangesSignAsTheDenseOracle) {
 // Zero by symmetry (the tri-axle circuits are left/right symmetric: no
 // bounce-roll coupling) is printed as 0; the JSON keeps the raw values.
 TEST(FrequencyPlotCli, StiffnessTablePrintsSymmetryZerosAsZero) {
-  const std::string js = fresh_file("tri_axle_stiffness.json");
-  const CliResult r = run_cli(
-      {"stiffness", source_path("netlists/systems/tri_axle_his.json"), "--freq-hz", "1", "--json", js});
+  const std::string js = fresh_file("tri_axle_stiffness.json"), csv = fresh_file("tri_axle_stiffness.csv");
+  const CliResult r = run_cli({"stiffness", source_path("netlists/systems/tri_axle_his.json"), "--freq-hz",
+                               "1", "--json", js, "--csv", csv});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = read_json(js);
   const json& k = j["results"][0]["body"]["stiffness"];
@@ -275,6 +275,23 @@ TEST(FrequencyPlotCli, StiffnessTablePrintsSymmetryZerosAsZero) {
   EXPECT_EQ(name, "bounce") << row;
   EXPECT_EQ(roll, "0") << row;
   EXPECT_NE(bounce, "0") << row;
+  // The CSV: every entry of the 3 x 3 body and 4 x 4 wheel-station matrices, raw.
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "frequency_hz,modes,mode_i,mode_j,stiffness,damping");
+  int rows = 0;
+  bool found = false;
+  while (std::getline(in, line)) {
+    ++rows;
+    if (line.rfind("1,body,bounce,roll,", 0) == 0) {
+      found = true;
+      const std::string rest = line.substr(std::string("1,body,bounce,roll,").size());
+      EXPECT_EQ(std::stod(rest.substr(0, rest.find(','))), bounce_roll) << line;
+    }
+  }
+  EXPECT_EQ(rows, 9 + 16);
+  EXPECT_TRUE(found);
 }
 
 }  // namespace

@@ -20,6 +20,8 @@ TOOLS = os.path.join(os.environ.get("HYDRONET_SOURCE_DIR", os.path.join(os.path.
 
 
 def load_tool(name):
+    if TOOLS not in sys.path:  # the scripts import plot_common from beside them
+        sys.path.insert(0, TOOLS)
     spec = importlib.util.spec_from_file_location(name, os.path.join(TOOLS, name + ".py"))
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
