@@ -14,11 +14,12 @@ namespace hydronet::cli {
 
 using nlohmann::json;
 
-void add_plot_options(CLI::App* cmd, PlotOptions& o, const std::string& what) {
+void add_plot_options(CLI::App* cmd, PlotOptions& o, const std::string& what, bool complex_results) {
   auto* plot = cmd->add_option("--plot", o.dir, "Write PNG and SVG plots of " + what + " to DIR");
-  cmd->add_flag("--nyquist", o.nyquist,
-                "With --plot: also Nyquist plots (Im against Re) of the complex results")
-      ->needs(plot);
+  if (complex_results)
+    cmd->add_flag("--nyquist", o.nyquist,
+                  "With --plot: also Nyquist plots (Im against Re) of the complex results")
+        ->needs(plot);
 }
 
 FrequencyPlot::FrequencyPlot(std::vector<double> frequencies_hz) : freqs_(std::move(frequencies_hz)) {}

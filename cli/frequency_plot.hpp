@@ -19,8 +19,8 @@ struct PlotOptions {
   std::string dir;  // --plot DIR; empty: no plots
   bool nyquist = false;
 };
-// --plot DIR and --nyquist (which needs --plot).
-void add_plot_options(CLI::App* cmd, PlotOptions& o, const std::string& what);
+// --plot DIR and, for complex results, --nyquist (which needs --plot).
+void add_plot_options(CLI::App* cmd, PlotOptions& o, const std::string& what, bool complex_results = true);
 
 // One curve: a label and its values per frequency.
 struct ComplexSeries {

@@ -234,7 +234,7 @@ void add_stiffness_command(CLI::App& app, CommandSet& commands) {
   add_json_option(cmd, o->json_out);
   cmd->add_option("--csv", o->csv_out, "Write every matrix entry as CSV to FILE");
   cmd->add_flag("--quiet", o->quiet, "Do not print the tables");
-  add_plot_options(cmd, o->plot, "K(f) and C(f) per mode");
+  add_plot_options(cmd, o->plot, "K(f) and C(f) per mode", /*complex_results=*/false);
   commands.add(cmd, [o] { return run(*o); });
 }
 
