@@ -1,5 +1,6 @@
 # The command-line tool: the commands in a library shared with the MPI driver.
 add_library(hydronet_cli STATIC
+  draw_command.cpp
   check_command.cpp cli_util.cpp components_command.cpp design_command.cpp entry.cpp frf_command.cpp
   impedance_command.cpp modes_command.cpp regress_command.cpp response_command.cpp stiffness_command.cpp
   sweep_command.cpp transfer_command.cpp)

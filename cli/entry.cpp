@@ -28,6 +28,7 @@ int main_entry(int argc, char** argv, Distribution distribution) {
   add_transfer_command(app, commands);
   add_check_command(app, commands);
   add_components_command(app, commands);
+  add_draw_command(app, commands);
   add_modes_command(app, commands);
   add_frf_command(app, commands);
   add_stiffness_command(app, commands);

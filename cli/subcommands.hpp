@@ -12,6 +12,7 @@ void add_impedance_command(CLI::App& app, CommandSet& commands);
 void add_transfer_command(CLI::App& app, CommandSet& commands);
 void add_check_command(CLI::App& app, CommandSet& commands);
 void add_components_command(CLI::App& app, CommandSet& commands);
+void add_draw_command(CLI::App& app, CommandSet& commands);
 void add_modes_command(CLI::App& app, CommandSet& commands);
 void add_frf_command(CLI::App& app, CommandSet& commands);
 void add_stiffness_command(CLI::App& app, CommandSet& commands);

@@ -19,6 +19,7 @@
 
 #include <hydronet/network/ac_solver.hpp>
 #include <hydronet/network/component.hpp>
+#include <hydronet/network/diagram.hpp>
 #include <hydronet/network/fluid.hpp>
 #include <hydronet/network/linear_solver.hpp>
 #include <hydronet/network/netlist.hpp>
@@ -32,6 +33,7 @@
 #include <hydronet/vehicle/modes.hpp>
 #include <hydronet/vehicle/outputs.hpp>
 #include <hydronet/vehicle/system.hpp>
+#include <hydronet/vehicle/system_diagram.hpp>
 #include <hydronet/vehicle/vehicle.hpp>
 #include <hydronet/vehicle/wheel_stations.hpp>
 

@@ -384,6 +384,11 @@ PYBIND11_MODULE(_hydronet, m) {
           "Validates the netlist as `hydronet check` does: raises InputError with every problem, else "
           "returns the summary (components by type, nodes, unknowns, non-zeros, fluid [SI]) and the "
           "notes `hydronet check` prints.")
+      .def(
+          "to_dot", [](const Netlist& nl) { return netlist_diagram(nl, default_registry()); },
+          "The circuit diagram as Graphviz DOT text, as `hydronet draw NETLIST` writes it: components "
+          "labelled with their parameters, nodes, the tank, one cluster per sub-circuit instance. Raises "
+          "InputError when the netlist does not build.")
       .def("__repr__", [](const Netlist& nl) { return "<hydronet.Netlist '" + nl.file() + "'>"; });
 
   py::class_<System>(m, "System", "A vehicle, optionally with a netlist attached (docs/vehicle-format.md).")
@@ -405,6 +410,10 @@ PYBIND11_MODULE(_hydronet, m) {
       .def_property_readonly("files", &System::files,
                              "Every file read: the system, the vehicle, the netlist and its includes.")
       .def_property_readonly("has_netlist", &System::has_netlist, "Whether a netlist is attached.")
+      .def(
+          "to_dot", [](const System& s) { return system_diagram(s, default_registry()); },
+          "The circuit diagram as Graphviz DOT text, as `hydronet draw SYSTEM` writes it: the netlist's "
+          "diagram with each cylinder's strut node tied to the vehicle strut it is attached to.")
       .def("__repr__", [](const System& s) { return "<hydronet.System '" + s.file() + "'>"; });
 
   m.def("impedance", &impedance, py::arg("netlist"), py::arg("ports"), py::arg("freqs_hz"),

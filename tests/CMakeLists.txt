@@ -106,6 +106,11 @@ foreach(study IN ITEMS rt-rb radar)
   set_tests_properties(study.${study} PROPERTIES ENVIRONMENT "HYDRONET=$<TARGET_FILE:hydronet>;HYDRONET_PYTHON=${Python3_EXECUTABLE}")
 endforeach()
 
+# The circuit diagrams in docs/figures/circuits/ are the current `hydronet draw` output.
+add_test(NAME docs.circuit_figures COMMAND ${PROJECT_SOURCE_DIR}/tools/draw_figures.sh --check
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.circuit_figures PROPERTIES ENVIRONMENT "HYDRONET=$<TARGET_FILE:hydronet>")
+
 # "No allocation per frequency", counted: malloc is interposed for this whole
 # process, so it is its own executable. Not in a sanitizer build: the
 # sanitizer's allocator replaces the malloc these tests count.

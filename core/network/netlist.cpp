@@ -675,6 +675,12 @@ std::vector<std::string> entry_nodes(const Expanded& entry, const ComponentType&
 }  // namespace
 
 Network Netlist::build(const Registry& registry, const BuildOptions& options) const {
+  std::vector<BuiltComponent> built;
+  return build(registry, options, built);
+}
+
+Network Netlist::build(const Registry& registry, const BuildOptions& options,
+                       std::vector<BuiltComponent>& built) const {
   Diagnostics d;
   const Fluid fluid = Fluid::read(fluid_, {fluid_file_, "/fluid", "fluid"}, parameters_, d);
   NetworkBuilder builder;
@@ -725,6 +731,7 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
       continue;
     }
     if (!comp || ctx.failed()) continue;
+    built.push_back({name, type->name, nodes, values});
     builder.add(std::move(comp), nodes, domains);
   }
   d.throw_if_any();

@@ -37,6 +37,16 @@ struct SubcircuitDef {
   std::vector<ComponentEntry> components;
 };
 
+// One component as Netlist::build made it (for diagrams and listings): its
+// flattened name ("I/ddv_st1" inside instance I: the instance path is the name
+// up to its last '/'), type, port nodes in the type's port order and the
+// resolved parameters.
+struct BuiltComponent {
+  std::string name, type;
+  std::vector<std::string> nodes;
+  ParamValues params;
+};
+
 struct Expanded;
 struct Expansion;
 struct IncludeState;
@@ -57,6 +67,9 @@ class Netlist {
 
   // Builds the network. Throws InputError with every problem found.
   Network build(const Registry& registry, const BuildOptions& options = {}) const;
+  // Same, also listing the components built, in netlist order.
+  Network build(const Registry& registry, const BuildOptions& options,
+                std::vector<BuiltComponent>& built) const;
   // The fluid as read (after parameters); throws InputError if invalid.
   Fluid fluid() const;
 
