@@ -141,6 +141,15 @@ TEST(DrawCli, MissingDotIsExit2AndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(DrawCli, DotNotOnPathIsExit2) {
+  const ScopedEnv dot("HYDRONET_DOT", "");
+  const ScopedEnv path("PATH", fresh_dir("draw_empty_path"));
+  const CliResult r = run_cli({"draw", source_path(kTriAxle), "--format", "svg"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "hydronet: error: --format svg: Graphviz's 'dot' was not found on PATH")) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
 TEST(DrawCli, FailingDotIsExit2AndKeepsTheOldOutput) {
   const ScopedEnv env("HYDRONET_DOT", "/bin/false");
   const std::string out = write_temp("draw_keep.svg", "old");
