@@ -20,16 +20,12 @@ using nlohmann::json;
 
 std::vector<std::string> split_list(const std::string& s) {
   std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
+  if (s.empty()) return out;
+  for (const std::string& item : split(s, ',')) {
+    const auto first = item.find_first_not_of(" \t");
+    out.push_back(first == std::string::npos ? ""
+                                             : item.substr(first, item.find_last_not_of(" \t") - first + 1));
   }
-  if (!cur.empty() || !out.empty()) out.push_back(cur);
   return out;
 }
 
@@ -104,6 +100,28 @@ void check_distinct_outputs(const std::vector<OutputFile>& outputs) {
                          "; give each output its own file");
     seen.emplace_back(id, &o);
   }
+}
+
+bool prepare_outputs(const std::vector<OutputFile>& outputs, bool quiet) {
+  check_distinct_outputs(outputs);
+  const OutputFile* dash = nullptr;
+  bool any = false;
+  for (const OutputFile& o : outputs) {
+    any = any || !o.path.empty();
+    if (o.path != "-") continue;
+    if (dash)
+      throw InputError(o.option + " -: standard output is already " + dash->option +
+                       " -; only one output may be \"-\"");
+    dash = &o;
+  }
+  if (quiet && !any) {
+    std::vector<std::string> names;
+    for (const OutputFile& o : outputs) names.push_back(o.option + " FILE");
+    std::fprintf(stderr,
+                 "hydronet: note: --quiet without %s: the results are computed but not shown or written\n",
+                 names.empty() ? "an output file" : join(names, " or ").c_str());
+  }
+  return !quiet && dash == nullptr;
 }
 
 // Writes every output, or none: when a later file cannot be written the

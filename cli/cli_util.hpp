@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <complex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,13 +25,16 @@ struct FrequencyOptions {
   std::string sweep;  // --sweep-hz
 };
 
+// "a, b,c" -> {"a", "b", "c"}: spaces around each item are dropped (every list option).
 std::vector<std::string> split_list(const std::string& s);
 // --freq-hz and --sweep-hz (exclusive).
 void add_frequency_options(CLI::App* cmd, FrequencyOptions& f);
 std::vector<double> frequencies(const FrequencyOptions& f);
 // --set NAME=VALUE (repeatable).
-void add_set_option(CLI::App* cmd, std::vector<std::string>& sets,
-                    const std::string& help = "Override a named parameter NAME=VALUE (repeatable)");
+void add_set_option(
+    CLI::App* cmd, std::vector<std::string>& sets,
+    const std::string& help =
+        "Override a named parameter NAME=VALUE or a component parameter COMPONENT.PARAM=VALUE (repeatable)");
 // --json FILE.
 void add_json_option(CLI::App* cmd, std::string& path,
                      const std::string& help = "Write results as JSON to FILE");
@@ -46,6 +51,15 @@ struct OutputFile {
 // (./out, dir/../out) or a link to it (device and inode when it exists). Empty
 // paths, "-" and devices (/dev/null) are never in conflict. Called before any work.
 void check_distinct_outputs(const std::vector<OutputFile>& outputs);
+// The rule every command applies to its result outputs and --quiet
+// (docs/cli.md, "Output files"); call it before any work:
+//  - the outputs name distinct files (check_distinct_outputs) and at most one is "-";
+//  - when one is "-" (standard output), the table is not printed, so that the
+//    output can be piped alone (`--csv - | head`);
+//  - --quiet with no output file prints a note on stderr: the results are
+//    computed (the inputs are checked) but nothing is shown or written.
+// Returns whether the command prints its table.
+bool prepare_outputs(const std::vector<OutputFile>& outputs, bool quiet);
 // Writes every output, or none: when a later file cannot be written the
 // earlier ones are removed again, so a failed run leaves no output behind.
 void write_outputs(const std::vector<std::pair<std::string, std::string>>& files);
@@ -60,5 +74,7 @@ std::string python_interpreter();
 // Returns its exit status (-1 when it could not be started or was killed).
 int run_program(const std::vector<std::string>& args, bool quiet);
 double phase_deg(std::complex<double> z);
+// v for printf: a NaN without its sign bit, so tables print "nan", never "-nan".
+inline double table_value(double v) { return std::isnan(v) ? std::fabs(v) : v; }
 
 }  // namespace hydronet::cli

@@ -17,10 +17,63 @@
 
 namespace hydronet::cli {
 
+namespace {
+
+// The long options a (sub)command accepts, as typed ("--ports").
+std::vector<std::string> long_options(const CLI::App* cmd) {
+  std::vector<std::string> out;
+  for (const CLI::Option* opt : cmd->get_options())
+    for (const std::string& n : opt->get_lnames()) out.push_back("--" + n);
+  return out;
+}
+
+// The first misspelt subcommand or unknown long option on the command line
+// as a message ("" when there is none). Walks the arguments as CLI11 will:
+// a word that names a subcommand of the current one enters it.
+std::string unknown_argument(CLI::App& app, int argc, char** argv) {
+  CLI::App* cur = &app;
+  bool expects_subcommand = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") break;  // everything after it is positional
+    if (arg.rfind("--", 0) == 0) {
+      const std::string name = arg.substr(0, arg.find('='));
+      if (cur->get_option_no_throw(name) != nullptr) continue;
+      const std::vector<std::string> names = long_options(cur);
+      const std::string where = cur == &app ? "hydronet" : "'" + cur->get_name() + "'";
+      return "unknown option '" + name + "' of " + where + did_you_mean(name, names) +
+             "; options: " + join(names);
+    }
+    if (arg.empty() || arg[0] == '-') continue;  // a short option or a negative number
+    const std::vector<CLI::App*> subs = cur->get_subcommands({});
+    if (subs.empty()) continue;
+    CLI::App* next = nullptr;
+    for (CLI::App* sub : subs)
+      if (sub->check_name(arg)) next = sub;
+    if (next != nullptr) {
+      cur = next;
+      expects_subcommand = !next->get_subcommands({}).empty();
+      continue;
+    }
+    if (expects_subcommand && cur->get_require_subcommand_min() > 0) {
+      std::vector<std::string> names;
+      for (const CLI::App* sub : subs) names.push_back(sub->get_name());
+      const std::string where = cur == &app ? "" : " of '" + cur->get_name() + "'";
+      return "unknown subcommand '" + arg + "'" + where + did_you_mean(arg, names) +
+             "; subcommands: " + join(names);
+    }
+    expects_subcommand = false;  // a positional argument: no subcommand follows
+  }
+  return "";
+}
+
+}  // namespace
+
 int main_entry(int argc, char** argv, Distribution distribution) {
   // SIGINT/SIGTERM/SIGHUP during a write remove its temporary (sweep sets its own while it evaluates).
   install_temporary_cleanup();
-  CLI::App app{"hydronet: lumped-parameter hydraulic networks in the frequency domain"};
+  // Named, so --help says "hydronet", not the path it was started by.
+  CLI::App app{"hydronet: lumped-parameter hydraulic networks in the frequency domain", "hydronet"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "hydronet " HYDRONET_VERSION_STRING);
   CommandSet commands;
@@ -35,19 +88,17 @@ int main_entry(int argc, char** argv, Distribution distribution) {
   add_response_command(app, commands);
   add_regress_command(app, commands);
   add_sweep_commands(app, commands, distribution);  // `distribution` outlives `commands`
-  // CLI11 reports a misspelt subcommand as "A subcommand is required"; name it.
-  if (argc > 1 && argv[1][0] != '-') {
-    std::vector<std::string> names;
-    for (const auto* sub : app.get_subcommands({})) names.push_back(sub->get_name());
-    bool known = false;
-    for (const auto& n : names) known = known || n == argv[1];
-    if (!known) {
-      std::cerr << "hydronet: error: unknown subcommand '" << argv[1] << "'"
-                << hydronet::did_you_mean(argv[1], names) << "; subcommands: " << hydronet::join(names)
-                << "\n";
-      return 2;
-    }
+  // CLI11 reports a misspelt subcommand as "A subcommand is required" and a
+  // misspelt option as a missing required one: name them first.
+  if (const std::string typo = unknown_argument(app, argc, argv); !typo.empty()) {
+    std::cerr << "hydronet: error: " << escape_text(typo) << "\n";
+    return 2;
   }
+  // CLI11's own messages get the same prefix as every other (--help and
+  // --version are not failures and print as they are).
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "hydronet: error: " + escape_text(e.what()) + "\nRun with --help for more information.\n";
+  });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

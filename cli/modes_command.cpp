@@ -1,6 +1,7 @@
 // hydronet modes SYSTEM: natural frequencies, damping ratios and mode shapes.
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include <hydronet/analysis/results.hpp>
 #include <hydronet/components/register.hpp>
@@ -12,7 +13,7 @@ namespace hydronet::cli {
 namespace {
 
 struct ModesOptions {
-  std::string system, json_out;
+  std::string system, json_out, csv_out;
   std::vector<std::string> sets;
   bool undamped = false, quiet = false;
   int segments = 0;
@@ -39,12 +40,34 @@ void print_table(const ModesOptions& o, const SystemModel& model, const std::vec
     }
     // Rounding leaves |zeta| ~ 1e-12 on undamped modes: show 0.
     const double zeta = std::abs(m.damping_ratio) < 5e-10 ? 0.0 : m.damping_ratio;
-    std::printf("%4zu %12.4f %10.4f  %-18s %s\n", k + 1, m.frequency_hz, zeta, m.dominant_dof.c_str(),
-                shape.c_str());
+    std::printf("%4zu %12.4f %10.4f  %-18s %s\n", k + 1, table_value(m.frequency_hz), table_value(zeta),
+                m.dominant_dof.c_str(), shape.c_str());
   }
+  if (modes.empty())
+    std::printf("# no oscillatory mode: every mode is overdamped (real eigenvalues)%s\n",
+                o.undamped ? "" : "; --undamped gives the natural frequencies");
+}
+
+// One row per mode; the shape as |x| and arg x [deg] per vehicle DOF.
+std::string modes_csv(const std::vector<Mode>& modes, const std::vector<std::string>& dofs) {
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "mode,frequency_hz,damping_ratio,dominant_dof";
+  for (const auto& d : dofs) csv << ",abs_" << d << ",arg_deg_" << d;
+  csv << '\n';
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    const Mode& m = modes[k];
+    csv << k + 1 << ',' << table_value(m.frequency_hz) << ',' << table_value(m.damping_ratio) << ','
+        << m.dominant_dof;
+    for (std::size_t j = 0; j < dofs.size(); ++j)
+      csv << ',' << table_value(std::abs(m.shape[j])) << ',' << table_value(phase_deg(m.shape[j]));
+    csv << '\n';
+  }
+  return csv.str();
 }
 
 int run(const ModesOptions& o) {
+  const bool table = prepare_outputs({{"--json", o.json_out}, {"--csv", o.csv_out}}, o.quiet);
   const System sys = load_system(o.system, o.sets, o.segments);
   BuildOptions build_opts;
   build_opts.lossless = o.undamped;
@@ -53,7 +76,8 @@ int run(const ModesOptions& o) {
   opts.undamped = o.undamped;
   std::vector<Mode> modes;
   solve_all(o.system, [&] { modes = compute_modes(model, opts); });
-  if (!o.quiet) print_table(o, model, modes);
+  if (table) print_table(o, model, modes);
+  std::string json_text;
   if (!o.json_out.empty()) {
     nlohmann::json out;
     out["system"] = o.system;
@@ -61,8 +85,11 @@ int run(const ModesOptions& o) {
     if (model.has_network()) out["lumped_segments"] = model.lumped_segments;
     out["dofs"] = model.vehicle.dofs;
     out["modes"] = modes_json(modes, model.vehicle.dofs, ModeDetail::Full);
-    write_outputs({{o.json_out, dump_json(out) + "\n"}});
+    out["units"] = {{"frequency_hz", "Hz"}, {"damping_ratio", "1"}, {"eigenvalue", "s^-1"}};
+    json_text = dump_json(out) + "\n";
   }
+  const std::string csv_text = o.csv_out.empty() ? "" : modes_csv(modes, model.vehicle.dofs);
+  write_outputs({{o.json_out, json_text}, {o.csv_out, csv_text}});
   return 0;
 }
 
@@ -78,6 +105,7 @@ void add_modes_command(CLI::App& app, CommandSet& commands) {
       ->check(CLI::Range(1, 1000));
   add_set_option(cmd, o->sets);
   add_json_option(cmd, o->json_out, "Write the modes as JSON to FILE");
+  cmd->add_option("--csv", o->csv_out, "Write the modes as CSV to FILE (one row per mode)");
   cmd->add_flag("--quiet", o->quiet, "Do not print the table");
   commands.add(cmd, [o] { return run(*o); });
 }

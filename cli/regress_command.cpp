@@ -2,6 +2,7 @@
 // (docs/regression.md). Exit codes: 0 all pass, 3 a case fails, 4 every case
 // passes but some inputs changed since the golden values were written
 // (stale), 2 bad input.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -21,13 +22,19 @@ struct RegressOptions {
 int run(const RegressOptions& o) {
   bool any_fail = false, any_stale = false;
   for (const auto& file : o.golden_files) {
-    std::printf("%s\n  %-38s %-10s %-7s %-34s %11s %10s  %s\n", escape_text(file).c_str(), "case", "analysis",
-                "status", "quantity", "worst/allow", "rel. dev.", "where");
     const std::vector<CaseResult> results =
         o.update ? update_golden_file(file, default_registry()) : run_golden_file(file, default_registry());
+    // Columns as wide as their longest entry: long case names do not break them.
+    int wc = 4, wq = 8;
+    for (const CaseResult& r : results) {
+      wc = std::max(wc, static_cast<int>(escape_text(r.name).size()));
+      for (const QuantityResult& q : r.quantities) wq = std::max(wq, static_cast<int>(q.quantity.size()));
+    }
+    std::printf("%s\n  %-*s %-10s %-7s %-*s %11s %10s  %s\n", escape_text(file).c_str(), wc, "case",
+                "analysis", "status", wq, "quantity", "worst/allow", "rel. dev.", "where");
     for (const CaseResult& r : results) {
       const std::string name = escape_text(r.name);  // user text: no control characters
-      const std::string label = name.size() > 38 ? name.substr(0, 35) + "..." : name;
+      const std::string& label = name;
       std::string status = !r.error.empty() ? "ERROR" : r.pass ? "pass" : "FAIL";
       if (o.update)
         status = "updated";
@@ -36,22 +43,22 @@ int run(const RegressOptions& o) {
       any_fail = any_fail || (!r.pass && !o.update);
       any_stale = any_stale || r.stale;
       if (!r.error.empty()) {
-        std::printf("  %-38s %-10s %-7s %s\n", label.c_str(), r.analysis.c_str(), status.c_str(),
+        std::printf("  %-*s %-10s %-7s %s\n", wc, label.c_str(), r.analysis.c_str(), status.c_str(),
                     r.error.c_str());
         continue;
       }
       if (r.quantities.empty())
-        std::printf("  %-38s %-10s %-7s (new expected values)\n", label.c_str(), r.analysis.c_str(),
+        std::printf("  %-*s %-10s %-7s (new expected values)\n", wc, label.c_str(), r.analysis.c_str(),
                     status.c_str());
       for (const QuantityResult& q : r.quantities) {
         const std::string mark = o.update ? "" : (q.pass ? "" : "  <-- outside tolerance");
-        std::printf("  %-38s %-10s %-7s %-34s %11.3g %10.3g  %s%s\n", label.c_str(), r.analysis.c_str(),
-                    status.c_str(), q.quantity.c_str(), q.worst_ratio, q.worst_relative, q.where.c_str(),
+        std::printf("  %-*s %-10s %-7s %-*s %11.3g %10.3g  %s%s\n", wc, label.c_str(), r.analysis.c_str(),
+                    status.c_str(), wq, q.quantity.c_str(), q.worst_ratio, q.worst_relative, q.where.c_str(),
                     mark.c_str());
       }
       if (r.stale && !o.update)
         for (const auto& f : r.changed_inputs)
-          std::printf("  %-38s %-10s %-7s input changed since the golden values were written: %s\n",
+          std::printf("  %-*s %-10s %-7s input changed since the golden values were written: %s\n", wc,
                       label.c_str(), r.analysis.c_str(), status.c_str(), f.c_str());
     }
   }

@@ -27,7 +27,8 @@ installation: "rod_down": the rod leaves through the bottom, so the top
 chamber is the full bore; "rod_up": the top chamber is the annulus.
 (Ding et al. 2016 eq. 7; modelling-notes 1.8.) The mechanical port is a node
 of the Mechanical domain: its row is the force balance. rigid_fluid: no
-chamber compliance.
+chamber compliance. In a netlist alone (impedance, transfer) the strut node
+is free (zero total force); in a system it is attached to a vehicle strut.
 )";
 
 class Cylinder final : public LumpedComponent {

@@ -57,6 +57,11 @@ json to_json(const ImpedanceResult& r) {
   return {{"frequencies_hz", r.frequencies_hz}, {"ports", r.ports}, {"impedance", imp}};
 }
 
+namespace {
+// A NaN without its sign bit: the CSV says "nan", as the tables do, never "-nan".
+double csv_value(double v) { return std::isnan(v) ? std::fabs(v) : v; }
+}  // namespace
+
 std::string to_csv(const ImpedanceResult& r) {
   std::ostringstream csv;
   csv.precision(17);
@@ -66,8 +71,8 @@ std::string to_csv(const ImpedanceResult& r) {
     for (std::size_t i = 0; i < np; ++i)
       for (std::size_t j = 0; j < np; ++j) {
         const cplx z = r.impedance[k](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-        csv << r.frequencies_hz[k] << ',' << r.ports[i] << ',' << r.ports[j] << ',' << z.real() << ','
-            << z.imag() << '\n';
+        csv << r.frequencies_hz[k] << ',' << r.ports[i] << ',' << r.ports[j] << ',' << csv_value(z.real())
+            << ',' << csv_value(z.imag()) << '\n';
       }
   return csv.str();
 }
@@ -207,7 +212,7 @@ json to_json(const FrfResult& r) {
       for (int c : r.road_index) row.push_back(complex_json(r.response[k][o][c]));
       per_f.push_back(row);
     }
-    outs[r.outputs[o].name] = {{"unit", r.outputs[o].unit + " per m"}, {"response", per_f}};
+    outs[r.outputs[o].name] = {{"unit", r.outputs[o].unit + " m^-1"}, {"response", per_f}};
   }
   return {{"frequencies_hz", r.frequencies_hz}, {"roads", r.roads}, {"outputs", outs}};
 }
@@ -220,8 +225,8 @@ std::string to_csv(const FrfResult& r) {
     for (std::size_t o = 0; o < r.outputs.size(); ++o)
       for (std::size_t i = 0; i < r.roads.size(); ++i) {
         const cplx h = r.response[k][o][r.road_index[i]];
-        csv << r.frequencies_hz[k] << ',' << r.outputs[o].name << ',' << r.roads[i] << ',' << h.real() << ','
-            << h.imag() << '\n';
+        csv << r.frequencies_hz[k] << ',' << r.outputs[o].name << ',' << r.roads[i] << ','
+            << csv_value(h.real()) << ',' << csv_value(h.imag()) << '\n';
       }
   return csv.str();
 }

@@ -403,7 +403,7 @@ class BlockTerminatingSignals {
   BlockTerminatingSignals() {
     sigset_t set;
     sigemptyset(&set);
-    for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&set, sig);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) sigaddset(&set, sig);
     ::pthread_sigmask(SIG_BLOCK, &set, &old_);
   }
   ~BlockTerminatingSignals() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
@@ -434,7 +434,11 @@ void remove_live_temporaries() {
 }
 
 void install_temporary_cleanup() {
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+  // A closed pipe (`hydronet ... --csv - | head`) ends the run quietly, as it
+  // ends cat or grep, even when the parent left SIGPIPE ignored: without
+  // this, the write fails with EPIPE and an error would be reported.
+  ::signal(SIGPIPE, SIG_DFL);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) {
     struct sigaction old {};
     if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler == SIG_IGN) continue;  // nohup
     struct sigaction sa {};

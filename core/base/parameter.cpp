@@ -201,7 +201,10 @@ void read_choice(const ParamSpec& spec, const nlohmann::json& j, const Where& wh
   for (const auto& c : spec.choices) ok = ok || c == s;
   if (!ok) {
     diags.error(where.file, v.pointer, where.component,
-                spec.name + " = \"" + s + "\" violates " + spec.rule() + did_you_mean(s, spec.choices));
+                spec.name + " = \"" + s + "\" violates " + spec.rule() + did_you_mean(s, spec.choices) +
+                    (!s.empty() && s[0] == '$' ? "; a \"$NAME\" reference is not allowed here: named "
+                                                 "parameters are numbers, write the choice itself"
+                                               : ""));
     fall_back(spec, v);
     return;
   }

@@ -55,8 +55,11 @@ std::vector<int> resolve_hydraulic_nodes(const Network& network, const std::vect
     if (name == kTankNode) {
       d.error("", "", "", "'" + name + "' is the pressure reference; a port must be another node");
     } else if (idx < 0) {
+      // "Tank": the candidates hold no tank, so name it (the reference is lower case).
+      std::vector<std::string> with_tank = known;
+      with_tank.push_back(kTankNode);
       d.error("", "", "",
-              "no node named '" + name + "'" + did_you_mean(name, known) + "; nodes: " + join(known));
+              "no node named '" + name + "'" + did_you_mean(name, with_tank) + "; nodes: " + join(known));
     } else if (network.unknowns()[idx].domain != Domain::Hydraulic) {
       d.error("", "", "", "node '" + name + "' is mechanical, not hydraulic");
     } else if (!seen.insert(name).second) {

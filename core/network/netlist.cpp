@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <hydronet/base/json_io.hpp>
@@ -565,7 +566,34 @@ void Netlist::set(const std::string& name, double value) {
 }
 
 void Netlist::set_from_string(const std::string& assignment) {
-  set_parameter_from_string(parameters_, file_, assignment, "the netlist");
+  const auto eq = assignment.find('=');
+  const std::string name = assignment.substr(0, eq);
+  const auto dot = name.rfind('.');
+  if (eq != std::string::npos && dot != std::string::npos && dot > 0 && dot + 1 < name.size()) {
+    const std::string text = assignment.substr(eq + 1);
+    const std::optional<double> number = parse_number(text);
+    if (text.empty())
+      throw InputError::for_field(
+          "set", assignment + ": expected COMPONENT.PARAM=VALUE, e.g. cyl.bore_diameter=0.05");
+    set_component(name.substr(0, dot), name.substr(dot + 1), number ? json(*number) : json(text));
+    return;
+  }
+  try {
+    set_parameter_from_string(parameters_, file_, assignment, "the netlist");
+  } catch (const InputError& e) {
+    // A parameter of a sub-circuit is set per instance, not at the top level.
+    std::vector<std::string> owners;
+    for (const auto& [sc_name, sc] : subcircuits_)
+      if (sc.parameters.count(name)) owners.push_back(sc_name);
+    if (owners.empty()) throw;
+    throw InputError::for_field(
+        "set", std::string(e.what()) + "; '" + name + "' is a parameter of sub-circuit " + join(owners) +
+                   ": each instance gives it in its \"params\" (or the sub-circuit's default applies)");
+  }
+}
+
+void Netlist::set_component(const std::string& component, const std::string& param, const json& value) {
+  overrides_.push_back({component, param, value});
 }
 
 Fluid Netlist::fluid() const {
@@ -578,6 +606,58 @@ Fluid Netlist::fluid() const {
 namespace {
 
 // Stages of Netlist::build for one flattened component entry.
+
+// The component overrides by flattened component name, checked against the
+// expanded components: an unknown component or parameter is an InputError
+// with the field "set" (every problem, one per line).
+std::map<std::string, std::map<std::string, json>> resolve_overrides(
+    const std::vector<ComponentOverride>& overrides, const std::vector<Expanded>& entries,
+    const Registry& registry, const std::string& file) {
+  std::map<std::string, std::map<std::string, json>> out;
+  if (overrides.empty()) return out;
+  std::map<std::string, const ComponentType*> types;  // flattened name -> its type (null: unknown type)
+  std::vector<std::string> names;
+  for (const auto& e : entries)
+    if (e.c.is_object() && e.c.contains("name") && e.c["name"].is_string()) {
+      const std::string n = e.c["name"].get<std::string>();
+      types[n] = registry.find(entry_type_name(e.c));
+      names.push_back(n);
+    }
+  std::vector<std::string> problems;
+  for (const ComponentOverride& o : overrides) {
+    std::string comp = o.component;
+    if (!types.count(comp)) {  // "inst.cyl" for "inst/cyl"
+      std::string slashed = comp;
+      std::replace(slashed.begin(), slashed.end(), '.', '/');
+      if (types.count(slashed)) comp = slashed;
+    }
+    const std::string what = o.component + "." + o.param + ": ";
+    const auto it = types.find(comp);
+    if (it == types.end()) {
+      std::vector<std::string> inside;  // the components of an instance of that name
+      for (const auto& n : names)
+        if (n.rfind(comp + "/", 0) == 0) inside.push_back(n);
+      problems.push_back(what + (inside.empty()
+                                     ? file + " has no component '" + o.component + "'" +
+                                           did_you_mean(o.component, names) + "; components: " + join(names)
+                                     : "'" + o.component +
+                                           "' is a sub-circuit instance; name a component inside it (" +
+                                           join(inside) + ") as INSTANCE/COMPONENT.PARAM"));
+      continue;
+    }
+    if (it->second == nullptr) continue;  // the unknown type is reported by build
+    std::vector<std::string> params;
+    for (const auto& spec : it->second->params) params.push_back(spec.name);
+    if (std::find(params.begin(), params.end(), o.param) == params.end()) {
+      problems.push_back(what + it->second->name + " '" + comp + "' has no parameter '" + o.param + "'" +
+                         did_you_mean(o.param, params) + "; parameters: " + join(params));
+      continue;
+    }
+    out[comp][o.param] = o.value;
+  }
+  if (!problems.empty()) throw InputError::for_field("set", join(problems, "\n"));
+  return out;
+}
 
 bool valid_name(const Expanded& entry, const std::string& n) {
   return entry.generated ? is_path_name(n) : is_name(n);
@@ -688,6 +768,8 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
   Expansion expansion;
   expand(components_, "", {}, &parameters_, expansion, d, registry);
   if (expansion.stopped) d.throw_if_any();  // the components are incomplete: build nothing
+  const std::map<std::string, std::map<std::string, json>> overrides =
+      resolve_overrides(overrides_, expansion.out, registry, file_);
 
   for (const auto& entry : expansion.out) {
     const json& c = entry.c;
@@ -711,7 +793,9 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
     std::vector<Domain> domains;
     for (const auto& p : type->ports) domains.push_back(p.domain);
 
-    const json params = c.contains("params") ? c["params"] : json::object();
+    json params = c.contains("params") && c["params"].is_object() ? c["params"] : json::object();
+    if (const auto ov = overrides.find(name); ov != overrides.end())
+      for (const auto& [param, value] : ov->second) params[param] = value;
     const Where where{file, ptr + "/params", label};
     const ParamValues values = read_params(type->params, params, where, *entry.table, d);
     if (d.size() != errors_before) continue;  // do not build on bad values

@@ -37,6 +37,14 @@ struct SubcircuitDef {
   std::vector<ComponentEntry> components;
 };
 
+// An override of one component parameter ("cyl.bore_diameter=0.05"): the
+// value replaces what the netlist gives, read with the parameter's own rules.
+struct ComponentOverride {
+  std::string component;  // flattened name: "cyl", or "inst/cyl" inside an instance
+  std::string param;
+  nlohmann::json value;  // a number, or a string (a choice)
+};
+
 struct Expanded;
 struct Expansion;
 struct IncludeState;
@@ -53,7 +61,14 @@ class Netlist {
   // parameter of that name (names the file and the defined names).
   void set(const std::string& name, double value);
   // "NAME=VALUE" (an override given as text; errors carry the field "set").
+  // "COMPONENT.PARAM=VALUE" overrides a component parameter (set_component);
+  // COMPONENT is the flattened name ("inst/cyl" inside instance "inst"), and
+  // "inst.cyl.PARAM" is read as "inst/cyl.PARAM" when no component is named "inst.cyl".
   void set_from_string(const std::string& assignment);
+  // Overrides parameter `param` of component `component`; checked by build()
+  // (unknown component or parameter: InputError with the field "set").
+  void set_component(const std::string& component, const std::string& param, const nlohmann::json& value);
+  const std::vector<ComponentOverride>& component_overrides() const { return overrides_; }
 
   // Builds the network. Throws InputError with every problem found.
   Network build(const Registry& registry, const BuildOptions& options = {}) const;
@@ -92,6 +107,7 @@ class Netlist {
   bool has_fluid_ = false;
   std::vector<ComponentEntry> components_;
   std::map<std::string, SubcircuitDef> subcircuits_;
+  std::vector<ComponentOverride> overrides_;
 };
 
 }  // namespace hydronet

@@ -1,7 +1,11 @@
 #include <hydronet/network/netlist_check.hpp>
 
+#include <algorithm>
+#include <cctype>
+
 #include <hydronet/network/fluid.hpp>
 #include <hydronet/network/network.hpp>
+#include <hydronet/network/strut_stiffness.hpp>
 
 namespace hydronet {
 
@@ -23,8 +27,18 @@ NetlistCheck check_netlist(const Netlist& nl, const Registry& registry) {
     if (e.json.contains("ports"))
       for (auto it = e.json["ports"].begin(); it != e.json["ports"].end(); ++it)
         if (it->is_string()) ++uses[it->get<std::string>()];
+  // A cylinder's strut is a mechanical port with one connection by design
+  // (a system attaches it to the vehicle): no note for mechanical nodes.
+  const std::vector<std::string> mech = mechanical_nodes(net);
   for (const auto& kv : uses)
-    if (kv.second == 1 && kv.first != kTankNode) {
+    if (kv.first != kTankNode && kv.first.size() == kTankNode.size() &&
+        std::equal(kv.first.begin(), kv.first.end(), kTankNode.begin(),
+                   [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; }))
+      c.notes.push_back("node '" + kv.first + "' is not the tank: the pressure reference is '" +
+                        std::string(kTankNode) + "' (lower case)");
+  for (const auto& kv : uses)
+    if (kv.second == 1 && kv.first != kTankNode &&
+        std::find(mech.begin(), mech.end(), kv.first) == mech.end()) {
       c.single_connection_nodes.push_back(kv.first);
       c.notes.push_back("node '" + kv.first +
                         "' has a single connection (a closed end or an injection point)");

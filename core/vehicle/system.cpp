@@ -23,14 +23,20 @@ std::vector<std::string> SystemModel::strut_nodes() const {
 namespace {
 // Loads the file that `pointer` of the system file `path` names; its errors
 // also name the system file and the key ("in sys.json /vehicle: veh.json: ...").
+// The key's value and the path it resolves to (relative to the system file's
+// directory) are named too: "in sys.json /netlist = "c.json" (/abs/c.json): c.json: cannot open file".
 template <class F>
-auto load_referred(const std::string& path, const std::string& pointer, F load) {
+auto load_referred(const std::string& path, const std::string& pointer, const std::string& given,
+                   const std::string& resolved, F load) {
   try {
     return load();
   } catch (const InputError& e) {
+    std::error_code ec;
+    const std::string full = fs::absolute(resolved, ec).lexically_normal().string();
+    const std::string where =
+        "in " + path + " " + pointer + " = \"" + given + "\" (" + (ec ? resolved : full) + "): ";
     std::string text;
-    for (const std::string& line : split(e.what(), '\n'))
-      text += (text.empty() ? "" : "\n") + ("in " + path + " " + pointer + ": ") + line;
+    for (const std::string& line : split(e.what(), '\n')) text += (text.empty() ? "" : "\n") + where + line;
     throw InputError(text);
   }
 }
@@ -71,10 +77,12 @@ System System::load(const std::string& path) {
   (void)check_type(doc["vehicle"], JsonType::string, path, "/vehicle", d, file_path);
   d.throw_if_any();
   const std::string vehicle = (base / doc["vehicle"].get<std::string>()).string();
-  s.vehicle_ = load_referred(path, "/vehicle", [&] { return Vehicle::load(vehicle); });
+  s.vehicle_ = load_referred(path, "/vehicle", doc["vehicle"].get<std::string>(), vehicle,
+                             [&] { return Vehicle::load(vehicle); });
   if (doc.contains("netlist")) {
     const std::string netlist = (base / doc["netlist"].get<std::string>()).string();
-    s.netlist_ = load_referred(path, "/netlist", [&] { return Netlist::load(netlist); });
+    s.netlist_ = load_referred(path, "/netlist", doc["netlist"].get<std::string>(), netlist,
+                               [&] { return Netlist::load(netlist); });
     if (!doc.contains("attach") || !doc["attach"].is_object())
       throw InputError(path + ": a system with a netlist needs \"attach\": {NETLIST_NODE: VEHICLE_STRUT}");
   }
@@ -178,6 +186,17 @@ void System::set(const std::string& name, double value) {
 }
 
 void System::set_from_string(const std::string& assignment) {
+  const std::string lhs = assignment.substr(0, assignment.find('='));
+  if (assignment.find('=') != std::string::npos && lhs.find('.') != std::string::npos) {
+    // COMPONENT.PARAM: a component of the netlist (a vehicle has none).
+    if (!netlist_)
+      throw InputError::for_field("set", file_ + ": " + lhs +
+                                             ": the system has no netlist, so no component '" +
+                                             lhs.substr(0, lhs.rfind('.')) +
+                                             "'; a vehicle's values are set through its named parameters");
+    netlist_->set_from_string(assignment);
+    return;
+  }
   ParameterTable probe;  // parse NAME=VALUE with the shared rules
   const auto eq = assignment.find('=');
   const std::string name = eq == std::string::npos ? assignment : assignment.substr(0, eq);

@@ -113,9 +113,9 @@ TEST(CliMessages, ErrorsInAReferredFileNameTheReferringFile) {
   const std::string veh = source_path("netlists/vehicles/quarter_car.json");
   for (const std::string& target : {std::string("/dev/null"), fresh_dir("referred_dir")}) {
     const std::string s = system_with("vehicle_dev.json", target, nullptr);
-    expect_input_error(run_cli({"modes", s}), "in " + s + " /vehicle: ", target);
+    expect_input_error(run_cli({"modes", s}), "in " + s + " /vehicle = \"" + target + "\" (", target);
     const std::string n = system_with("netlist_dev.json", veh, target);
-    expect_input_error(run_cli({"modes", n}), "in " + n + " /netlist: ", target);
+    expect_input_error(run_cli({"modes", n}), "in " + n + " /netlist = \"" + target + "\" (", target);
   }
 }
 

@@ -187,7 +187,7 @@ TEST(SystemCli, FrfJson) {
   for (const auto& d : defs) {
     ASSERT_TRUE(doc["outputs"].contains(d.name)) << d.name;
     const json& o = doc["outputs"][d.name];
-    EXPECT_EQ(o["unit"], d.unit + " per m");
+    EXPECT_EQ(o["unit"], d.unit + " m^-1");
     ASSERT_EQ(o["response"].size(), 3u);
     for (const auto& row : o["response"]) {
       ASSERT_EQ(row.size(), 2u);
