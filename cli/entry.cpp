@@ -72,7 +72,6 @@ std::string unknown_argument(CLI::App& app, int argc, char** argv) {
 int main_entry(int argc, char** argv, Distribution distribution) {
   // SIGINT/SIGTERM/SIGHUP during a write remove its temporary (sweep sets its own while it evaluates).
   install_temporary_cleanup();
-  // Named, so --help says "hydronet", not the path it was started by.
   CLI::App app{"hydronet: lumped-parameter hydraulic networks in the frequency domain", "hydronet"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "hydronet " HYDRONET_VERSION_STRING);
@@ -100,7 +99,10 @@ int main_entry(int argc, char** argv, Distribution distribution) {
     return "hydronet: error: " + escape_text(e.what()) + "\nRun with --help for more information.\n";
   });
   try {
-    app.parse(argc, argv);
+    // --help says "hydronet", not the path the program was started by.
+    std::vector<const char*> args(argv, argv + argc);
+    args[0] = "hydronet";
+    app.parse(argc, args.data());
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;

@@ -65,8 +65,8 @@ TEST(CliOne, DescribeListsParametersWithUnitsAndJson) {
 
 // The impedance at one frequency with one override, as JSON.
 json impedance_with(const std::vector<std::string>& sets) {
-  std::vector<std::string> args{"impedance", example(), "--ports", "chamber",
-                                "--freq-hz", "3",       "--json",  "-"};
+  std::vector<std::string> args{"impedance", example(), "--ports", "chamber", "--freq-hz",
+                                "3",         "--json",  "-",       "--quiet"};
   for (const auto& s : sets) args.insert(args.end(), {"--set", s});
   const CliResult r = run_cli(args);
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -136,7 +136,7 @@ TEST(CliOne, QuietWithoutOutputNotes) {
 
 TEST(CliOne, PipeClosedEarlyEndsQuietly) {
   const std::string cmd = std::string(HYDRONET_CLI) + " impedance " + example() +
-                          " --ports chamber --sweep-hz 1:100:20000 --csv - 2>&1 | head -1";
+                          " --ports chamber --sweep-hz 1:100:20000 --quiet --csv - 2>&1 | head -1";
   FILE* p = ::popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
   std::string out;
