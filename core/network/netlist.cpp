@@ -793,8 +793,9 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options) co
     std::vector<Domain> domains;
     for (const auto& p : type->ports) domains.push_back(p.domain);
 
-    json params = c.contains("params") && c["params"].is_object() ? c["params"] : json::object();
-    if (const auto ov = overrides.find(name); ov != overrides.end())
+    json params = c.contains("params") ? c["params"] : json::object();
+    // A non-object "params" is reported by read_params as it is.
+    if (const auto ov = overrides.find(name); ov != overrides.end() && params.is_object())
       for (const auto& [param, value] : ov->second) params[param] = value;
     const Where where{file, ptr + "/params", label};
     const ParamValues values = read_params(type->params, params, where, *entry.table, d);

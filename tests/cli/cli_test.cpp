@@ -337,7 +337,7 @@ TEST(CliImpedance, MissingNetlistIsAnInputError) {
 TEST(CliArguments, UnknownSubcommandAndOptionAreRefused) {
   expect_input_error(run_cli({"impedanse", example()}),
                      "unknown subcommand 'impedanse' (did you mean 'impedance'?)");
-  expect_input_error(run_cli({"frobnicate"}), "subcommands: impedance, transfer, check, components");
+  expect_input_error(run_cli({"frobnicate"}), "subcommands: impedance, transfer, check, describe, components");
   const CliResult opt = run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1", "--bogus"});
   EXPECT_EQ(opt.exit_code, 2);
   EXPECT_TRUE(has(opt.err, "--bogus")) << opt.err;
@@ -364,7 +364,7 @@ TEST(CliCheck, ShippedExampleIsOkWithASummary) {
   EXPECT_TRUE(has(r.out, "strut_accumulator_line.json: OK")) << r.out;
   EXPECT_TRUE(has(r.out, "components: 6 (1 Accumulator, 2 Pipe, 2 Valve, 1 Volume)")) << r.out;
   EXPECT_TRUE(has(r.out, "nodes: 5 plus tank")) << r.out;
-  EXPECT_TRUE(has(r.out, "fluid: rho = 870 kg/m^3")) << r.out;
+  EXPECT_TRUE(has(r.out, "fluid: rho = 870 kg m^-3")) << r.out;
   EXPECT_TRUE(has(r.out, "R_T")) << r.out;
   EXPECT_TRUE(has(r.out, "direction damper valve loss coefficient")) << r.out;  // parameter doc
 }
