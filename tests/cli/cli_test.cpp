@@ -337,7 +337,8 @@ TEST(CliImpedance, MissingNetlistIsAnInputError) {
 TEST(CliArguments, UnknownSubcommandAndOptionAreRefused) {
   expect_input_error(run_cli({"impedanse", example()}),
                      "unknown subcommand 'impedanse' (did you mean 'impedance'?)");
-  expect_input_error(run_cli({"frobnicate"}), "subcommands: impedance, transfer, check, describe, components");
+  expect_input_error(run_cli({"frobnicate"}),
+                     "subcommands: impedance, transfer, check, describe, components");
   const CliResult opt = run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1", "--bogus"});
   EXPECT_EQ(opt.exit_code, 2);
   EXPECT_TRUE(has(opt.err, "--bogus")) << opt.err;
