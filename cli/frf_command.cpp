@@ -56,15 +56,17 @@ FrequencyPlot frf_plot(const FrfResult& r, const std::string& system) {
 }
 
 int run(const FrfOptions& o) {
-  check_distinct_outputs({{"--json", o.json_out},
-                          {"--csv", o.csv_out},
-                          {"--plot", o.plot.dir.empty() ? "" : FrequencyPlot::data_path(o.plot.dir)}});
+  const bool table =
+      prepare_outputs({{"--json", o.json_out},
+                       {"--csv", o.csv_out},
+                       {"--plot", o.plot.dir.empty() ? "" : FrequencyPlot::data_path(o.plot.dir)}},
+                      o.quiet);
   const System sys = load_system(o.system, o.sets);
   const std::vector<double> freqs = frequencies(o.freq);
   const SystemModel model = sys.build(default_registry(), SystemBuildOptions::frequency_domain());
   FrfResult r;
   solve_all(o.system, [&] { r = frequency_responses(model, split_list(o.outputs), o.road, freqs); });
-  if (!o.quiet) print_table(r, o.system);
+  if (table) print_table(r, o.system);
   std::string json_text, csv_text;
   if (!o.json_out.empty()) {
     nlohmann::json out = to_json(r);

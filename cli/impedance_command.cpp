@@ -23,8 +23,8 @@ struct ImpedanceOptions {
 
 void print_table(const ImpedanceResult& r, const std::string& netlist) {
   std::printf("# port impedance of %s (p = Z q, q injected into the network)\n", netlist.c_str());
-  std::printf("%14s %-12s %-12s %16s %16s %16s %10s\n", "f [Hz]", "port i", "port j", "Re Z [Pa s/m^3]",
-              "Im Z [Pa s/m^3]", "|Z| [Pa s/m^3]", "arg [deg]");
+  std::printf("%14s %-12s %-12s %16s %16s %16s %10s\n", "f [Hz]", "port i", "port j", "Re Z [Pa s m^-3]",
+              "Im Z [Pa s m^-3]", "|Z| [Pa s m^-3]", "arg [deg]");
   const int np = static_cast<int>(r.ports.size());
   for (std::size_t k = 0; k < r.frequencies_hz.size(); ++k)
     for (int i = 0; i < np; ++i)
@@ -65,16 +65,18 @@ FrequencyPlot impedance_plot(const ImpedanceResult& r, const std::string& netlis
 }
 
 int run(const ImpedanceOptions& o) {
-  check_distinct_outputs({{"--json", o.json_out},
-                          {"--csv", o.csv_out},
-                          {"--plot", o.plot.dir.empty() ? "" : FrequencyPlot::data_path(o.plot.dir)}});
+  const bool table =
+      prepare_outputs({{"--json", o.json_out},
+                       {"--csv", o.csv_out},
+                       {"--plot", o.plot.dir.empty() ? "" : FrequencyPlot::data_path(o.plot.dir)}},
+                      o.quiet);
   const Netlist nl = load_with_overrides(o.netlist, o.sets);
   const std::vector<double> freqs = frequencies(o.freq);
   const Network net = nl.build(default_registry());
   // Solve everything first: a failure leaves no output file behind.
   ImpedanceResult r;
   solve_all(o.netlist, [&] { r = port_impedance(net, split_list(o.ports), freqs); });
-  if (!o.quiet) print_table(r, o.netlist);
+  if (table) print_table(r, o.netlist);
   std::string json_text, csv_text;
   if (!o.json_out.empty()) {
     nlohmann::json out = to_json(r);

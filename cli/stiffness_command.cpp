@@ -180,9 +180,11 @@ void print_limit(const IncompressibleLimitCheck& lim) {
 }
 
 int run(const StiffnessOptions& o) {
-  check_distinct_outputs({{"--json", o.json_out},
-                          {"--csv", o.csv_out},
-                          {"--plot", o.plot.dir.empty() ? "" : FrequencyPlot::data_path(o.plot.dir)}});
+  const bool table =
+      prepare_outputs({{"--json", o.json_out},
+                       {"--csv", o.csv_out},
+                       {"--plot", o.plot.dir.empty() ? "" : FrequencyPlot::data_path(o.plot.dir)}},
+                      o.quiet);
   const System sys = load_system(o.system, o.sets);
   const std::vector<double> freqs =
       o.freq.list.empty() && o.freq.sweep.empty() ? std::vector<double>{1.0} : frequencies(o.freq);
@@ -192,7 +194,7 @@ int run(const StiffnessOptions& o) {
   solve_all(o.system, [&] { res = added_mode_stiffness(model, freqs); });
   IncompressibleLimitCheck lim;
   solve_all(o.system, [&] { lim = incompressible_limit_check(sys, default_registry(), freqs); });
-  if (!o.quiet) {
+  if (table) {
     print_results(o.system, res);
     print_limit(lim);
   }

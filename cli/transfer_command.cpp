@@ -63,15 +63,17 @@ FrequencyPlot transfer_plot(const TransferResult& r, const std::string& netlist)
 }
 
 int run(const TransferOptions& o) {
-  check_distinct_outputs({{"--json", o.json_out},
-                          {"--csv", o.csv_out},
-                          {"--plot", o.plot.dir.empty() ? "" : FrequencyPlot::data_path(o.plot.dir)}});
+  const bool table =
+      prepare_outputs({{"--json", o.json_out},
+                       {"--csv", o.csv_out},
+                       {"--plot", o.plot.dir.empty() ? "" : FrequencyPlot::data_path(o.plot.dir)}},
+                      o.quiet);
   const Netlist nl = load_with_overrides(o.netlist, o.sets);
   const std::vector<double> freqs = frequencies(o.freq);
   const Network net = nl.build(default_registry());
   TransferResult r;
   solve_all(o.netlist, [&] { r = transfer_ratios(net, o.from, split_list(o.to), freqs); });
-  if (!o.quiet) print_table(r);
+  if (table) print_table(r);
   std::string json_text, csv_text;
   if (!o.json_out.empty()) {
     nlohmann::json out = to_json(r);
