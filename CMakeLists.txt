@@ -26,6 +26,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(KLU REQUIRED)
+find_package(UDUNITS2 REQUIRED)  # cmake/FindUDUNITS2.cmake
 find_package(Threads REQUIRED)
 # Scripts (tests, plots) and the Python module use the interpreter CMake finds;
 # tools/setup.sh points it at Debian's python3, which its python3-* packages serve.
@@ -92,7 +93,7 @@ configure_package_config_file(cmake/hydronetConfig.cmake.in ${CMAKE_CURRENT_BINA
   INSTALL_DESTINATION ${HYDRONET_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hydronetConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hydronetConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/hydronetConfigVersion.cmake
-  cmake/HydronetRegression.cmake cmake/FindKLU.cmake DESTINATION ${HYDRONET_CMAKE_DIR})
+  cmake/HydronetRegression.cmake cmake/FindKLU.cmake cmake/FindUDUNITS2.cmake DESTINATION ${HYDRONET_CMAKE_DIR})
 
 if(HYDRONET_BUILD_TESTS)
   add_subdirectory(tests)

@@ -2,10 +2,12 @@
 // of Ding et al. (2016) sec. 5.2-5.3 (core/analysis/design.hpp computes them).
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 
 #include <hydronet/analysis/design.hpp>
 #include <hydronet/base/frequency_grid.hpp>
+#include <hydronet/base/units.hpp>
 #include <hydronet/components/register.hpp>
 #include "cli/cli_util.hpp"
 #include "cli/subcommands.hpp"
@@ -18,20 +20,34 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;  // rad per degree
 
+// Physical values are quantities: "35bar", "3 L" or a bare number in the unit
+// the help names (read by quantity_option).
 struct DesignOptions {
   std::string system, json_out;
   std::vector<std::string> sets;
-  double precharge_pressure = 0, precharge_volume = 0, working_pressure = 0, gamma = 0;
-  double roll_angle_deg = 2.0;
+  std::string precharge_pressure, precharge_volume, working_pressure;
+  double gamma = 0;
+  std::string roll_angle = "2";
   double lambda = 0, mu = 0;
-  double a_f = 0, b_m = 0, b_r = 0, l_f = 0, l_m = 0, l_r = 0;
-  double target_hz = 2.735;
+  std::string a_f, b_m, b_r, l_f, l_m, l_r;  // "" when not given
+  std::string target_hz = "2.735";
   std::string vary = "V_P";
   std::string range;
   bool table = false;
   // The accumulator's options, to tell a value given from the default.
   CLI::Option *pp_option = nullptr, *vp_option = nullptr, *pw_option = nullptr, *gamma_option = nullptr;
 };
+
+// The value of option `flag` ("35bar", "3 L", "0.05") in `unit`; the dimension must match.
+double quantity_option(const std::string& flag, const std::string& text, const std::string& unit) {
+  const Quantity q = parse_quantity(text, unit);
+  if (q.ok) return q.value;
+  // "nan", "inf": a number to the option parser; the design rules name the rule it breaks.
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (!text.empty() && *end == '\0' && !std::isfinite(v)) return v;
+  throw InputError(flag + " = \"" + text + "\" " + q.error);
+}
 
 // A value given on the command line (checked as given, whatever the system
 // holds), else the netlist's parameter named `name`. `field` is the library's
@@ -70,12 +86,21 @@ void print_capacity_tables(double pp, double gamma) {
     std::printf("  eta_V = %4.0f %%   eta_C = %6.2f %%\n", 100 * ev, 100 * capacity_change_ratio(ev));
 }
 
+// A quantity option's value in `unit`, or 0 when it was not given.
+double given_quantity(const CLI::Option* option, const std::string& text, const std::string& unit) {
+  return option && option->count() > 0 ? quantity_option(option->get_name(), text, unit) : 0.0;
+}
+
 json run_accumulator(const DesignOptions& o, const System* s) {
-  const double pp = param_or(s, "P_P", "precharge_pressure", o.pp_option, o.precharge_pressure, 0, true);
-  const double vp = param_or(s, "V_P", "precharge_volume", o.vp_option, o.precharge_volume, 0, true);
-  const double pw = param_or(s, "P_W", "working_pressure", o.pw_option, o.working_pressure, 0, true);
+  const double pp = param_or(s, "P_P", "precharge_pressure", o.pp_option,
+                             given_quantity(o.pp_option, o.precharge_pressure, "Pa"), 0, true);
+  const double vp = param_or(s, "V_P", "precharge_volume", o.vp_option,
+                             given_quantity(o.vp_option, o.precharge_volume, "m^3"), 0, true);
+  const double pw = param_or(s, "P_W", "working_pressure", o.pw_option,
+                             given_quantity(o.pw_option, o.working_pressure, "Pa"), 0, true);
   const double gamma = param_or(s, "gamma", "gamma", o.gamma_option, o.gamma, 1.4, false);
   const AccumulatorDesign a = accumulator_design(pp, vp, pw, gamma);
+  const double roll_angle_deg = quantity_option("--roll-angle-deg", o.roll_angle, "deg");
   std::printf("accumulator: P_P = %g Pa, V_P = %g m^3, P_W = %g Pa, gamma = %g\n", pp, vp, pw, gamma);
   std::printf("  capacity C            = %.6e m^3/Pa (the paper prints -C)\n", a.capacity);
   std::printf("  gas volume V_W        = %.6e m^3\n", a.gas_volume);
@@ -90,12 +115,12 @@ json run_accumulator(const DesignOptions& o, const System* s) {
               {"volume_change_ratio", a.volume_change_ratio},
               {"capacity_change_ratio", a.capacity_change_ratio}};
   if (s) {
-    const GasVolumeCheck g = gas_volume_check(*s, default_registry(), o.roll_angle_deg * kDeg);
+    const GasVolumeCheck g = gas_volume_check(*s, default_registry(), roll_angle_deg * kDeg);
     std::printf("  gas-volume rule at %g deg body roll: displaced %.4e m^3 of V_W %.4e m^3: %s\n",
-                o.roll_angle_deg, g.displaced_volume, g.gas_volume,
+                roll_angle_deg, g.displaced_volume, g.gas_volume,
                 g.ok ? "OK" : "VIOLATED (the gas volume would reach zero)");
     std::printf("  largest body roll before the gas is used up: %.3f deg\n", g.max_roll_angle / kDeg);
-    out["gas_volume_rule"] = {{"roll_angle_deg", o.roll_angle_deg},
+    out["gas_volume_rule"] = {{"roll_angle_deg", roll_angle_deg},
                               {"displaced_volume", g.displaced_volume},
                               {"ok", g.ok},
                               {"max_roll_angle_deg", g.max_roll_angle / kDeg}};
@@ -105,7 +130,11 @@ json run_accumulator(const DesignOptions& o, const System* s) {
 }
 
 json run_areas(const DesignOptions& o, const System* s) {
-  StrutGeometry g{o.a_f, o.b_m, o.b_r, o.l_f, o.l_m, o.l_r};
+  const auto length = [](const char* flag, const std::string& text) {
+    return text.empty() ? 0.0 : quantity_option(flag, text, "m");
+  };
+  StrutGeometry g{length("--a-f", o.a_f), length("--b-m", o.b_m), length("--b-r", o.b_r),
+                  length("--l-f", o.l_f), length("--l-m", o.l_m), length("--l-r", o.l_r)};
   if (s) {
     // Flags given override the system's geometry one by one.
     const StrutGeometry from_sys = strut_geometry(*s, default_registry());
@@ -151,34 +180,43 @@ json run_roll_frequency(const DesignOptions& o, const System& sys) {
   const double now = table->at(o.vary).value;
   double lo = now / 30, hi = now * 30;
   if (!o.range.empty()) {
+    // Bounds in the parameter's unit when it was defined with one ("1 L:5 L").
+    const std::string unit = table->at(o.vary).unit;
+    const auto bound = [&](const std::string& text) -> std::optional<double> {
+      const Quantity q = parse_quantity(text, unit);
+      if (q.ok || !q.has_unit) return q.ok ? std::optional<double>(q.value) : std::nullopt;
+      throw InputError("--range = \"" + o.range + "\": " + o.vary + " = \"" + text + "\" " + q.error);
+    };
     const auto colon = o.range.find(':');
-    const auto l = colon == std::string::npos ? std::nullopt : parse_number(o.range.substr(0, colon));
-    const auto h = colon == std::string::npos ? std::nullopt : parse_number(o.range.substr(colon + 1));
+    const auto l = colon == std::string::npos ? std::nullopt : bound(o.range.substr(0, colon));
+    const auto h = colon == std::string::npos ? std::nullopt : bound(o.range.substr(colon + 1));
     if (!l || !h) throw InputError("--range " + o.range + ": expected LOWER:UPPER, e.g. 1e-4:1e-1");
     lo = *l;
     hi = *h;
   }
-  const RollFrequencyDesign d = design_for_roll_frequency(sys, default_registry(), o.vary, o.target_hz, lo,
-                                                          hi, o.roll_angle_deg * kDeg);
-  std::printf("target undamped body roll frequency %g Hz by %s in [%g, %g]\n", o.target_hz, o.vary.c_str(),
-              lo, hi);
+  const double target_hz = quantity_option("--target-hz", o.target_hz, "Hz");
+  const double roll_angle_deg = quantity_option("--roll-angle-deg", o.roll_angle, "deg");
+  const RollFrequencyDesign d =
+      design_for_roll_frequency(sys, default_registry(), o.vary, target_hz, lo, hi, roll_angle_deg * kDeg);
+  std::printf("target undamped body roll frequency %g Hz by %s in [%g, %g]\n", target_hz, o.vary.c_str(), lo,
+              hi);
   std::printf("  %s = %g gives %g Hz at the lower bound, %s = %g gives %g Hz at the upper bound\n",
               o.vary.c_str(), lo, d.lower_frequency_hz, o.vary.c_str(), hi, d.upper_frequency_hz);
   std::printf("  %s: %s = %.6g -> %.4f Hz\n", d.reached ? "reached" : "NOT reachable in the range; nearest",
               o.vary.c_str(), d.value, d.roll_frequency_hz);
   std::printf(
       "  gas-volume rule at %g deg body roll: displaced %.4e m^3 of V_W %.4e m^3: %s (limit %.3f deg)\n",
-      o.roll_angle_deg, d.gas.displaced_volume, d.gas.gas_volume, d.gas.ok ? "OK" : "VIOLATED",
+      roll_angle_deg, d.gas.displaced_volume, d.gas.gas_volume, d.gas.ok ? "OK" : "VIOLATED",
       d.gas.max_roll_angle / kDeg);
   return {{"parameter", o.vary},
-          {"target_hz", o.target_hz},
+          {"target_hz", target_hz},
           {"value", d.value},
           {"roll_frequency_hz", d.roll_frequency_hz},
           {"reached", d.reached},
           {"range", {lo, hi}},
           {"range_frequencies_hz", {d.lower_frequency_hz, d.upper_frequency_hz}},
           {"gas_volume_rule",
-           {{"roll_angle_deg", o.roll_angle_deg},
+           {{"roll_angle_deg", roll_angle_deg},
             {"ok", d.gas.ok},
             {"displaced_volume", d.gas.displaced_volume},
             {"gas_volume", d.gas.gas_volume},
@@ -202,12 +240,14 @@ void add_accumulator(CLI::App* design, DesignOptions& o) {
   CLI::App* c =
       design->add_subcommand("accumulator", "Capacity, volume- and capacity-change ratios, gas-volume rule");
   c->add_option("SYSTEM", o.system, "System whose netlist gives P_P, V_P, P_W, gamma and the cylinders");
-  o.pp_option = c->add_option("--precharge-pressure", o.precharge_pressure, "P_P [Pa]");
-  o.vp_option = c->add_option("--precharge-volume", o.precharge_volume, "V_P [m^3]");
-  o.pw_option = c->add_option("--working-pressure", o.working_pressure, "P_W [Pa]");
+  o.pp_option = c->add_option("--precharge-pressure", o.precharge_pressure,
+                              "P_P [Pa], or with a unit: 35bar (absolute, as the netlist's)");
+  o.vp_option = c->add_option("--precharge-volume", o.precharge_volume, "V_P [m^3], or with a unit: 3L");
+  o.pw_option =
+      c->add_option("--working-pressure", o.working_pressure, "P_W [Pa], or with a unit: 50bar (absolute)");
   o.gamma_option = c->add_option("--gamma", o.gamma, "Polytropic index (default 1.4)");
-  c->add_option("--roll-angle-deg", o.roll_angle_deg,
-                "Body roll angle for the gas-volume rule [deg] (default 2)");
+  c->add_option("--roll-angle-deg", o.roll_angle,
+                "Body roll angle for the gas-volume rule [deg, or with a unit: 0.03rad] (default 2)");
   c->add_flag("--table", o.table,
               "Also print the capacity over P_W and V_P (Fig. 7) and eta_C over eta_V (Fig. 8)");
   add_set_option(c, o.sets);
@@ -220,7 +260,7 @@ void add_areas(CLI::App* design, DesignOptions& o) {
   c->add_option("SYSTEM", o.system, "System giving the strut geometry a_f, b_m, b_r, l_f, l_m, l_r");
   c->add_option("--lambda", o.lambda, "lambda = S_iB/S_iT of the middle and rear cylinders")->required();
   c->add_option("--mu", o.mu, "mu = S_iT/S_fT, rear to front top areas")->required();
-  c->add_option("--a-f", o.a_f, "CG to front struts [m]");
+  c->add_option("--a-f", o.a_f, "CG to front struts [m, or with a unit: 3400mm]");
   c->add_option("--b-m", o.b_m, "CG to middle struts [m]");
   c->add_option("--b-r", o.b_r, "CG to rear struts [m]");
   c->add_option("--l-f", o.l_f, "front strut half spacing [m]");
@@ -237,9 +277,11 @@ void add_roll_frequency(CLI::App* design, DesignOptions& o) {
   c->add_option("--target-hz", o.target_hz,
                 "Target undamped body roll frequency [Hz] (default 2.735, the paper's)");
   c->add_option("--vary", o.vary, "Named parameter to vary (default V_P)");
-  c->add_option("--range", o.range, "Search range LOWER:UPPER (default value/30 : value*30)");
-  c->add_option("--roll-angle-deg", o.roll_angle_deg,
-                "Body roll angle for the gas-volume rule [deg] (default 2)");
+  c->add_option("--range", o.range,
+                "Search range LOWER:UPPER (default value/30 : value*30); with units when the parameter "
+                "has one: 1L:5L");
+  c->add_option("--roll-angle-deg", o.roll_angle,
+                "Body roll angle for the gas-volume rule [deg, or with a unit: 0.03rad] (default 2)");
   add_set_option(c, o.sets);
   add_json_option(c, o.json_out);
 }

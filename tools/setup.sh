@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libeigen3-dev libsuitesparse-dev nlohmann-json3-dev
-          libcli11-dev libgtest-dev libbenchmark-dev ngspice python3-matplotlib
+          libcli11-dev libudunits2-dev libgtest-dev libbenchmark-dev ngspice python3-matplotlib
           python3-jsonschema libopenmpi-dev openmpi-bin
           python3-dev python3-numpy python3-pytest pybind11-dev clang-format clang-tidy
           clang libclang-rt-14-dev)  # the last two: tools/sanitize.sh, tools/fuzz.sh

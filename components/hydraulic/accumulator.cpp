@@ -63,9 +63,14 @@ ComponentType accumulator_type() {
   TypeDecl t("Accumulator", "Gas accumulator: Z = R_n + s L_n + 1/(sC), C = P_P V_P/(gamma P_W^2)",
              kEquations);
   t.port("a", Domain::Hydraulic, "fluid port");
-  const Param<double> pp = t.real("precharge_pressure", "Pa", "Gas precharge pressure P_P").greater_than(0);
-  const Param<double> vp = t.real("precharge_volume", "m^3", "Gas volume at precharge V_P").greater_than(0);
-  const Param<double> pw = t.real("working_pressure", "Pa", "Working (mean) pressure P_W").greater_than(0);
+  const Param<double> pp = t.real("precharge_pressure", "Pa", "Gas precharge pressure P_P (absolute)")
+                               .greater_than(0)
+                               .typical(1e5, 5e7);
+  const Param<double> vp =
+      t.real("precharge_volume", "m^3", "Gas volume at precharge V_P").greater_than(0).typical(1e-5, 0.1);
+  const Param<double> pw = t.real("working_pressure", "Pa", "Working (mean) pressure P_W (absolute)")
+                               .greater_than(0)
+                               .typical(1e5, 5e7);
   const Param<double> gamma =
       t.real("polytropic_index", "1", "Gas polytropic index gamma").with_default(1.4).at_least(1).at_most(2);
   const Param<std::string> gas_law =

@@ -28,7 +28,7 @@ ComponentType orifice_type() {
                                .with_default(0.61)
                                .greater_than(0)
                                .at_most(1);
-  const Param<double> area = t.real("area", "m^2", "Orifice area A").greater_than(0);
+  const Param<double> area = t.real("area", "m^2", "Orifice area A").greater_than(0).typical(1e-8, 1e-2);
   const Param<double> flow =
       t.real("operating_flow", "m^3 s^-1", "Operating flow q0 (sign ignored)").optional();
   const Param<double> drop =

@@ -179,8 +179,8 @@ ComponentType pipe_type() {
   TypeDecl t("Pipe", "Hydraulic line: exact distributed two-port or lumped Pi sections", kEquations);
   t.port("a", Domain::Hydraulic, "end 1").port("b", Domain::Hydraulic, "end 2");
   PipeParams d;
-  d.length = t.real("length", "m", "Line length l").greater_than(0);
-  d.diameter = t.real("diameter", "m", "Inner diameter d").greater_than(0);
+  d.length = t.real("length", "m", "Line length l").greater_than(0).typical(0.01, 100);
+  d.diameter = t.real("diameter", "m", "Inner diameter d").greater_than(0).typical(1e-3, 0.5);
   d.model = t.choice("model", {"distributed", "lumped"}, "Line model").with_default("distributed");
   d.friction = t.choice("friction", {"linear", "lossless", "dissipative"},
                         "Wall friction: laminar quasi-steady, none, or laminar frequency-dependent")
@@ -191,12 +191,16 @@ ComponentType pipe_type() {
                    .at_most(10000);
   d.bulk_modulus = t.real("bulk_modulus", "Pa", "Effective bulk modulus (default: the fluid's)")
                        .optional()
-                       .greater_than(0);
-  d.wall_thickness =
-      t.real("wall_thickness", "m", "Hose wall thickness e (with wall_modulus)").optional().greater_than(0);
+                       .greater_than(0)
+                       .typical(1e8, 1e10);
+  d.wall_thickness = t.real("wall_thickness", "m", "Hose wall thickness e (with wall_modulus)")
+                         .optional()
+                         .greater_than(0)
+                         .typical(1e-4, 0.05);
   d.wall_modulus = t.real("wall_modulus", "Pa", "Hose wall elastic modulus E (with wall_thickness)")
                        .optional()
-                       .greater_than(0);
+                       .greater_than(0)
+                       .typical(1e6, 3e11);
   return t.done([d](ComponentContext& ctx) { return make_pipe(d, ctx); });
 }
 

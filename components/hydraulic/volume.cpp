@@ -33,11 +33,12 @@ class Volume final : public LumpedComponent {
 ComponentType volume_type() {
   TypeDecl t("Volume", "Fluid volume: compliance V/beta to tank", kEquations);
   t.port("a", Domain::Hydraulic, "the node whose fluid is compressed");
-  const Param<double> volume = t.real("volume", "m^3", "Fluid volume V").greater_than(0);
+  const Param<double> volume = t.real("volume", "m^3", "Fluid volume V").greater_than(0).typical(1e-7, 1);
   const Param<double> bulk_modulus =
       t.real("bulk_modulus", "Pa", "Bulk modulus (default: the fluid's effective value)")
           .optional()
-          .greater_than(0);
+          .greater_than(0)
+          .typical(1e8, 1e10);
   return t.done([=](ComponentContext& ctx) -> std::unique_ptr<Component> {
     const ParamValues& p = ctx.params();
     const double beta = p.given(bulk_modulus) ? p[bulk_modulus] : ctx.fluid().effective_bulk_modulus();

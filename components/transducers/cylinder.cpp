@@ -144,23 +144,34 @@ ComponentType cylinder_type() {
       .port("bottom", Domain::Hydraulic, "chamber that grows on compression")
       .port("strut", Domain::Mechanical, "strut: compression delta [m], force f [N]");
   CylinderParams d;
-  d.area_top = t.real("area_top", "m^2", "Piston area of the top chamber S_top").optional().greater_than(0);
-  d.area_bottom =
-      t.real("area_bottom", "m^2", "Piston area of the bottom chamber S_bottom").optional().greater_than(0);
-  d.bore =
-      t.real("bore_diameter", "m", "Bore (with rod_diameter and installation)").optional().greater_than(0);
-  d.rod = t.real("rod_diameter", "m", "Rod diameter").optional().greater_than(0);
+  d.area_top = t.real("area_top", "m^2", "Piston area of the top chamber S_top")
+                   .optional()
+                   .greater_than(0)
+                   .typical(1e-5, 0.1);
+  d.area_bottom = t.real("area_bottom", "m^2", "Piston area of the bottom chamber S_bottom")
+                      .optional()
+                      .greater_than(0)
+                      .typical(1e-5, 0.1);
+  d.bore = t.real("bore_diameter", "m", "Bore (with rod_diameter and installation)")
+               .optional()
+               .greater_than(0)
+               .typical(5e-3, 0.5);
+  d.rod = t.real("rod_diameter", "m", "Rod diameter").optional().greater_than(0).typical(3e-3, 0.3);
   d.installation =
       t.choice("installation", {"rod_up", "rod_down"}, "rod_down: top = full bore; rod_up: top = annulus")
           .optional();
   d.dead_top = t.real("dead_volume_top", "m^3", "Fluid volume of the top chamber at the operating point")
                    .with_default(0.0)
-                   .at_least(0);
-  d.dead_bottom =
-      t.real("dead_volume_bottom", "m^3", "Fluid volume of the bottom chamber").with_default(0.0).at_least(0);
+                   .at_least(0)
+                   .typical(1e-7, 0.1);
+  d.dead_bottom = t.real("dead_volume_bottom", "m^3", "Fluid volume of the bottom chamber")
+                      .with_default(0.0)
+                      .at_least(0)
+                      .typical(1e-7, 0.1);
   d.bulk_modulus = t.real("bulk_modulus", "Pa", "Bulk modulus of the chamber fluid (default: the fluid's)")
                        .optional()
-                       .greater_than(0);
+                       .greater_than(0)
+                       .typical(1e8, 1e10);
   d.leakage = t.real("leakage_coefficient", "m^3 s^-1 Pa^-1", "Cross-piston leakage conductance G_L")
                   .with_default(0.0)
                   .at_least(0);

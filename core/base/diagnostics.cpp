@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
+#include <set>
 
 namespace hydronet {
 
@@ -97,8 +99,39 @@ void Diagnostics::error(std::string file, std::string pointer, std::string compo
   items_.push_back({std::move(file), std::move(pointer), std::move(component), std::move(message)});
 }
 
+namespace {
+
+std::mutex note_lock;  // notes come from the threads of a sweep too
+
+void print_note_once(const Diagnostic& d) {
+  static std::set<std::string> printed;
+  const std::string text = d.str();
+  if (!printed.insert(text).second) return;
+  std::fprintf(stderr, "hydronet: note: %s\n", text.c_str());
+}
+
+NoteHandler& note_handler() {
+  static NoteHandler handler = print_note_once;
+  return handler;
+}
+
+}  // namespace
+
+NoteHandler set_note_handler(NoteHandler handler) {
+  const std::lock_guard<std::mutex> guard(note_lock);
+  std::swap(note_handler(), handler);
+  return handler;
+}
+
+void Diagnostics::note(std::string file, std::string pointer, std::string component, std::string message) {
+  notes_.push_back({std::move(file), std::move(pointer), std::move(component), std::move(message)});
+  const std::lock_guard<std::mutex> guard(note_lock);
+  if (note_handler()) note_handler()(notes_.back());
+}
+
 void Diagnostics::append(const Diagnostics& other) {
   items_.insert(items_.end(), other.items_.begin(), other.items_.end());
+  notes_.insert(notes_.end(), other.notes_.begin(), other.notes_.end());
 }
 
 std::string Diagnostics::str() const {

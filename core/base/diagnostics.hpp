@@ -7,6 +7,7 @@
 // (any other exception, exit code 1).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,11 @@ class Diagnostics {
  public:
   void error(std::string file, std::string pointer, std::string component, std::string message);
   void add(Diagnostic d) { items_.push_back(std::move(d)); }
+  // A note: legal but suspicious input (a bare number far outside its
+  // parameter's typical range). It never fails the reading (it is not among
+  // items()); it goes to the note handler at once, and is kept in notes().
+  void note(std::string file, std::string pointer, std::string component, std::string message);
+  const std::vector<Diagnostic>& notes() const { return notes_; }
   void append(const Diagnostics& other);
   bool empty() const { return items_.empty(); }
   std::size_t size() const { return items_.size(); }
@@ -38,7 +44,14 @@ class Diagnostics {
 
  private:
   std::vector<Diagnostic> items_;
+  std::vector<Diagnostic> notes_;
 };
+
+// Where notes go. The default prints "hydronet: note: <note>" to stderr, each
+// distinct note once per process (a sweep reads the same file many times).
+// Returns the handler replaced; an empty handler drops notes.
+using NoteHandler = std::function<void(const Diagnostic&)>;
+NoteHandler set_note_handler(NoteHandler handler);
 
 // Bad user input: a netlist, a vehicle, a command-line value. what() holds all
 // diagnostics, one per line.

@@ -1,11 +1,13 @@
 #include <hydronet/base/parameter.hpp>
 
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include <hydronet/base/expression.hpp>
 #include <hydronet/base/json_io.hpp>
+#include <hydronet/base/units.hpp>
 
 namespace hydronet {
 
@@ -71,6 +73,12 @@ ParamSpec& ParamSpec::less_than(double v) {
 }
 ParamSpec& ParamSpec::at_most(double v) {
   upper = {true, v, true};
+  return *this;
+}
+ParamSpec& ParamSpec::typical(double low, double high) {
+  has_typical = true;
+  typical_low = low;
+  typical_high = high;
   return *this;
 }
 
@@ -153,6 +161,13 @@ std::string describe_json(const nlohmann::json& v) {
   if (s.size() > 60) s = s.substr(0, 57) + "...";
   return s;
 }
+
+// "50 mm" for a length, "35 bar" for a pressure: how a message shows the syntax.
+std::string example_quantity(const std::string& unit) {
+  for (const char* e : {"50 mm", "35 bar", "3 L", "0.5 mm^2", "850 kg/m^3", "1.6e9 Pa s/m^3", "20 deg"})
+    if (parse_quantity(e, unit).ok) return e;
+  return "1 " + unit;
+}
 }  // namespace
 
 namespace {
@@ -209,10 +224,83 @@ void read_choice(const ParamSpec& spec, const nlohmann::json& j, const Where& wh
   v.text = s;
 }
 
+// How far outside its typical range a bare number must lie for a note.
+constexpr double kImplausibleFactor = 10;
+
+// Units a slip is usually made in; the first that brings the number into the
+// typical range is suggested.
+const char* const kSuggestedUnits[] = {"mm",    "cm",  "um",     "mm^2", "cm^2", "L",     "cm^3",
+                                       "mL",    "bar", "kPa",    "MPa",  "GPa",  "g",     "t",
+                                       "mPa s", "cSt", "g/cm^3", "kN",   "kN/m", "kN/mm", "L/min"};
+
+// A note when a bare number (SI) is far outside its parameter's typical range,
+// with the unit it was probably meant in.
+void check_plausible(const ParamSpec& spec, const ParamValue& v, const Where& where, Diagnostics& diags) {
+  if (!spec.has_typical || v.real == 0.0) return;
+  const double a = std::fabs(v.real);
+  const bool above = a >= kImplausibleFactor * spec.typical_high;
+  if (!above && !(a * kImplausibleFactor <= spec.typical_low)) return;
+  ParamValues tmp;
+  tmp.set(spec.name, v);
+  // The unit that brings the number into the range, nearest its middle (1500
+  // for a bulk modulus: MPa rather than bar).
+  std::string hint;
+  const double middle =
+      spec.typical_low > 0 ? std::sqrt(spec.typical_low * spec.typical_high) : spec.typical_high / 10;
+  double best = 0;
+  for (const char* unit : kSuggestedUnits) {
+    const std::string text = format_number(v.real) + " " + unit;
+    const Quantity q = parse_quantity(text, spec.unit);
+    const double x = std::fabs(q.value);
+    if (!q.ok || x < spec.typical_low || x > spec.typical_high) continue;
+    const double distance = std::fabs(std::log10(x / middle));
+    if (hint.empty() || distance < best) {
+      hint = ": did you mean \"" + text + "\"?";
+      best = distance;
+    }
+  }
+  diags.note(where.file, v.pointer, where.component,
+             tmp.show(spec.name) + " is far " + (above ? "above" : "below") + " the typical " +
+                 format_number(spec.typical_low) + ".." + format_number(spec.typical_high) + " " + spec.unit +
+                 " for this parameter; bare numbers are SI (" + spec.unit + ")" + hint);
+}
+
+// "$NAME" alone: the named parameter's unit, when it has one, must have the
+// declared dimension; its value is then expressed in the declared unit.
+// (Expressions of several names are not checked: the units of a product or a
+// sum are not followed.) False after an error.
+bool check_reference_unit(const ParamSpec& spec, const std::string& text, const Where& where,
+                          const ParameterTable& table, ParamValue& v, Diagnostics& diags, bool& bare) {
+  std::size_t a = 0, b = text.size();
+  while (a < b && std::isspace(static_cast<unsigned char>(text[a]))) ++a;
+  while (b > a && std::isspace(static_cast<unsigned char>(text[b - 1]))) --b;
+  if (b - a < 2 || text[a] != '$' || !is_identifier(text.substr(a + 1, b - a - 1))) return true;
+  const auto it = table.find(text.substr(a + 1, b - a - 1));
+  if (it == table.end()) return true;
+  if (it->second.unit.empty()) {
+    bare = true;
+    return true;
+  }
+  if (spec.unit.empty()) {
+    v.si_unit = it->second.unit;
+    return true;
+  }
+  const std::optional<double> x = convert_value(v.real, it->second.unit, spec.unit);
+  if (!x) {
+    diags.error(where.file, v.pointer, where.component,
+                spec.name + " = " + text + " = " + format_number(v.real) + " " + it->second.unit +
+                    " has the dimension of " + dimension_name(it->second.unit) + ", expected " +
+                    dimension_name(spec.unit));
+    return false;
+  }
+  v.real = *x;
+  return true;
+}
+
 // "$NAME" or an expression of named parameters ("-$l_tf", "$x_pivot + $b_wm";
 // expression.hpp); true with v.real set when it evaluates.
 bool read_expression(const ParamSpec& spec, const std::string& text, const Where& where,
-                     const ParameterTable& table, ParamValue& v, Diagnostics& diags) {
+                     const ParameterTable& table, ParamValue& v, Diagnostics& diags, bool& bare) {
   v.reference = text;
   const ExpressionValue e = evaluate_expression(text, table);
   std::vector<std::string> defined;
@@ -227,24 +315,50 @@ bool read_expression(const ParamSpec& spec, const std::string& text, const Where
     diags.error(where.file, v.pointer, where.component,
                 spec.name + " = \"" + text + "\" is not a valid expression: " + e.error +
                     " (numbers, $NAME, + - * / and parentheses)");
-  if (e.ok) v.real = e.value;
-  return e.ok;
+  if (!e.ok) return false;
+  v.real = e.value;
+  return check_reference_unit(spec, text, where, table, v, diags, bare);
 }
 
-// Real / Integer: a JSON number or an expression, within the declared rule.
+// "35 bar", "50 mm" or a bare "0.05" as text: converted to the declared unit.
+bool read_quantity(const ParamSpec& spec, const std::string& text, const Where& where, ParamValue& v,
+                   Diagnostics& diags) {
+  const Quantity q = parse_quantity(text, spec.unit);
+  if (!q.ok) {
+    diags.error(where.file, v.pointer, where.component, spec.name + " = \"" + text + "\" " + q.error);
+    return false;
+  }
+  if (!q.has_unit) {  // a type slip (a spreadsheet's quoted number): strings carry units
+    diags.error(where.file, v.pointer, where.component,
+                spec.name + " = \"" + text + "\" is a number in a string: write it as a JSON number" +
+                    (spec.unit.empty() || spec.unit == "1" ? "" : " (in " + spec.unit + ") or with a unit"));
+    return false;
+  }
+  v.real = q.value;
+  v.reference = "\"" + text + "\"";  // messages show "50 mm" = 0.05
+  if (spec.unit.empty() && q.has_unit) v.si_unit = q.si_unit;
+  return true;
+}
+
+// Real / Integer: a JSON number, a quantity or an expression, within the declared rule.
 void read_number(const ParamSpec& spec, const nlohmann::json& j, const Where& where,
                  const ParameterTable& table, ParamValue& v, Diagnostics& diags) {
-  bool have = false;
+  bool have = false, bare = false;
   const bool is_expression = j.is_string() && j.get<std::string>().find('$') != std::string::npos;
   if (j.is_number()) {
     v.real = j.get<double>();
-    have = true;
+    have = bare = true;
   } else if (is_expression) {
-    have = read_expression(spec, j.get<std::string>(), where, table, v, diags);
+    have = read_expression(spec, j.get<std::string>(), where, table, v, diags, bare);
+  } else if (j.is_string() && looks_like_quantity(j.get<std::string>())) {
+    have = read_quantity(spec, j.get<std::string>(), where, v, diags);
   } else {
+    const bool dimensionless = spec.unit.empty() || spec.unit == "1";
     diags.error(where.file, v.pointer, where.component,
                 spec.name + " = " + describe_json(j) + " must be a number or \"$NAME\" of a named parameter" +
-                    (spec.unit.empty() || spec.unit == "1" ? "" : " (in " + spec.unit + ")"));
+                    (dimensionless ? ""
+                                   : " (in " + spec.unit + "), or a quantity such as \"" +
+                                         example_quantity(spec.unit) + "\""));
   }
   if (have && !spec.satisfies(v.real)) {
     ParamValues tmp;
@@ -255,10 +369,12 @@ void read_number(const ParamSpec& spec, const nlohmann::json& j, const Where& wh
                     (usable_real(v.real) ? spec.rule() : usable_real_rule(spec.name)));
     have = false;
   }
-  if (!have)
+  if (!have) {
     fall_back(spec, v);
-  else
+  } else {
     v.given = true;
+    if (bare) check_plausible(spec, v, where, diags);
+  }
 }
 
 }  // namespace
@@ -302,7 +418,8 @@ nlohmann::json param_json_schema(const ParamSpec& p) {
   num["type"] = p.kind == ParamKind::Integer ? "integer" : "number";
   if (p.lower.active) num[p.lower.inclusive ? "minimum" : "exclusiveMinimum"] = p.lower.value;
   if (p.upper.active) num[p.upper.inclusive ? "maximum" : "exclusiveMaximum"] = p.upper.value;
-  s["anyOf"] = json::array({num, {{"$ref", "#/definitions/parameter_reference"}}});
+  s["anyOf"] = json::array(
+      {num, {{"$ref", "#/definitions/quantity"}}, {{"$ref", "#/definitions/parameter_reference"}}});
   if (p.has_default) s["default"] = p.default_real;
   return s;
 }
@@ -327,14 +444,25 @@ json parameter_reference_schema() {
            "numbers, + - * / and parentheses, e.g. \"-$l_tf\" or \"$x_pivot + $b_wm\""}};
 }
 
-json parameter_definition_schema() {
+json quantity_schema() {
   return {
-      {"anyOf",
-       json::array({{{"type", "number"}},
-                    {{"type", "object"},
-                     {"required", {"value"}},
-                     {"additionalProperties", false},
-                     {"properties", {{"value", {{"type", "number"}}}, {"doc", {{"type", "string"}}}}}}})}};
+      {"type", "string"},
+      {"pattern", "^\\s*[-+]?([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][-+]?[0-9]+)?\\s*[^-+.0-9\\s$][^$]*$"},
+      {"description",
+       "A number with a unit, converted to the parameter's SI unit by UDUNITS-2: \"35 bar\", "
+       "\"50 mm\", \"3 L\", \"1.6e9 Pa s/m^3\" (the dimension must match; docs/netlist-format.md, Units)"}};
+}
+
+json parameter_definition_schema() {
+  const json number_or_quantity = json::array({{{"type", "number"}}, quantity_schema()});
+  return {{"anyOf",
+           json::array({{{"type", "number"}},
+                        quantity_schema(),
+                        {{"type", "object"},
+                         {"required", {"value"}},
+                         {"additionalProperties", false},
+                         {"properties",
+                          {{"value", {{"anyOf", number_or_quantity}}}, {"doc", {{"type", "string"}}}}}}})}};
 }
 
 }  // namespace hydronet

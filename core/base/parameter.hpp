@@ -55,6 +55,9 @@ class ParamSpec {
   ParamSpec& at_least(double v);
   ParamSpec& less_than(double v);
   ParamSpec& at_most(double v);
+  // The range a value usually lies in (in `unit`). A bare number 10 times or
+  // more outside it gets a note (a unit slip: 12 for a diameter meant in mm).
+  ParamSpec& typical(double low, double high);
 
   // "diameter > 0", "0 <= entrained_air_fraction < 1"; empty when unbounded.
   std::string rule() const;
@@ -71,6 +74,8 @@ class ParamSpec {
   double default_real = 0.0;
   std::string default_choice;
   Bound lower, upper;
+  bool has_typical = false;
+  double typical_low = 0.0, typical_high = 0.0;
   std::vector<std::string> choices;
 };
 
@@ -116,6 +121,9 @@ class ParamList {
     Builder& at_most(double v) {
       return apply([v](ParamSpec& s) { s.at_most(v); });
     }
+    Builder& typical(double low, double high) {
+      return apply([low, high](ParamSpec& s) { s.typical(low, high); });
+    }
     operator Param<T>() const { return Param<T>(list_.specs_[index_].name); }  // NOLINT: the point
 
    private:
@@ -140,9 +148,14 @@ class ParamList {
   std::vector<ParamSpec> specs_;
 };
 
-// A named netlist parameter ("parameters": {"R_T": 1e9}) with where it was set.
+// A named netlist parameter ("parameters": {"R_T": 1e9} or {"R_T": "1e9 Pa s/m^3"})
+// with where it was set.
 struct NamedParameter {
-  double value = 0.0;
+  double value = 0.0;  // SI
+  // The SI unit ("m^-4 kg s^-1") when the value was written with a unit, else
+  // "": "$NAME" alone in a parameter with a declared unit is then checked
+  // against it.
+  std::string unit;
   std::string doc;
   std::string file;     // defining file, or "" for an override
   std::string pointer;  // JSON Pointer of the definition
@@ -156,7 +169,8 @@ struct ParamValue {
   double real = 0.0;      // Real and Integer kinds
   std::string text;       // Choice kind
   std::string pointer;    // where it was written (for cross-parameter messages)
-  std::string reference;  // "$NAME" when given through a named parameter
+  std::string reference;  // "$NAME" (a named parameter) or "\"50 mm\"" (a quantity) as written
+  std::string si_unit;    // the SI unit of a value written with a unit, for specs that declare none
 };
 
 class ParamValues {
@@ -187,7 +201,8 @@ class ParamValues {
   std::map<std::string, ParamValue> values_;
 };
 
-// Reads `obj` (a JSON object of name -> number | "$NAME" | choice string) against
+// Reads `obj` (a JSON object of name -> number | "NUMBER UNIT" | "$NAME" | choice
+// string; units.hpp) against
 // `specs`. Every problem is added to `diags`; missing or bad values fall back to
 // defaults so the reader can keep collecting. `where` names the object: file,
 // pointer of `obj`, and the "Type 'name'" label for messages.
@@ -200,14 +215,17 @@ ParamValues read_params(const std::vector<ParamSpec>& specs, const nlohmann::jso
                         const ParameterTable& table, Diagnostics& diags);
 
 // JSON Schema (draft 7) fragments for generated schemas (docs/*.schema.json).
-// A parameter's value: a number within its rule, or a "$NAME" expression
-// (#/definitions/parameter_reference, which the schema must define).
+// A parameter's value: a number within its rule, a quantity "50 mm"
+// (#/definitions/quantity) or a "$NAME" expression
+// (#/definitions/parameter_reference); the schema must define both.
 nlohmann::json param_json_schema(const ParamSpec& spec);
 // An object of the declared parameters (required ones required, no others).
 nlohmann::json params_json_schema(const std::vector<ParamSpec>& specs);
 // The "$NAME" expression string (#/definitions/parameter_reference).
 nlohmann::json parameter_reference_schema();
-// One entry of a file's "parameters": a number or {"value": number, "doc": text}.
+// A number with a unit, "35 bar" (#/definitions/quantity).
+nlohmann::json quantity_schema();
+// One entry of a file's "parameters": a number, a quantity or {"value": ..., "doc": text}.
 nlohmann::json parameter_definition_schema();
 
 }  // namespace hydronet

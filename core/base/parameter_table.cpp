@@ -5,12 +5,44 @@
 #include <cstdlib>
 
 #include <hydronet/base/json_io.hpp>
+#include <hydronet/base/units.hpp>
 
 namespace hydronet {
 
 using nlohmann::json;
 
-namespace {}  // namespace
+namespace {
+
+// A definition's value: a number (SI, no unit) or a quantity "35 bar" (to SI,
+// remembering the SI unit). False after an error.
+bool read_definition_value(const json& v, const std::string& name, const std::string& file,
+                           const std::string& ptr, NamedParameter& np, Diagnostics& d) {
+  if (v.is_number()) {
+    np.value = v.get<double>();
+    return true;
+  }
+  const std::string text = v.get<std::string>();
+  const Quantity q = parse_quantity(text, "");
+  if (!q.ok) {
+    d.error(file, ptr, "", "parameter " + name + " = \"" + text + "\" " + q.error);
+    return false;
+  }
+  if (!q.has_unit) {
+    d.error(file, ptr, "",
+            "parameter " + name + " = \"" + text +
+                "\" is a number in a string: write it as a JSON number or with a unit");
+    return false;
+  }
+  np.value = q.value;
+  np.unit = q.si_unit;
+  return true;
+}
+
+bool number_or_quantity(const json& v) {
+  return v.is_number() || (v.is_string() && looks_like_quantity(v.get<std::string>()));
+}
+
+}  // namespace
 
 void read_parameter_table(const json& ps, const std::string& file, bool override_existing,
                           ParameterTable& table, Diagnostics& d, const std::string& pointer) {
@@ -30,10 +62,10 @@ void read_parameter_table(const json& ps, const std::string& file, bool override
     np.file = file;
     np.pointer = ptr;
     const json& v = it.value();
-    if (v.is_number()) {
-      np.value = v.get<double>();
-    } else if (v.is_object() && v.contains("value") && v["value"].is_number()) {
-      np.value = v["value"].get<double>();
+    if (number_or_quantity(v)) {
+      if (!read_definition_value(v, it.key(), file, ptr, np, d)) continue;
+    } else if (v.is_object() && v.contains("value") && number_or_quantity(v["value"])) {
+      if (!read_definition_value(v["value"], it.key(), file, ptr + "/value", np, d)) continue;
       for (auto k = v.begin(); k != v.end(); ++k)
         if (k.key() != "value" && k.key() != "doc")
           d.error(file, ptr + "/" + json_pointer_escape(k.key()), "",
@@ -47,7 +79,8 @@ void read_parameter_table(const json& ps, const std::string& file, bool override
     } else {
       d.error(file, ptr, "",
               "parameter " + it.key() + " = " + show_json(v) +
-                  " must be a number or {\"value\": number, \"doc\": text}");
+                  " must be a number, a quantity such as \"35 bar\" or {\"value\": number or quantity, "
+                  "\"doc\": text}");
       continue;
     }
     if (!std::isfinite(np.value)) {
@@ -86,14 +119,25 @@ void set_parameter_from_string(ParameterTable& table, const std::string& file, c
                                const std::string& owner) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw InputError::for_field("set", assignment + ": expected NAME=VALUE, e.g. R_A=1.6e9");
+    throw InputError::for_field("set", assignment + ": expected NAME=VALUE, e.g. R_A=1.6e9 or P_P=35bar");
   const std::string name = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end == text.c_str() || *end != '\0')
-    throw InputError::for_field("set", assignment + ": '" + text + "' is not a number");
-  set_parameter(table, file, name, v, owner);
+  const auto it = table.find(name);
+  if (it == table.end()) set_parameter(table, file, name, 0.0, owner);  // throws: names the defined ones
+  // A parameter defined with a unit takes a value of that dimension; one
+  // defined as a bare number takes the unit given here.
+  const std::string unit = it->second.unit;
+  const Quantity q = parse_quantity(text, unit);
+  if (!q.ok) {
+    if (!looks_like_quantity(text))
+      throw InputError::for_field(
+          "set", assignment + ": '" + text +
+                     "' is not a number or a quantity such as \"35 bar\" (a finite number, optionally "
+                     "with a unit)");
+    throw InputError::for_field("set", assignment + ": " + name + " = \"" + text + "\" " + q.error);
+  }
+  set_parameter(table, file, name, q.value, owner);
+  if (q.has_unit && unit.empty()) it->second.unit = q.si_unit;
 }
 
 }  // namespace hydronet

@@ -15,11 +15,18 @@ const std::vector<ParamSpec>& Fluid::specs() {
       // Plausible ranges of a liquid (the models are for liquids): from
       // liquefied gases (~400 kg m^-3) to mercury (13 600), from inviscid to
       // pitch-like (10 m^2 s^-1), bulk moduli from foamy oil to beyond steel.
-      ParamSpec::real("density", "kg m^-3", "Fluid density rho").at_least(100).at_most(25000),
-      ParamSpec::real("kinematic_viscosity", "m^2 s^-1", "Kinematic viscosity nu").at_least(0).at_most(10),
+      ParamSpec::real("density", "kg m^-3", "Fluid density rho")
+          .at_least(100)
+          .at_most(25000)
+          .typical(500, 2000),
+      ParamSpec::real("kinematic_viscosity", "m^2 s^-1", "Kinematic viscosity nu")
+          .at_least(0)
+          .at_most(10)
+          .typical(1e-7, 1e-3),
       ParamSpec::real("bulk_modulus", "Pa", "Bulk modulus of the air-free liquid")
           .at_least(1e6)
-          .at_most(1e12),
+          .at_most(1e12)
+          .typical(1e8, 1e10),
       ParamSpec::real("entrained_air_fraction", "1", "Volume fraction of entrained air at operating_pressure")
           .with_default(0.0)
           .at_least(0)
@@ -33,7 +40,8 @@ const std::vector<ParamSpec>& Fluid::specs() {
                       "(required when entrained_air_fraction > 0)")
           .optional()
           .at_least(1e3)
-          .at_most(1e9),
+          .at_most(1e9)
+          .typical(1e4, 1e8),
   };
   return s;
 }

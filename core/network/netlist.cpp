@@ -422,6 +422,7 @@ bool instance_scope(const ComponentEntry& e, const SubcircuitDef& sc, const std:
     }
     NamedParameter np = sc.parameters.at(it.key());
     np.value = v.real(it.key());
+    np.unit = v.at(it.key()).si_unit;  // "" for a bare number or an expression
     np.file = e.file;
     np.pointer = pp;
     scope[it.key()] = np;

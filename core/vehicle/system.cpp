@@ -134,11 +134,15 @@ System System::load(const std::string& path) {
     if (!doc["parameters"].is_object())
       throw InputError(path + ": /parameters: must be an object of NAME: number");
     for (auto it = doc["parameters"].begin(); it != doc["parameters"].end(); ++it) {
-      if (!it->is_number())
-        d.error(path, "/parameters/" + json_pointer_escape(it.key()), "", "the override must be a number");
+      if (!it->is_number() && !it->is_string())
+        d.error(path, "/parameters/" + json_pointer_escape(it.key()), "",
+                "the override must be a number or a quantity such as \"35 bar\"");
       else
         try {
-          s.set(it.key(), it->get<double>());
+          if (it->is_number())
+            s.set(it.key(), it->get<double>());
+          else  // "35 bar": converted and checked against the parameter's unit
+            s.set_from_string(it.key() + "=" + it->get<std::string>());
         } catch (const InputError& e) {
           d.error(path, "/parameters/" + json_pointer_escape(it.key()), "", e.what());
         }
@@ -182,6 +186,11 @@ void System::set_from_string(const std::string& assignment) {
   const auto eq = assignment.find('=');
   const std::string name = eq == std::string::npos ? assignment : assignment.substr(0, eq);
   probe[name] = {};
+  // The defining file's unit, so that "P_P=35bar" is checked against it.
+  if (netlist_ && netlist_->parameters().count(name))
+    probe[name].unit = netlist_->parameters().at(name).unit;
+  else if (vehicle_.parameters().count(name))
+    probe[name].unit = vehicle_.parameters().at(name).unit;
   set_parameter_from_string(probe, file_, assignment);
   set(name, probe[name].value);
 }

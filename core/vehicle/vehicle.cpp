@@ -89,10 +89,10 @@ constexpr double kMaxStiffness = 1e13;  // [N m^-1]
 constexpr double kMaxDamping = 1e11;    // [N s m^-1]
 
 ParamSpec coordinate(const std::string& name, const std::string& doc) {
-  return ParamSpec::real(name, "m", doc).at_least(-kMaxCoordinate).at_most(kMaxCoordinate);
+  return ParamSpec::real(name, "m", doc).at_least(-kMaxCoordinate).at_most(kMaxCoordinate).typical(0.01, 50);
 }
 ParamList::Builder<double> coordinate(ParamList& p, const std::string& name, const std::string& doc) {
-  return p.real(name, "m", doc).at_least(-kMaxCoordinate).at_most(kMaxCoordinate);
+  return p.real(name, "m", doc).at_least(-kMaxCoordinate).at_most(kMaxCoordinate).typical(0.01, 50);
 }
 
 // Reads the numeric fields of `obj` listed in specs (numbers or $NAME).
@@ -158,13 +158,18 @@ const json& dof_name_schema() {
 }
 
 Param<double> declare_mass(ParamList& p, const std::string& where) {
-  return p.real("mass", "kg", "mass, " + where).with_default(0.0).at_least(0).at_most(kMaxMass);
+  return p.real("mass", "kg", "mass, " + where)
+      .with_default(0.0)
+      .at_least(0)
+      .at_most(kMaxMass)
+      .typical(5, 1e5);
 }
 Param<double> declare_inertia(ParamList& p, const std::string& axis, const std::string& about) {
   return p.real(axis + "_inertia", "kg m^2", axis + " inertia about " + about)
       .with_default(0.0)
       .at_least(0)
-      .at_most(kMaxInertia);
+      .at_most(kMaxInertia)
+      .typical(0.1, 1e6);
 }
 
 // The first pass of a kind with a single DOF named by "dof"; `missing` is
@@ -617,10 +622,12 @@ class Reader final : public BodyContext {
       if (type == "spring" || type == "damper") {
         const char* key = type == "spring" ? "stiffness" : "damping";
         check_keys(e, {"name", "type", "a", "b", key}, file_, ptr, label, d_);
-        const ParamValues v = read_fields({ParamSpec::real(key, type == "spring" ? "N m^-1" : "N s m^-1", key)
-                                               .at_least(0)
-                                               .at_most(type == "spring" ? kMaxStiffness : kMaxDamping)},
-                                          e, file_, ptr, label, table_, d_);
+        const ParamValues v =
+            read_fields({ParamSpec::real(key, type == "spring" ? "N m^-1" : "N s m^-1", key)
+                             .at_least(0)
+                             .at_most(type == "spring" ? kMaxStiffness : kMaxDamping)
+                             .typical(type == "spring" ? 1e3 : 1e2, type == "spring" ? 1e7 : 1e6)},
+                        e, file_, ptr, label, table_, d_);
         if (!e.contains("a") || !e.contains("b")) {
           d_.error(file_, ptr, label, "a " + type + " needs points \"a\" and \"b\"");
           continue;
@@ -629,13 +636,15 @@ class Reader final : public BodyContext {
         (type == "spring" ? m.stiffness : m.damping) += v.real(key) * g * g.transpose();
       } else if (type == "tyre") {
         check_keys(e, {"name", "type", "point", "road", "stiffness", "damping"}, file_, ptr, label, d_);
-        const ParamValues v = read_fields(
-            {ParamSpec::real("stiffness", "N m^-1", "tyre stiffness").at_least(0).at_most(kMaxStiffness),
-             ParamSpec::real("damping", "N s m^-1", "tyre damping")
-                 .with_default(0.0)
-                 .at_least(0)
-                 .at_most(kMaxDamping)},
-            e, file_, ptr, label, table_, d_);
+        const ParamValues v = read_fields({ParamSpec::real("stiffness", "N m^-1", "tyre stiffness")
+                                               .at_least(0)
+                                               .at_most(kMaxStiffness)
+                                               .typical(1e4, 1e7),
+                                           ParamSpec::real("damping", "N s m^-1", "tyre damping")
+                                               .with_default(0.0)
+                                               .at_least(0)
+                                               .at_most(kMaxDamping)},
+                                          e, file_, ptr, label, table_, d_);
         if (!e.contains("point")) {
           d_.error(file_, ptr, label, "a tyre needs \"point\" (on a body) and \"road\" (a road input name)");
           continue;

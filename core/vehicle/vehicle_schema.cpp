@@ -44,7 +44,9 @@ json body_schema() {
 
 json number_or_reference(const std::string& doc) {
   return {{"description", doc},
-          {"anyOf", json::array({{{"type", "number"}}, {{"$ref", "#/definitions/parameter_reference"}}})}};
+          {"anyOf", json::array({{{"type", "number"}},
+                                 {{"$ref", "#/definitions/quantity"}},
+                                 {{"$ref", "#/definitions/parameter_reference"}}})}};
 }
 
 json element_schema() {
@@ -54,6 +56,7 @@ json element_schema() {
   auto nonnegative = [](const std::string& doc) {
     return json{{"description", doc},
                 {"anyOf", json::array({{{"type", "number"}, {"minimum", 0}},
+                                       {{"$ref", "#/definitions/quantity"}},
                                        {{"$ref", "#/definitions/parameter_reference"}}})}};
   };
   const json common = {
@@ -107,6 +110,7 @@ json wheel_stations_schema() {
 json vehicle_schema() {
   json defs;
   defs["parameter_reference"] = parameter_reference_schema();
+  defs["quantity"] = quantity_schema();
   defs["point"] = {{"type", "object"},
                    {"required", {"body"}},
                    {"additionalProperties", false},
@@ -178,8 +182,9 @@ json system_schema() {
           {"additionalProperties", {{"type", "string"}}}}},
         {"parameters",
          {{"type", "object"},
-          {"description", "overrides of netlist and vehicle parameters"},
-          {"additionalProperties", {{"type", "number"}}}}},
+          {"description",
+           "overrides of netlist and vehicle parameters: numbers (SI) or quantities \"35 bar\""},
+          {"additionalProperties", {{"anyOf", json::array({{{"type", "number"}}, quantity_schema()})}}}}},
         {"operating_point",
          {{"type", "object"},
           {"additionalProperties", false},

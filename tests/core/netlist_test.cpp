@@ -99,7 +99,7 @@ TEST(NetlistReader, SetFromStringRejectsMalformedAssignments) {
   EXPECT_TRUE(has(input_error([&] { nl.set_from_string("R_A"); }).what(), "expected NAME=VALUE"));
   EXPECT_TRUE(has(input_error([&] { nl.set_from_string("=5"); }).what(), "expected NAME=VALUE"));
   EXPECT_TRUE(has(input_error([&] { nl.set_from_string("R_A=abc"); }).what(), "'abc' is not a number"));
-  EXPECT_TRUE(has(input_error([&] { nl.set_from_string("R_A=1e9x"); }).what(), "is not a number"));
+  EXPECT_TRUE(has(input_error([&] { nl.set_from_string("R_A=1e9x"); }).what(), "has an unknown unit 'x'"));
   EXPECT_TRUE(has(input_error([&] { nl.set_from_string("R_A="); }).what(), "is not a number"));
   EXPECT_TRUE(has(input_error([&] { nl.set_from_string("R_A=inf"); }).what(), "finite"));
   EXPECT_EQ(nl.parameters().at("R_A").value, 1.6e9);  // untouched by the failures
