@@ -352,6 +352,13 @@ PYBIND11_MODULE(_hydronet, m) {
           "Reads a netlist and its includes. Raises InputError naming every problem found.")
       .def("set", &Netlist::set, py::arg("name"), py::arg("value"),
            "Overrides a named parameter [SI] (the CLI's --set NAME=VALUE).")
+      .def(
+          "set",
+          [](Netlist& nl, const std::string& name, const std::string& value) {
+            nl.set_from_string(name + "=" + value);
+          },
+          py::arg("name"), py::arg("value"),
+          "Overrides a named parameter with a quantity such as \"35 bar\" (checked against its unit).")
       .def_property_readonly(
           "parameters", [](const Netlist& nl) { return parameters_dict(nl.parameters()); },
           "The named parameters and their values [SI], overrides applied.")
@@ -392,6 +399,13 @@ PYBIND11_MODULE(_hydronet, m) {
           "Reads a system file (or a vehicle file) with its vehicle and netlist. Raises InputError.")
       .def("set", &System::set, py::arg("name"), py::arg("value"),
            "Overrides a parameter of the netlist and/or the vehicle, whichever defines it [SI].")
+      .def(
+          "set",
+          [](System& sys, const std::string& name, const std::string& value) {
+            sys.set_from_string(name + "=" + value);
+          },
+          py::arg("name"), py::arg("value"),
+          "Overrides a parameter with a quantity such as \"35 bar\" (checked against its unit).")
       .def_property_readonly(
           "parameters",
           [](const System& s) {

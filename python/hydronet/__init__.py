@@ -35,7 +35,8 @@ def sweep(system, vary, metrics=None, jobs=0, sets=None, speed_kmh=None, road="g
     - vary: {name: "START:STOP:COUNT[:log]" or [v1, v2, ...]}; the last variable runs fastest
     - metrics: metric keys or patterns ("dlc.*", "all"); None: the paper's Table 1
     - jobs: threads (0: every core); results are identical for any count
-    - sets: {name: value} fixed overrides applied before the variables
+    - sets: {name: value} fixed overrides applied before the variables (numbers [SI] or
+      quantities such as "35 bar")
     - speed_kmh: forward speed [km/h] (None: the system's operating point)
     - road, coherence: as the CLI's --road and --coherence
     - checkpoint: a file every finished point is appended to (None: none); kept when the sweep
@@ -46,7 +47,7 @@ def sweep(system, vary, metrics=None, jobs=0, sets=None, speed_kmh=None, road="g
     Ctrl-C stops the sweep cleanly (KeyboardInterrupt).
     """
     path = system.file if isinstance(system, System) else _os.fspath(system)
-    set_list = [f"{k}={_number(v)}" for k, v in (sets or {}).items()]
+    set_list = [f"{k}={v if isinstance(v, str) else _number(v)}" for k, v in (sets or {}).items()]
     text = _sweep_impl(path, dict(vary), list(metrics or []), int(jobs), set_list,
                        None if speed_kmh is None else float(speed_kmh), road, coherence,
                        "" if checkpoint is None else _os.fspath(checkpoint), bool(resume))

@@ -267,7 +267,7 @@ TEST(Units, NamedParametersRememberTheirUnit) {
       R"(}, {"name": "v", "type": "Volume", "ports": {"a": "far"}, "params": {"volume": 1e-4}}]})";
   EXPECT_TRUE(
       test::fails_with(head + R"({"length": "$L", "diameter": "$P"})" + tail,
-                       "Pipe 'line': diameter = $P = 3500000 m^-1 kg s^-2 has the dimension of pressure, "
+                       "Pipe 'line': diameter = $P = 3.5e+06 m^-1 kg s^-2 has the dimension of pressure, "
                        "expected length"));
   const auto s = test::s_at(3.0);
   EXPECT_EQ(test::port_z(test::build_text(head + R"({"length": "$L", "diameter": "$D"})" + tail), "n", s),
@@ -319,7 +319,7 @@ TEST(Units, BareNumbersFarOutsideTheTypicalRangeGetANote) {
   EXPECT_NO_THROW(test::build_text(R"({"components": [{"name": "v", "type": "Volume", "ports": {"a": "n"},
       "params": {"volume": 1e-4, "bulk_modulus": 1500}}]})"));
   ASSERT_EQ(capture.notes.size(), 1u);
-  EXPECT_NE(capture.notes[0].find("bulk_modulus = 1500 is far below the typical 100000000..10000000000 Pa"),
+  EXPECT_NE(capture.notes[0].find("bulk_modulus = 1500 is far below the typical 1e+08..1e+10 Pa"),
             std::string::npos)
       << capture.notes[0];
   EXPECT_NE(capture.notes[0].find("did you mean \"1500 MPa\"?"), std::string::npos) << capture.notes[0];

@@ -78,6 +78,20 @@ def test_netlist_parameters_and_set():
     assert nl.file == EXAMPLE and EXAMPLE in nl.files
 
 
+def test_netlist_set_takes_quantities_bit_for_bit():
+    # The same library path as --set: "25 bar" is read in decimal, so it is the double 2.5e6.
+    a, b = hydronet.Netlist.load(EXAMPLE), hydronet.Netlist.load(EXAMPLE)
+    a.set("P_P", 2.5e6)
+    a.set("V_P", 0.0025)
+    b.set("P_P", "25 bar")
+    b.set("V_P", "2.5 L")
+    assert b.parameters["P_P"] == 2.5e6 and b.parameters["V_P"] == 0.0025
+    freqs = [0.5, 3.0, 40.0]
+    assert same_bits(hydronet.impedance(a, ["chamber"], freqs), hydronet.impedance(b, ["chamber"], freqs))
+    with pytest.raises(hydronet.InputError, match="unknown unit 'barr'"):
+        b.set("P_P", "35 barr")
+
+
 @pytest.mark.parametrize("path,ports,sets", [
     (EXAMPLE, ["chamber", "B"], {"R_T": 2e9}),
     (EXAMPLE, ["acc"], {}),
