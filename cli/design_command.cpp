@@ -187,7 +187,7 @@ json run_roll_frequency(const DesignOptions& o, const System& sys) {
       if (q.ok || !q.has_unit) return q.ok ? std::optional<double>(q.value) : std::nullopt;
       throw InputError("--range = \"" + o.range + "\": " + o.vary + " = \"" + text + "\" " + q.error);
     };
-    const auto colon = o.range.find(':');
+    const auto colon = o.range.find(':') == o.range.rfind(':') ? o.range.find(':') : std::string::npos;
     const auto l = colon == std::string::npos ? std::nullopt : bound(o.range.substr(0, colon));
     const auto h = colon == std::string::npos ? std::nullopt : bound(o.range.substr(colon + 1));
     if (!l || !h) throw InputError("--range " + o.range + ": expected LOWER:UPPER, e.g. 1e-4:1e-1");

@@ -227,8 +227,8 @@ void read_choice(const ParamSpec& spec, const nlohmann::json& j, const Where& wh
 // How far outside its typical range a bare number must lie for a note.
 constexpr double kImplausibleFactor = 10;
 
-// Units a slip is usually made in; the first that brings the number into the
-// typical range is suggested.
+// Units a slip is usually made in; of those that bring the number into the
+// typical range, the one nearest its middle is suggested.
 const char* const kSuggestedUnits[] = {"mm",    "cm",  "um",     "mm^2", "cm^2", "L",     "cm^3",
                                        "mL",    "bar", "kPa",    "MPa",  "GPa",  "g",     "t",
                                        "mPa s", "cSt", "g/cm^3", "kN",   "kN/m", "kN/mm", "L/min"};

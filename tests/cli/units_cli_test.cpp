@@ -70,6 +70,9 @@ TEST(UnitsCli, DesignOptionsTakeQuantities) {
                                "3 L", "--working-pressure", "3.5 MPa"},
                               "acc_units");
   EXPECT_EQ(si, units);
+  // --set on a system reaches its netlist the same way.
+  EXPECT_EQ(run_json({"design", "accumulator", his_system(), "--set", "P_W=3e6"}, "sys_si"),
+            run_json({"design", "accumulator", his_system(), "--set", "P_W=30 bar"}, "sys_units"));
   expect_input_error(run_cli({"design", "accumulator", "--precharge-pressure", "35barr", "--precharge-volume",
                               "3L", "--working-pressure", "50bar"}),
                      "--precharge-pressure = \"35barr\" has an unknown unit 'barr'");
