@@ -16,6 +16,7 @@
 #include <hydronet/base/parameter.hpp>
 #include <hydronet/base/parameter_table.hpp>
 #include <hydronet/base/sha256.hpp>
+#include <hydronet/base/units.hpp>
 
 #include <hydronet/network/ac_solver.hpp>
 #include <hydronet/network/component.hpp>
