@@ -13,6 +13,7 @@
 #include <hydronet/base/frequency_grid.hpp>
 #include <hydronet/base/json_io.hpp>
 #include <hydronet/base/limits.hpp>
+#include <hydronet/base/parallel.hpp>
 #include <hydronet/base/parameter.hpp>
 #include <hydronet/base/parameter_table.hpp>
 #include <hydronet/base/sha256.hpp>

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include <hydronet/base/limits.hpp>
 #include <hydronet/components/hydraulic/line_model.hpp>
 #include <hydronet/components/hydraulic/series_branch.hpp>
 #include <hydronet/network/registry.hpp>
@@ -118,6 +119,17 @@ bool check_pipe(const PipeParams& d, ComponentContext& ctx) {
     ctx.error(d.segments, p.show(d.segments) + " applies only to model \"lumped\"");
     ok = false;
   }
+  if (p[d.model] == "lumped") {
+    // The only limit below the index bound: what this machine can hold.
+    const double need = static_cast<double>(p[d.segments]) * kBytesPerLumpedSection;
+    const double have = static_cast<double>(physical_memory_bytes());
+    if (have > 0 && need > have) {
+      ctx.error(d.segments, p.show(d.segments) + " would need about " + format_number(need / 1e9) + " GB (" +
+                                std::to_string(kBytesPerLumpedSection) +
+                                " B per section); this machine has " + format_number(have / 1e9) + " GB");
+      ok = false;
+    }
+  }
   if (p[d.model] == "lumped" && p[d.friction] == "dissipative") {
     ctx.error(d.friction, "friction \"dissipative\" is frequency dependent and needs model \"distributed\"");
     ok = false;
@@ -188,7 +200,7 @@ ComponentType pipe_type() {
   d.segments = t.integer("segments", "Number of lumped Pi sections (model \"lumped\")")
                    .with_default(1)
                    .at_least(1)
-                   .at_most(10000);
+                   .at_most(static_cast<double>(kMaxLumpedPipeSections));
   d.bulk_modulus = t.real("bulk_modulus", "Pa", "Effective bulk modulus (default: the fluid's)")
                        .optional()
                        .greater_than(0);

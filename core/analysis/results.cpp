@@ -1,9 +1,11 @@
 #include <hydronet/analysis/results.hpp>
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include <hydronet/base/frequency_grid.hpp>
+#include <hydronet/base/parallel.hpp>
 #include <hydronet/network/ac_solver.hpp>
 #include <hydronet/vehicle/coupled_response.hpp>
 
@@ -40,14 +42,21 @@ cplx s_at(double f_hz) { return {0.0, 2.0 * M_PI * f_hz}; }
 }  // namespace
 
 ImpedanceResult port_impedance(const Network& network, const std::vector<std::string>& ports,
-                               const std::vector<double>& frequencies_hz) {
+                               const std::vector<double>& frequencies_hz, int jobs) {
   check_frequencies(frequencies_hz, "frequencies_hz");
-  PortImpedance pz(network, ports);
+  const auto np = static_cast<Eigen::Index>(ports.size());
   ImpedanceResult r;
   r.frequencies_hz = frequencies_hz;
   r.ports = ports;
-  r.impedance.resize(frequencies_hz.size());
-  for (std::size_t k = 0; k < frequencies_hz.size(); ++k) pz.compute(s_at(frequencies_hz[k]), r.impedance[k]);
+  r.impedance.assign(frequencies_hz.size(), Eigen::MatrixXcd(np, np));
+  for_each_parallel(
+      frequencies_hz.size(), resolve_jobs(jobs),
+      [&] { return std::make_unique<PortImpedance>(network, ports); },
+      [&](auto& pz) {
+        Eigen::MatrixXcd z;
+        pz->compute(s_at(frequencies_hz.front()), z);
+      },
+      [&](auto& pz, std::size_t k) { pz->compute(s_at(frequencies_hz[k]), r.impedance[k]); });
   return r;
 }
 
@@ -73,16 +82,22 @@ std::string to_csv(const ImpedanceResult& r) {
 }
 
 TransferResult transfer_ratios(const Network& network, const std::string& from,
-                               const std::vector<std::string>& to,
-                               const std::vector<double>& frequencies_hz) {
+                               const std::vector<std::string>& to, const std::vector<double>& frequencies_hz,
+                               int jobs) {
   check_frequencies(frequencies_hz, "frequencies_hz");
-  TransferRatio tr(network, from, to);
   TransferResult r;
   r.frequencies_hz = frequencies_hz;
   r.from = from;
   r.to = to;
-  r.transfer.resize(frequencies_hz.size());
-  for (std::size_t k = 0; k < frequencies_hz.size(); ++k) tr.compute(s_at(frequencies_hz[k]), r.transfer[k]);
+  r.transfer.assign(frequencies_hz.size(), Eigen::VectorXcd(static_cast<Eigen::Index>(to.size())));
+  for_each_parallel(
+      frequencies_hz.size(), resolve_jobs(jobs),
+      [&] { return std::make_unique<TransferRatio>(network, from, to); },
+      [&](auto& tr) {
+        Eigen::VectorXcd h;
+        tr->compute(s_at(frequencies_hz.front()), h);
+      },
+      [&](auto& tr, std::size_t k) { tr->compute(s_at(frequencies_hz[k]), r.transfer[k]); });
   return r;
 }
 

@@ -33,8 +33,10 @@ struct ImpedanceResult {
   std::vector<Eigen::MatrixXcd> impedance;  // one ports x ports matrix per frequency
 };
 // Solves every frequency first (SingularError propagates; nothing is half done).
+// `jobs` threads share the frequencies (field "jobs"; 0: every core); the
+// numbers are identical for any count (base/parallel.hpp).
 ImpedanceResult port_impedance(const Network& network, const std::vector<std::string>& ports,
-                               const std::vector<double>& frequencies_hz);
+                               const std::vector<double>& frequencies_hz, int jobs = 1);
 // {"frequencies_hz", "ports", "impedance"}
 nlohmann::json to_json(const ImpedanceResult& r);
 // frequency_hz,port_i,port_j,re_pa_s_per_m3,im_pa_s_per_m3 (17 digits)
@@ -47,8 +49,10 @@ struct TransferResult {
   std::vector<std::string> to;
   std::vector<Eigen::VectorXcd> transfer;  // one entry per `to` node, per frequency
 };
+// `jobs` as for port_impedance.
 TransferResult transfer_ratios(const Network& network, const std::string& from,
-                               const std::vector<std::string>& to, const std::vector<double>& frequencies_hz);
+                               const std::vector<std::string>& to, const std::vector<double>& frequencies_hz,
+                               int jobs = 1);
 // {"frequencies_hz", "from", "to", "transfer"}
 nlohmann::json to_json(const TransferResult& r);
 

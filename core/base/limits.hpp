@@ -8,6 +8,8 @@
 // their concepts (docs/netlist-format.md, docs/vehicle-format.md, docs/cli.md).
 #pragma once
 
+#include <cstdint>
+
 namespace hydronet {
 
 // ---- Files (base: read_text_file, read_json_file) ----
@@ -40,6 +42,16 @@ inline constexpr long kMaxNetlistComponents = 1000000;
 // components of ~250 bytes. It bounds memory when few but large components
 // are instantiated many times.
 inline constexpr long kMaxExpansionBytes = 256L << 20;
+
+// Sections of one lumped Pipe ("segments"): each adds two unknowns and seven
+// matrix entries, and the indices are 32-bit (KLU's int): 10^8 sections is
+// 2 x 10^8 unknowns, well inside. Below that bound the limit is memory, checked
+// against this machine's (physical_memory_bytes) at about
+// kBytesPerLumpedSection each (netlist, pattern, values and factors, measured).
+inline constexpr long kMaxLumpedPipeSections = 100000000;
+inline constexpr long kBytesPerLumpedSection = 600;
+// The machine's physical memory [bytes] (sysconf), 0 when unknown.
+std::uint64_t physical_memory_bytes();
 
 // ---- Systems (vehicle: System) ----
 

@@ -13,12 +13,10 @@ void throw_non_finite(double f_hz, const std::string& what, cplx value) {
 }
 
 AcSolver::AcSolver(const Network& network, SolverKind kind)
-    : network_(network), values_(network.pattern().nnz()) {
-  if (kind == SolverKind::Klu)
-    solver_ = std::make_unique<KluSolver>();
-  else
-    solver_ = std::make_unique<DenseSolver>();
-  solver_->analyze(network.pattern());
+    : network_(network),
+      kind_(kind == SolverKind::Auto ? choose_solver(network.pattern()) : kind),
+      values_(network.pattern().nnz()) {
+  solver_ = make_linear_solver(kind_, network.pattern());
 }
 
 void AcSolver::factor(cplx s) {

@@ -24,8 +24,6 @@
 
 namespace hydronet {
 
-enum class SolverKind { Klu, Dense };
-
 // The network cannot be solved at this s (floating part, ideal loop, ...).
 class SingularError : public InputError {
  public:
@@ -58,7 +56,8 @@ void solve_all(const std::string& file, F&& solve) {
 
 class AcSolver {
  public:
-  explicit AcSolver(const Network& network, SolverKind kind = SolverKind::Klu);
+  explicit AcSolver(const Network& network, SolverKind kind = SolverKind::Auto);
+  SolverKind kind() const { return kind_; }
   const Network& network() const { return network_; }
   int size() const { return network_.size(); }
   // Assembles Y(s) and factorises it. Throws SingularError naming the unknown
@@ -70,6 +69,7 @@ class AcSolver {
 
  private:
   const Network& network_;
+  SolverKind kind_;
   std::unique_ptr<LinearSolver> solver_;
   std::vector<cplx> values_;
 };
@@ -82,7 +82,7 @@ class AcSolver {
 class TransferRatio {
  public:
   TransferRatio(const Network& network, const std::string& from, const std::vector<std::string>& to,
-                SolverKind kind = SolverKind::Klu);
+                SolverKind kind = SolverKind::Auto);
   // h is resized once to to.size().
   void compute(cplx s, Eigen::VectorXcd& h);
 
@@ -101,7 +101,7 @@ std::vector<int> resolve_hydraulic_nodes(const Network& network, const std::vect
 class PortImpedance {
  public:
   PortImpedance(const Network& network, const std::vector<std::string>& ports,
-                SolverKind kind = SolverKind::Klu);
+                SolverKind kind = SolverKind::Auto);
   int num_ports() const { return static_cast<int>(ports_.size()); }
   // Z is resized once to num_ports x num_ports; afterwards no allocation.
   void compute(cplx s, Eigen::MatrixXcd& z);

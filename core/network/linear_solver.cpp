@@ -10,7 +10,14 @@ namespace hydronet {
 struct KluSolver::Impl {
   klu_common common{};
   klu_symbolic* symbolic = nullptr;
+  // The first factorisation: its pivot sequence is refactored at every
+  // frequency. `fallback` is a fresh pivoting factorisation for one frequency
+  // where that degrades; the next frequency goes back to `numeric`. So a
+  // frequency's result depends only on the first factorisation and itself,
+  // never on which frequencies came between (threads give identical results).
   klu_numeric* numeric = nullptr;
+  klu_numeric* fallback = nullptr;
+  klu_numeric* active = nullptr;  // the factorisation solve() uses
   const SparsePattern* pattern = nullptr;
   std::vector<int> col_ptr, row_idx;  // KLU takes non-const int*
   double rcond_at_factor = 0.0;
@@ -18,6 +25,8 @@ struct KluSolver::Impl {
 
   void free_numeric() {
     if (numeric) klu_z_free_numeric(&numeric, &common);
+    if (fallback) klu_z_free_numeric(&fallback, &common);
+    active = nullptr;
   }
   ~Impl() {
     free_numeric();
@@ -56,11 +65,23 @@ FactorStatus KluSolver::factor(const cplx* values) {
     return st;
   };
   if (m.numeric) {
+    m.active = nullptr;
     const int ok = klu_z_refactor(m.col_ptr.data(), m.row_idx.data(), ax, m.symbolic, m.numeric, &m.common);
     if (ok && m.common.status == KLU_OK && klu_z_rcond(m.symbolic, m.numeric, &m.common) &&
-        m.common.rcond >= 1e-3 * m.rcond_at_factor)
+        m.common.rcond >= 1e-3 * m.rcond_at_factor) {
+      m.active = m.numeric;
       return st;
-    m.free_numeric();
+    }
+    // This frequency only: a fresh pivoting factorisation (allocates; rare).
+    if (m.fallback) klu_z_free_numeric(&m.fallback, &m.common);
+    m.fallback = klu_z_factor(m.col_ptr.data(), m.row_idx.data(), ax, m.symbolic, &m.common);
+    ++full_factorizations_;
+    if (!m.fallback || m.common.status != KLU_OK) {
+      if (m.fallback) klu_z_free_numeric(&m.fallback, &m.common);
+      return singular();
+    }
+    m.active = m.fallback;
+    return st;
   }
   m.numeric = klu_z_factor(m.col_ptr.data(), m.row_idx.data(), ax, m.symbolic, &m.common);
   ++full_factorizations_;
@@ -70,14 +91,43 @@ FactorStatus KluSolver::factor(const cplx* values) {
   }
   klu_z_rcond(m.symbolic, m.numeric, &m.common);
   m.rcond_at_factor = m.common.rcond;
+  m.active = m.numeric;
   return st;
 }
 
 void KluSolver::solve(cplx* rhs, int nrhs) {
   Impl& m = *impl_;
   if (m.n == 0) return;
-  if (!m.numeric) throw std::logic_error("KluSolver::solve before a successful factor");
-  klu_z_solve(m.symbolic, m.numeric, m.n, nrhs, reinterpret_cast<double*>(rhs), &m.common);
+  if (!m.active) throw std::logic_error("KluSolver::solve before a successful factor");
+  klu_z_solve(m.symbolic, m.active, m.n, nrhs, reinterpret_cast<double*>(rhs), &m.common);
+}
+
+SolverKind choose_solver(const SparsePattern& pattern) {
+  if (pattern.n == 0) return SolverKind::Klu;
+  std::vector<int> position(static_cast<std::size_t>(pattern.n));
+  const std::vector<int> order = reverse_cuthill_mckee(pattern);
+  for (int k = 0; k < pattern.n; ++k) position[order[k]] = k;
+  const Bandwidth b = bandwidth(pattern, position);
+  const double band_entries = static_cast<double>(pattern.n) * (2.0 * b.lower + b.upper + 1.0);
+  return band_entries <= kBandedFillRatio * static_cast<double>(pattern.nnz()) ? SolverKind::Banded
+                                                                               : SolverKind::Klu;
+}
+
+std::unique_ptr<LinearSolver> make_linear_solver(SolverKind kind, const SparsePattern& pattern) {
+  if (kind == SolverKind::Auto) kind = choose_solver(pattern);
+  std::unique_ptr<LinearSolver> s;
+  switch (kind) {
+    case SolverKind::Klu:
+      s = std::make_unique<KluSolver>();
+      break;
+    case SolverKind::Banded:
+      s = std::make_unique<BandedSolver>();
+      break;
+    default:
+      s = std::make_unique<DenseSolver>();
+  }
+  s->analyze(pattern);
+  return s;
 }
 
 struct DenseSolver::Impl {

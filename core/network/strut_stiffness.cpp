@@ -52,11 +52,7 @@ StrutStiffness::StrutStiffness(const Network& network, const std::vector<std::st
   values_.resize(p.nnz());
   saved_.resize(p.nnz());
   rhs_.resize(static_cast<std::size_t>(p.n) * struts_.size());
-  if (kind == SolverKind::Klu)
-    solver_ = std::make_unique<KluSolver>();
-  else
-    solver_ = std::make_unique<DenseSolver>();
-  solver_->analyze(p);
+  solver_ = make_linear_solver(kind, p);
 }
 
 void StrutStiffness::compute(cplx s, Eigen::MatrixXcd& k) {

@@ -137,11 +137,7 @@ MonolithicResponse::MonolithicResponse(const SystemModel& system, SolverKind kin
   }
   for (std::size_t e = n_veh + net_to_big_.size(); e < entries.size(); ++e)
     constant_.emplace_back(pos_of_entry[e], entry_const[e]);
-  if (kind == SolverKind::Klu)
-    solver_ = std::make_unique<KluSolver>();
-  else
-    solver_ = std::make_unique<DenseSolver>();
-  solver_->analyze(pattern_);
+  solver_ = make_linear_solver(kind, pattern_);
   net_values_.resize(net ? net->pattern().nnz() : 0);
   values_.resize(pattern_.nnz());
   rhs_.resize(static_cast<std::size_t>(nt) * v.road_inputs.size());

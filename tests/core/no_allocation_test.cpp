@@ -74,20 +74,25 @@ TEST(NoAllocation, ImpedanceSweepAllocatesNothingPerFrequency) {
     {"name": "vol", "type": "Volume", "ports": {"a": "p1"}, "params": {"volume": 3e-4}},
     {"name": "acc", "type": "Accumulator", "ports": {"a": "n5"}, "params": {"precharge_pressure": 2e6, "precharge_volume": 3e-3, "working_pressure": 3.5e6, "neck_loss_coefficient": 1e8}}
   ]})");
-  PortImpedance pz(net, {"p1", "p2"});
-  Eigen::MatrixXcd z;
-  pz.compute(cplx(0.0, 2.0 * M_PI * 0.5), z);  // first call: symbolic + numeric factor
-
-  g_allocations = 0;
-  g_counting = true;
+  // Both per-frequency paths: KLU refactorisation and the band LU (Auto's choice here).
+  long in_loop = 0;
+  int klu_full_factorizations = 0;
   double checksum = 0.0;
-  for (int k = 0; k < 200; ++k) {
-    const double f_hz = 0.5 * std::pow(10.0, 3.0 * k / 199.0);
-    pz.compute(cplx(0.0, 2.0 * M_PI * f_hz), z);
-    checksum += std::abs(z(0, 1));
+  for (SolverKind kind : {SolverKind::Klu, SolverKind::Banded}) {
+    PortImpedance pz(net, {"p1", "p2"}, kind);
+    Eigen::MatrixXcd z;
+    pz.compute(cplx(0.0, 2.0 * M_PI * 0.5), z);  // first call: symbolic + numeric factor
+    g_allocations = 0;
+    g_counting = true;
+    for (int k = 0; k < 200; ++k) {
+      const double f_hz = 0.5 * std::pow(10.0, 3.0 * k / 199.0);
+      pz.compute(cplx(0.0, 2.0 * M_PI * f_hz), z);
+      checksum += std::abs(z(0, 1));
+    }
+    g_counting = false;
+    in_loop += g_allocations.load();
+    if (kind == SolverKind::Klu) klu_full_factorizations = pz.solver().full_factorizations();
   }
-  g_counting = false;
-  const long in_loop = g_allocations.load();
 
   // The counters see both kinds of allocation (so the zero above can fail):
   // a fresh solver allocates its KLU symbolic analysis and its vectors.
@@ -111,7 +116,7 @@ TEST(NoAllocation, ImpedanceSweepAllocatesNothingPerFrequency) {
 
   EXPECT_TRUE(std::isfinite(checksum));
   EXPECT_EQ(in_loop, 0) << "allocations inside the per-frequency loop";
-  EXPECT_EQ(pz.solver().full_factorizations(), 1) << "refactorisation should not re-pivot here";
+  EXPECT_EQ(klu_full_factorizations, 1) << "refactorisation should not re-pivot here";
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <iostream>
 #include <map>
+#include <numeric>
 #include <random>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include <hydronet/network/ac_solver.hpp>
+#include <hydronet/network/linear_solver.hpp>
 #include "support/test_support.hpp"
 
 namespace hydronet {
@@ -178,7 +180,7 @@ cplx jw(double f_hz) { return cplx(0.0, 2.0 * M_PI * f_hz); }
 TEST(KluDenseOracle, RandomNetworksAgreeAndAreReciprocal) {
   Rng rng(777u);
   const double freqs_hz[] = {0.2, 7.5, 120.0, 900.0};
-  double worst_klu_dense = 0.0, worst_reciprocity = 0.0;
+  double worst_klu_dense = 0.0, worst_reciprocity = 0.0, worst_banded_dense = 0.0;
   int largest = 0;
   std::map<std::string, int> kinds;
   for (int trial = 0; trial < 24; ++trial) {
@@ -195,11 +197,16 @@ TEST(KluDenseOracle, RandomNetworksAgreeAndAreReciprocal) {
     largest = std::max(largest, net.size());
     PortImpedance klu(net, ports, SolverKind::Klu);
     PortImpedance dense(net, ports, SolverKind::Dense);
-    Eigen::MatrixXcd zk, zd;
+    PortImpedance banded(net, ports, SolverKind::Banded);
+    Eigen::MatrixXcd zk, zd, zb;
     for (double f_hz : freqs_hz) {
       klu.compute(jw(f_hz), zk);
       dense.compute(jw(f_hz), zd);
+      banded.compute(jw(f_hz), zb);
       const double diff = (zk - zd).norm() / zd.norm();
+      const double diff_banded = (zb - zd).norm() / zd.norm();
+      worst_banded_dense = std::max(worst_banded_dense, diff_banded);
+      EXPECT_LE(diff_banded, kKluDenseTolerance) << "band LU vs dense at f = " << f_hz << " Hz";
       const double asym = (zk - zk.transpose()).norm() / zk.norm();
       worst_klu_dense = std::max(worst_klu_dense, diff);
       worst_reciprocity = std::max(worst_reciprocity, asym);
@@ -214,13 +221,18 @@ TEST(KluDenseOracle, RandomNetworksAgreeAndAreReciprocal) {
         "Pipe distributed dissipative", "Pipe lumped linear", "Pipe lumped lossless"})
     EXPECT_GT(kinds[kind], 0) << "no " << kind << " in the random networks";
   std::cout << "[KLU vs dense] 24 networks (up to " << largest << " unknowns): max relative difference "
-            << worst_klu_dense << ", max |Z - Z^T|/|Z| " << worst_reciprocity << "\n";
+            << worst_klu_dense << " (band LU " << worst_banded_dense << "), max |Z - Z^T|/|Z| "
+            << worst_reciprocity << "\n";
+}
+
+const char* solver_name(SolverKind kind) {
+  return kind == SolverKind::Klu ? "KLU" : kind == SolverKind::Banded ? "band LU" : "dense";
 }
 
 // Checks that `kind` reports the network as singular at f_hz with a
 // SingularError naming the frequency and a node or unknown.
 void expect_singular(const Network& net, SolverKind kind, double f_hz, const std::string& port) {
-  const char* solver = kind == SolverKind::Klu ? "KLU" : "dense";
+  const char* solver = solver_name(kind);
   PortImpedance pz(net, {port}, kind);
   Eigen::MatrixXcd z;
   try {
@@ -249,8 +261,8 @@ TEST(KluDenseOracle, ParallelIdealValvesAreSingular) {
     {"name": "ideal2", "type": "Valve", "ports": {"a": "a", "b": "b"}, "params": {"loss_coefficient": 0}}
   ]})";
   Network net = test::build_text(text);
-  expect_singular(net, SolverKind::Klu, 10.0, "a");
-  expect_singular(net, SolverKind::Dense, 10.0, "a");
+  for (SolverKind kind : {SolverKind::Klu, SolverKind::Dense, SolverKind::Banded})
+    expect_singular(net, kind, 10.0, "a");
 }
 
 // Oracle: a triangle of ideal connections (two R = 0 valves and an orifice at
@@ -272,8 +284,8 @@ TEST(KluDenseOracle, IdealLoopInLargeNetworkIsSingular) {
                    {"ports", {{"a", "n33"}, {"b", "n7"}}},
                    {"params", {{"area", 1e-5}, {"operating_flow", 0.0}}}});
   Network net = test::build_text(doc.dump());
-  expect_singular(net, SolverKind::Klu, 3.5, "n1");
-  expect_singular(net, SolverKind::Dense, 3.5, "n1");
+  for (SolverKind kind : {SolverKind::Klu, SolverKind::Dense, SolverKind::Banded})
+    expect_singular(net, kind, 3.5, "n1");
 }
 
 // Oracle: the refactorisation path. A lumped network floats at s = 0 (its only
@@ -290,8 +302,8 @@ TEST(KluDenseOracle, SingularAfterRefactorRecovers) {
      "params": {"precharge_pressure": 1e6, "precharge_volume": 1e-3, "working_pressure": 2e6}}
   ]})";
   Network net = test::build_text(text);
-  for (SolverKind kind : {SolverKind::Klu, SolverKind::Dense}) {
-    const char* solver = kind == SolverKind::Klu ? "KLU" : "dense";
+  for (SolverKind kind : {SolverKind::Klu, SolverKind::Dense, SolverKind::Banded}) {
+    const char* solver = solver_name(kind);
     PortImpedance pz(net, {"a", "c"}, kind);
     Eigen::MatrixXcd z_before, z_after, z_dc;
     pz.compute(jw(10.0), z_before);
@@ -352,6 +364,78 @@ TEST(KluRefactorOracle, SweepRarelyRepivots) {
   std::cout << "[KLU refactor] 200 frequencies 0.1..1000 Hz: " << full << " full (pivoting) factorisations\n";
   EXPECT_GE(full, 1);
   EXPECT_LE(full, 3);
+}
+
+// Oracle: the closed form of a uniform Pi ladder. A lumped Pipe of N sections
+// closed at b has Z_in = Zc coth(N g), cosh g = 1 + zy/2, Zc^2 = z / (y (1 + zy/4)),
+// with z = (R + sL)/N and y = sC/N per section (ABCD matrix of one section).
+// Auto takes the band LU for it (tridiagonal after the ordering) and the
+// explicit chain of Valve + Inertance + Volume gives the same Z.
+TEST(BandedSolverOracle, LadderMatchesClosedForm) {
+  const int sections = 2000;
+  const std::string pipe =
+      R"({"fluid": {"density": 870, "kinematic_viscosity": 3.2e-5, "bulk_modulus": 1.1e9},
+    "components": [{"name": "line", "type": "Pipe", "ports": {"a": "in", "b": "end"},
+      "params": {"length": 10, "diameter": 0.012, "model": "lumped", "segments": 2000}}]})";
+  Network net = test::build_text(pipe);
+  EXPECT_EQ(choose_solver(net.pattern()), SolverKind::Banded);
+  BandedSolver probe;
+  probe.analyze(net.pattern());
+  EXPECT_LE(probe.band().lower, 2);
+  EXPECT_LE(probe.band().upper, 2);
+  const double rho = 870, nu = 3.2e-5, beta = 1.1e9, l = 10, d = 0.012;
+  const double area = M_PI * d * d / 4;
+  const double r = 128 * rho * nu * l / (M_PI * std::pow(d, 4)), ind = rho * l / area, c = area * l / beta;
+  PortImpedance auto_pz(net, {"in"});
+  PortImpedance klu(net, {"in"}, SolverKind::Klu);
+  Eigen::MatrixXcd z, zk;
+  double worst = 0.0;
+  for (double f_hz : {0.1, 1.0, 13.0, 170.0, 1000.0}) {
+    const cplx s = jw(f_hz);
+    const cplx zs = (r + s * ind) / double(sections), ys = s * c / double(sections);
+    const cplx zc = std::sqrt(zs / (ys * (1.0 + zs * ys / 4.0)));
+    // cosh g - 1 = 2 sinh^2(g/2) = zy/2: no cancellation at low frequency.
+    const cplx g = 2.0 * std::asinh(std::sqrt(zs * ys) / 2.0);
+    const cplx exact = zc / std::tanh(double(sections) * g);
+    auto_pz.compute(s, z);
+    klu.compute(s, zk);
+    const double err = std::abs(z(0, 0) - exact) / std::abs(exact);
+    worst = std::max(worst, err);
+    EXPECT_LE(err, 1e-9) << "f = " << f_hz << " Hz: band LU " << z(0, 0) << ", closed form " << exact;
+    EXPECT_LE(std::abs(z(0, 0) - zk(0, 0)) / std::abs(zk(0, 0)), 1e-11) << "band LU vs KLU at " << f_hz;
+  }
+  std::cout << "[band LU] 2000-section ladder: max relative error to the closed form " << worst << "\n";
+}
+
+// The ordering: a chain given in scrambled order comes out as a path
+// (bandwidth 1), and every unknown appears exactly once.
+TEST(BandedSolverOracle, ReverseCuthillMcKeeRecoversAPath) {
+  const int n = 50;
+  std::vector<int> label(n);
+  for (int i = 0; i < n; ++i) label[i] = (i * 17) % n;  // 17 is coprime to 50
+  std::vector<std::vector<int>> cols(n);
+  for (int i = 0; i < n; ++i) {
+    cols[label[i]].push_back(label[i]);
+    if (i > 0) cols[label[i]].push_back(label[i - 1]);
+    if (i + 1 < n) cols[label[i]].push_back(label[i + 1]);
+  }
+  SparsePattern p;
+  p.n = n;
+  p.col_ptr.push_back(0);
+  for (auto& col : cols) {
+    std::sort(col.begin(), col.end());
+    p.row_idx.insert(p.row_idx.end(), col.begin(), col.end());
+    p.col_ptr.push_back(static_cast<int>(p.row_idx.size()));
+  }
+  std::vector<int> identity(n);
+  std::iota(identity.begin(), identity.end(), 0);
+  EXPECT_GT(bandwidth(p, identity).lower, 1);
+  const std::vector<int> order = reverse_cuthill_mckee(p);
+  std::vector<int> position(n, -1);
+  for (int k = 0; k < n; ++k) position[order[k]] = k;
+  for (int k = 0; k < n; ++k) EXPECT_GE(position[k], 0) << "unknown " << k << " missing";
+  EXPECT_EQ(bandwidth(p, position).lower, 1);
+  EXPECT_EQ(bandwidth(p, position).upper, 1);
 }
 
 }  // namespace

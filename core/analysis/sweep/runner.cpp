@@ -10,19 +10,9 @@
 #include <thread>
 
 #include <hydronet/base/diagnostics.hpp>
+#include <hydronet/base/parallel.hpp>
 
 namespace hydronet {
-
-namespace {
-
-void check_jobs(int jobs, bool zero_is_every_core) {
-  if (jobs < (zero_is_every_core ? 0 : 1) || jobs > kMaxSweepJobs)
-    throw InputError::for_field("jobs", std::to_string(jobs) + ": need 1 to " +
-                                            std::to_string(kMaxSweepJobs) +
-                                            (zero_is_every_core ? " (0: every core)" : ""));
-}
-
-}  // namespace
 
 std::vector<SweepPoint> run_sweep_points(const SweepEvaluator& ev, const std::vector<long>& indices,
                                          const SweepRunOptions& opt) {
@@ -83,8 +73,7 @@ SweepRunner::SweepRunner(const SweepEvaluator& ev, SweepRunnerOptions options)
       throw std::invalid_argument("SweepDistribution over several processes needs gather and any");
     shard_ = {dist.rank, dist.size};
   }
-  jobs_ =
-      options_.jobs > 0 ? options_.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  jobs_ = resolve_jobs(options_.jobs);
   checkpoint_ = options_.checkpoint;
   if (!checkpoint_.empty() && dist.size > 1) checkpoint_ += ".rank" + std::to_string(dist.rank);
   if (options_.resume && checkpoint_.empty())

@@ -20,10 +20,11 @@
 #include <hydronet/analysis/sweep/evaluator.hpp>
 #include <hydronet/analysis/sweep/grid.hpp>
 #include <hydronet/analysis/sweep/result_io.hpp>
+#include <hydronet/base/parallel.hpp>
 
 namespace hydronet {
 
-constexpr int kMaxSweepJobs = 256;
+constexpr int kMaxSweepJobs = kMaxJobs;  // base/parallel.hpp
 
 // ---- The thread pool alone ----
 struct SweepRunOptions {
