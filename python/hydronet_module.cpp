@@ -134,7 +134,7 @@ py::dict frf(const System& sys, const std::vector<std::string>& outputs,
   py::list onames, units, rnames;
   for (const OutputDef& d : r.outputs) {
     onames.append(d.name);
-    units.append(d.unit + " per m");
+    units.append(d.unit + " m^-1");
   }
   for (const auto& name : road_names) rnames.append(name);
   py::dict out;

@@ -119,7 +119,7 @@ class Units {
   }
 
   std::string dimension(const ut_unit* u) const {
-    const std::string si = si_expression(u);
+    std::string si = si_expression(u);
     for (const auto& d : dimensions_)
       if (d.second == si) return d.first;
     return si;

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 
@@ -162,6 +163,13 @@ struct BandedSolver::Impl {
   std::vector<int> pivot;
   std::vector<cplx> work;  // one right-hand side in the new order
   bool factored = false;
+  const SparsePattern* pattern = nullptr;
+  // A zero pivot here may be the band LU's, not the matrix's: entries that
+  // differ by more than double's range underflow in the row equilibration.
+  // KLU (its own scaling and pivoting) then decides, for this frequency only:
+  // a fresh analysis and factorisation, so no pivot history is carried over.
+  std::unique_ptr<KluSolver> rescue;
+  bool rescued = false;
   bool non_finite = false;  // the matrix held inf or nan: so does every solution
 
   cplx& at(int i, int j) { return band[static_cast<std::size_t>(i) * width + (j - i + kl)]; }
@@ -175,6 +183,7 @@ Bandwidth BandedSolver::band() const { return {impl_->kl, impl_->ku}; }
 void BandedSolver::analyze(const SparsePattern& p) {
   Impl& m = *impl_;
   m.n = p.n;
+  m.pattern = &p;
   m.order = reverse_cuthill_mckee(p);
   m.position.assign(static_cast<std::size_t>(p.n), 0);
   for (int k = 0; k < p.n; ++k) m.position[m.order[k]] = k;
@@ -216,13 +225,16 @@ FactorStatus BandedSolver::factor(const cplx* values) {
   Impl& m = *impl_;
   FactorStatus st;
   m.factored = false;
+  m.rescued = false;
   const int n = m.n, kl = m.kl, w = m.width;
   std::fill(m.band.begin(), m.band.end(), cplx(0.0));
   for (std::size_t k = 0; k < m.slot.size(); ++k) m.band[m.slot[k]] += values[k];
-  auto singular = [&](int column) {
-    st.ok = false;
-    st.singular_unknown = m.order[column];
-    st.message = "the system matrix is singular";
+  auto singular = [&](int) {
+    m.rescue = std::make_unique<KluSolver>();
+    m.rescue->analyze(*m.pattern);
+    FactorStatus klu = m.rescue->factor(values);
+    if (!klu.ok) return klu;
+    m.rescued = m.factored = true;
     return st;
   };
   // Equilibrate rows (pressures and flows differ by ten orders of magnitude)
@@ -283,6 +295,10 @@ void BandedSolver::solve(cplx* rhs, int nrhs) {
   const int n = m.n, kl = m.kl;
   if (n == 0) return;
   if (!m.factored) throw std::logic_error("BandedSolver::solve before a successful factor");
+  if (m.rescued) {
+    m.rescue->solve(rhs, nrhs);
+    return;
+  }
   if (m.non_finite) {
     std::fill(rhs, rhs + static_cast<std::size_t>(n) * nrhs, cplx(std::numeric_limits<double>::infinity()));
     return;

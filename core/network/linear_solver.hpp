@@ -19,7 +19,10 @@
 // the band LU costs a few complex operations per unknown, as fast as LAPACK's
 // zgbtrf on the same band (docs/design-notes.md, "Per-frequency solve"). Every
 // frequency is factorised afresh, so a result does not depend on which
-// frequencies were solved before it.
+// frequencies were solved before it. A zero pivot is handed to a fresh KLU
+// factorisation of that frequency (the band LU's row equilibration can
+// underflow where entries span more than double's range): KLU then solves it
+// or names the singular unknown.
 //
 // DenseSolver does the same with Eigen's dense partial-pivoting LU: a second,
 // independent path used by the tests.

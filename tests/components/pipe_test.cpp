@@ -308,7 +308,7 @@ TEST(Pipe, ParameterErrors) {
                          "wall_thickness and wall_modulus for a compliant hose wall"));
   EXPECT_TRUE(fails_with(pipe("b", R"("length":3,"diameter":0.01,"model":"lumped","segments":2.5)"),
                          "test.json: /components/0/params/segments: Pipe 'p': segments = 2.5 "
-                         "violates 1 <= segments <= 10000, integer"));
+                         "violates 1 <= segments <= 1e+08, integer"));
   EXPECT_TRUE(fails_with(pipe("b", R"("length":3,"diameter":0.01,"friction":"laminar")"),
                          "test.json: /components/0/params/friction: Pipe 'p': friction = "
                          "\"laminar\" violates friction in {linear, lossless, dissipative}"));
