@@ -71,18 +71,22 @@ void BM_PortImpedance_Klu(benchmark::State& state) { run(state, hydronet::Solver
 void BM_PortImpedance_Dense(benchmark::State& state) { run(state, hydronet::SolverKind::Dense); }
 void BM_PortImpedance_Auto(benchmark::State& state) { run(state, hydronet::SolverKind::Auto); }
 
+// The ladder: a 10 m, 12 mm line as one lumped Pipe of `sections` Pi sections.
+hydronet::Network ladder_network(int sections) {
+  const std::string text =
+      R"({"fluid":{"density":870,"kinematic_viscosity":3.2e-5,"bulk_modulus":1.1e9},"components":[)"
+      R"({"name":"line","type":"Pipe","ports":{"a":"in","b":"end"},"params":{"length":10,"diameter":0.012,)"
+      R"("model":"lumped","segments":)" +
+      std::to_string(sections) + "}}]}";
+  return hydronet::Netlist::parse(text, "ladder.json").build(hydronet::default_registry());
+}
+
 // The ladder of docs/performance.md: a 10 m, 12 mm line as one lumped Pipe of
 // N Pi sections (2N + 1 unknowns). The figure that matters is ns per unknown
 // per frequency (counter "ns_per_unknown"), for the band LU that Auto picks
 // and for KLU, side by side.
 void ladder(benchmark::State& state, hydronet::SolverKind kind) {
-  const std::string text =
-      R"({"fluid":{"density":870,"kinematic_viscosity":3.2e-5,"bulk_modulus":1.1e9},"components":[)"
-      R"({"name":"line","type":"Pipe","ports":{"a":"in","b":"end"},"params":{"length":10,"diameter":0.012,)"
-      R"("model":"lumped","segments":)" +
-      std::to_string(state.range(0)) + "}}]}";
-  const hydronet::Network net =
-      hydronet::Netlist::parse(text, "ladder.json").build(hydronet::default_registry());
+  const hydronet::Network net = ladder_network(static_cast<int>(state.range(0)));
   hydronet::PortImpedance pz(net, {"in"}, kind);
   Eigen::MatrixXcd z;
   double f_hz = 0.1;
@@ -102,13 +106,7 @@ void BM_Ladder_Auto(benchmark::State& state) { ladder(state, hydronet::SolverKin
 // The floor the issue names: LAPACK's band LU (zgbtrf + zgbtrs, partial
 // pivoting) on the same matrix in the same order, assembled the same way.
 void BM_Ladder_Lapack(benchmark::State& state) {
-  const std::string text =
-      R"({"fluid":{"density":870,"kinematic_viscosity":3.2e-5,"bulk_modulus":1.1e9},"components":[)"
-      R"({"name":"line","type":"Pipe","ports":{"a":"in","b":"end"},"params":{"length":10,"diameter":0.012,)"
-      R"("model":"lumped","segments":)" +
-      std::to_string(state.range(0)) + "}}]}";
-  const hydronet::Network net =
-      hydronet::Netlist::parse(text, "ladder.json").build(hydronet::default_registry());
+  const hydronet::Network net = ladder_network(static_cast<int>(state.range(0)));
   const hydronet::SparsePattern& p = net.pattern();
   const std::vector<int> order = hydronet::reverse_cuthill_mckee(p);
   std::vector<int> position(order.size());
