@@ -27,6 +27,8 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(KLU REQUIRED)
 find_package(UDUNITS2 REQUIRED)  # cmake/FindUDUNITS2.cmake
+# IDA and its KLU linear solver: the transient analysis (Debian libsundials-dev).
+find_package(SUNDIALS 6.4 CONFIG REQUIRED COMPONENTS ida sunlinsolklu sunmatrixsparse nvecserial)
 find_package(Threads REQUIRED)
 # Scripts (tests, plots) and the Python module use the interpreter CMake finds;
 # tools/setup.sh points it at Debian's python3, which its python3-* packages serve.

@@ -46,11 +46,13 @@
 #include <hydronet/analysis/regression.hpp>
 #include <hydronet/analysis/results.hpp>
 #include <hydronet/analysis/road.hpp>
+#include <hydronet/analysis/road_event.hpp>
 #include <hydronet/analysis/sweep.hpp>
 #include <hydronet/analysis/sweep/evaluator.hpp>
 #include <hydronet/analysis/sweep/grid.hpp>
 #include <hydronet/analysis/sweep/result_io.hpp>
 #include <hydronet/analysis/sweep/runner.hpp>
 #include <hydronet/analysis/sweep/selection.hpp>
+#include <hydronet/analysis/transient.hpp>
 
 #include <hydronet/components/register.hpp>

@@ -11,6 +11,7 @@ packages=(build-essential cmake libeigen3-dev libsuitesparse-dev nlohmann-json3-
           python3-jsonschema libopenmpi-dev openmpi-bin
           graphviz  # hydronet draw --format svg|png runs its dot
           python3-dev python3-numpy python3-pytest pybind11-dev clang-format clang-tidy
+          libsundials-dev  # IDA + SUNLinSol_KLU: hydronet transient
           clang libclang-rt-14-dev)  # the last two: tools/sanitize.sh, tools/fuzz.sh
 missing=()
 for p in "${packages[@]}"; do

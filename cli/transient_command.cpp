@@ -1,0 +1,196 @@
+// hydronet transient FILE: the time-domain response of a system to road events
+// (or of a netlist to its sources' waveforms), integrated by SUNDIALS IDA
+// (core/analysis/transient.hpp).
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include <hydronet/analysis/transient.hpp>
+#include <hydronet/components/register.hpp>
+#include "cli/cli_util.hpp"
+#include "cli/subcommands.hpp"
+
+namespace hydronet::cli {
+
+namespace {
+
+struct TransientCliOptions {
+  std::string file, outputs, json_out, csv_out;
+  std::vector<std::string> inputs, sets;
+  double t_end = 0, dt = 0, rtol = 1e-6, speed_kmh = 0;
+  int segments = 0, max_order = 2;
+  bool quiet = false, list_outputs = false;
+};
+
+// A system (or vehicle) file has "vehicle" (or "bodies"); anything else is a netlist.
+bool is_system_file(const std::string& path) {
+  const nlohmann::json doc = read_json_file(path);
+  return doc.is_object() && (doc.contains("vehicle") || doc.contains("bodies"));
+}
+
+// "bump:...", "pothole:...", "ramp:...", "table:file=..." are road events;
+// "NAME=WAVEFORM" drives the source NAME.
+TransientInputs parse_inputs(const std::vector<std::string>& specs, double speed_kmh) {
+  TransientInputs in;
+  in.speed_kmh = speed_kmh;
+  for (const auto& spec : specs) {
+    const std::string head = spec.substr(0, spec.find_first_of(":="));
+    if (head == "bump" || head == "pothole" || head == "ramp" || head == "table") {
+      in.road.push_back(RoadEvent::parse(spec));
+      continue;
+    }
+    const auto eq = spec.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError::for_field("input",
+                                  "'" + spec +
+                                      "': expected a road event (bump:..., pothole:..., ramp:..., "
+                                      "table:file=...) or SOURCE=WAVEFORM (step:..., pulse:..., sine:..., "
+                                      "table:file=...)");
+    in.sources.emplace_back(spec.substr(0, eq), Waveform::parse(spec.substr(eq + 1)));
+  }
+  return in;
+}
+
+struct Summary {
+  double min, max, t_min, t_max, rms, last;
+};
+
+Summary summarise(const std::vector<double>& t, const std::vector<double>& v) {
+  Summary s{v[0], v[0], t[0], t[0], 0, v.back()};
+  double integral = 0;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (v[k] < s.min) s.min = v[k], s.t_min = t[k];
+    if (v[k] > s.max) s.max = v[k], s.t_max = t[k];
+    if (k > 0) integral += 0.5 * (v[k] * v[k] + v[k - 1] * v[k - 1]) * (t[k] - t[k - 1]);
+  }
+  const double span = t.back() - t.front();
+  s.rms = span > 0 ? std::sqrt(integral / span) : std::fabs(v[0]);
+  return s;
+}
+
+void print_table(const TransientResult& r, const std::string& file) {
+  std::printf("# transient of %s: %zu samples to t = %g s (%ld steps)%s\n", file.c_str(), r.time.size(),
+              r.time.empty() ? 0.0 : r.time.back(), r.steps, r.complete ? "" : ", INCOMPLETE");
+  std::printf("%-40s %14s %10s %14s %10s %14s %14s  %s\n", "output", "min", "t_min [s]", "max", "t_max [s]",
+              "rms", "final", "unit");
+  if (r.time.empty()) return;
+  for (std::size_t i = 0; i < r.names.size(); ++i) {
+    const Summary s = summarise(r.time, r.values[i]);
+    std::printf("%-40s %14.6e %10.4f %14.6e %10.4f %14.6e %14.6e  %s\n", r.names[i].c_str(),
+                table_value(s.min), s.t_min, table_value(s.max), s.t_max, table_value(s.rms),
+                table_value(s.last), r.units[i].c_str());
+  }
+}
+
+std::string to_csv(const TransientResult& r) {
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "t_s";
+  for (const auto& n : r.names) csv << ',' << n;
+  csv << '\n';
+  for (std::size_t k = 0; k < r.time.size(); ++k) {
+    csv << r.time[k];
+    for (const auto& v : r.values) csv << ',' << v[k];
+    csv << '\n';
+  }
+  return csv.str();
+}
+
+nlohmann::json to_json(const TransientResult& r, const TransientCliOptions& o, const TransientOptions& opts) {
+  nlohmann::json out;
+  out["file"] = o.file;
+  out["inputs"] = o.inputs;
+  out["t_end"] = opts.t_end;
+  out["rtol"] = opts.rtol;
+  out["complete"] = r.complete;
+  if (!r.complete) out["failure"] = r.failure;
+  out["steps"] = r.steps;
+  out["time"] = r.time;
+  nlohmann::json units = {{"time", "s"}}, values = nlohmann::json::object();
+  for (std::size_t i = 0; i < r.names.size(); ++i) {
+    units[r.names[i]] = r.units[i];
+    values[r.names[i]] = r.values[i];
+  }
+  out["units"] = units;
+  out["outputs"] = values;
+  return out;
+}
+
+int run(const TransientCliOptions& o) {
+  const bool system = is_system_file(o.file);
+  TransientOptions opts;
+  opts.t_end = o.t_end;
+  opts.dt_output = o.dt;
+  opts.rtol = o.rtol;
+  opts.max_order = o.max_order;
+  opts.outputs = split_list(o.outputs);
+  if (!o.list_outputs) check_transient_options(opts);
+  const bool table =
+      !o.list_outputs && prepare_outputs({{"--json", o.json_out}, {"--csv", o.csv_out}}, o.quiet);
+  const TransientInputs inputs = parse_inputs(o.inputs, o.speed_kmh);
+  TransientResult r;
+  if (system) {
+    const System sys = load_system(o.file, o.sets, o.segments);
+    const SystemModel model = sys.build(default_registry());
+    if (o.list_outputs) {
+      for (const auto& info : transient_outputs(model))
+        std::printf("%-40s %s%s\n", info.name.c_str(), info.unit.c_str(),
+                    info.is_default ? "" : "  (on request)");
+      return 0;
+    }
+    solve_all(o.file, [&] { r = transient(model, inputs, opts); });
+  } else {
+    const Netlist nl = load_with_overrides(o.file, o.sets);
+    BuildOptions b;
+    b.distributed_as_lumped_segments = o.segments > 0 ? o.segments : 4;
+    const Network net = nl.build(default_registry(), b);
+    if (o.list_outputs) {
+      for (const auto& info : transient_outputs(net))
+        std::printf("%-40s %s%s\n", info.name.c_str(), info.unit.c_str(),
+                    info.is_default ? "" : "  (on request)");
+      return 0;
+    }
+    solve_all(o.file, [&] { r = transient(net, inputs, opts); });
+  }
+  if (table) print_table(r, o.file);
+  const std::string json_text = o.json_out.empty() ? "" : dump_json(to_json(r, o, opts)) + "\n";
+  const std::string csv_text = o.csv_out.empty() ? "" : to_csv(r);
+  write_outputs({{o.json_out, json_text}, {o.csv_out, csv_text}});
+  // The samples up to a failure are written (JSON "complete": false), then the error.
+  std::fflush(stdout);
+  if (!r.complete) throw InputError(o.file + ": transient: " + r.failure);
+  return 0;
+}
+
+}  // namespace
+
+void add_transient_command(CLI::App& app, CommandSet& commands) {
+  auto o = std::make_shared<TransientCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "transient",
+      "Time-domain response of a system to road events, or of a netlist to source waveforms (IDA)");
+  cmd->add_option("FILE", o->file, "System (or vehicle) JSON file, or a netlist")->required();
+  cmd->add_option("--input", o->inputs,
+                  "A road event bump|pothole|ramp:height=H,length=L,start=S,track=left|right|both, "
+                  "table:file=CSV, or SOURCE=step|pulse|sine|table:... (repeatable)");
+  cmd->add_option("--t-end", o->t_end, "End time [s]");
+  cmd->add_option("--dt", o->dt, "Output interval [s] (default: t-end/1000)");
+  cmd->add_option("--rtol", o->rtol, "Relative tolerance of the integration (default 1e-6)");
+  cmd->add_option("--max-order", o->max_order,
+                  "Highest BDF order 1..5 (default 2, A-stable: steps over the lines' kHz modes)");
+  cmd->add_option("--outputs", o->outputs,
+                  "Outputs NAME1,NAME2,... (default: the vehicle's; --list-outputs)");
+  cmd->add_flag("--list-outputs", o->list_outputs, "List the outputs this file can report and stop");
+  cmd->add_option("--speed-kmh", o->speed_kmh,
+                  "Forward speed [km/h] (default: the system's operating point)");
+  cmd->add_option("--segments", o->segments,
+                  "Lumped segments per distributed line (default: the system's; 4)")
+      ->check(CLI::Range(1, 1000));
+  add_set_option(cmd, o->sets);
+  add_json_option(cmd, o->json_out, "Write the time series as JSON to FILE");
+  cmd->add_option("--csv", o->csv_out, "Write the time series as CSV to FILE (a row per sample)");
+  cmd->add_flag("--quiet", o->quiet, "Do not print the table");
+  commands.add(cmd, [o] { return run(*o); });
+}
+
+}  // namespace hydronet::cli

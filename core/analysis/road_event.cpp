@@ -1,0 +1,311 @@
+#include <hydronet/analysis/road_event.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include <hydronet/base/constants.hpp>
+#include <hydronet/base/diagnostics.hpp>
+#include <hydronet/base/json_io.hpp>
+#include <hydronet/base/parameter.hpp>
+#include <hydronet/base/units.hpp>
+
+namespace hydronet {
+
+namespace {
+
+constexpr double pi = 0.5 * two_pi;
+
+// Road heights and event lengths a road can have [m]: a kerb is 0.2 m, a
+// ditch a metre; events from 1 mm to 10 km long, starting within 100 km.
+constexpr double kMaxRoadHeight = 10.0, kMinEventLength = 1e-3, kMaxDistance = 1e5;
+// Source-waveform times [s] and frequencies [Hz].
+constexpr double kMaxTime = 1e6, kMinRise = 1e-9, kMaxFrequency = 1e6;
+
+[[noreturn]] void fail(const std::string& spec, const std::string& why) {
+  throw InputError::for_field("input", "'" + spec + "': " + why);
+}
+
+// "KIND:k=v,k=v" -> kind and the key/value texts. A table's file may hold
+// commas, so "file=" takes the rest of the text.
+std::string split_spec(const std::string& spec, std::map<std::string, std::string>& kv) {
+  const auto colon = spec.find(':');
+  std::string kind = spec.substr(0, colon);
+  if (colon == std::string::npos) return kind;
+  std::string rest = spec.substr(colon + 1);
+  while (!rest.empty()) {
+    std::string item;
+    if (rest.rfind("file=", 0) == 0) {
+      item = rest;
+      rest.clear();
+    } else {
+      const auto comma = rest.find(',');
+      item = rest.substr(0, comma);
+      rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
+    }
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) fail(spec, "expected key=value, got '" + item + "'");
+    const std::string key = item.substr(0, eq);
+    if (!kv.emplace(key, item.substr(eq + 1)).second) fail(spec, "key '" + key + "' given twice");
+  }
+  return kind;
+}
+
+// Reads kv[key] as a quantity of `unit`, within [lo, hi]; `fallback` when absent.
+double number(const std::string& spec, std::map<std::string, std::string>& kv, const std::string& key,
+              const std::string& unit, double fallback, double lo, double hi) {
+  auto it = kv.find(key);
+  if (it == kv.end()) return fallback;
+  const Quantity q = parse_quantity(it->second, unit);
+  if (!q.ok) fail(spec, key + " = \"" + it->second + "\" " + q.error);
+  if (!usable_real(q.value) || q.value < lo || q.value > hi)
+    fail(spec, key + " = " + it->second + " violates " + format_number(lo) + " <= " + key +
+                   " <= " + format_number(hi) + (unit == "1" ? "" : " [" + unit + "]"));
+  kv.erase(it);
+  return q.value;
+}
+
+void no_leftovers(const std::string& spec, const std::map<std::string, std::string>& kv,
+                  const char* allowed) {
+  if (!kv.empty()) fail(spec, "unknown key '" + kv.begin()->first + "' (keys: " + allowed + ")");
+}
+
+// CSV rows of `columns_min`..`columns_max` numbers, the first increasing.
+std::vector<std::vector<double>> read_table(const std::string& spec, const std::string& path,
+                                            const char* what, std::size_t columns_min,
+                                            std::size_t columns_max) {
+  std::istringstream in;
+  try {
+    in.str(read_text_file(path, what));
+  } catch (const InputError& e) {
+    fail(spec, e.what());
+  }
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line[0] == '#') continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream ss(line);
+    std::vector<double> row;
+    double v;
+    while (ss >> v) row.push_back(v);
+    const bool numeric = ss.eof();
+    if (!numeric && rows.empty() && row.empty()) continue;  // a header
+    const std::string at = path + ":" + std::to_string(lineno) + ": ";
+    if (!numeric || row.size() < columns_min || row.size() > columns_max)
+      throw InputError::for_field(
+          "input", at + "expected " + std::to_string(columns_min) +
+                       (columns_max > columns_min ? " or " + std::to_string(columns_max) : "") + " numbers");
+    for (double x : row)
+      if (!usable_real(x) || std::fabs(x) > kMaxDistance * 10)
+        throw InputError::for_field("input",
+                                    at + format_number(x) + " is not a usable number (finite, |x| <= 1e6)");
+    if (!rows.empty() && row[0] <= rows.back()[0])
+      throw InputError::for_field("input", at + format_number(row[0]) + " must be above the previous row's " +
+                                               format_number(rows.back()[0]) + " (increasing)");
+    if (!rows.empty() && row.size() != rows[0].size())
+      throw InputError::for_field("input", at + "every row needs the same number of columns");
+    rows.push_back(std::move(row));
+  }
+  if (rows.size() < 2)
+    throw InputError::for_field("input", path + ": a " + what + " needs at least two rows");
+  return rows;
+}
+
+// Linear interpolation, held outside; slope of the segment (0 outside).
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at, double* slope) {
+  if (at <= x.front()) {
+    *slope = 0;
+    return y.front();
+  }
+  if (at >= x.back()) {
+    *slope = 0;
+    return y.back();
+  }
+  const auto k = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), at) - x.begin());
+  const double dx = x[k] - x[k - 1];
+  *slope = (y[k] - y[k - 1]) / dx;
+  return y[k - 1] + *slope * (at - x[k - 1]);
+}
+
+}  // namespace
+
+RoadEvent RoadEvent::bump(double height, double length, double start, Track track) {
+  RoadEvent e;
+  e.spec_ = "bump";
+  e.height_ = height;
+  e.length_ = length;
+  e.start_ = start;
+  e.track_ = track;
+  return e;
+}
+
+RoadEvent RoadEvent::parse(const std::string& spec) {
+  std::map<std::string, std::string> kv;
+  const std::string kind = split_spec(spec, kv);
+  RoadEvent e;
+  e.spec_ = spec;
+  if (kind == "bump" || kind == "pothole" || kind == "ramp") {
+    e.kind_ = kind == "bump" ? Kind::Bump : kind == "pothole" ? Kind::Pothole : Kind::Ramp;
+    const char* h = e.kind_ == Kind::Pothole ? "depth" : "height";
+    e.height_ = number(spec, kv, h, "m", 0.05, -kMaxRoadHeight, kMaxRoadHeight);
+    e.length_ = number(spec, kv, "length", "m", 0.5, kMinEventLength, kMaxDistance);
+    e.start_ = number(spec, kv, "start", "m", 5.0, 0.0, kMaxDistance);
+  } else if (kind == "table") {
+    e.kind_ = Kind::Table;
+    auto it = kv.find("file");
+    if (it == kv.end()) fail(spec, "a road table needs file=FILE (CSV rows s_m,left_m[,right_m])");
+    const auto rows = read_table(spec, it->second, "road profile table", 2, 3);
+    kv.erase(it);
+    for (const auto& r : rows) {
+      e.s_.push_back(r[0]);
+      e.left_.push_back(r[1]);
+      e.right_.push_back(r.size() > 2 ? r[2] : r[1]);
+      if (std::fabs(e.left_.back()) > kMaxRoadHeight || std::fabs(e.right_.back()) > kMaxRoadHeight)
+        fail(spec, "a height beyond +-" + format_number(kMaxRoadHeight) + " m at s = " + format_number(r[0]));
+    }
+  } else {
+    fail(spec, "unknown road event '" + kind + "' (bump, pothole, ramp, table)");
+  }
+  if (auto it = kv.find("track"); it != kv.end()) {
+    if (it->second == "left")
+      e.track_ = Track::Left;
+    else if (it->second == "right")
+      e.track_ = Track::Right;
+    else if (it->second == "both")
+      e.track_ = Track::Both;
+    else
+      fail(spec, "track = '" + it->second + "' must be left, right or both");
+    kv.erase(it);
+  }
+  no_leftovers(spec, kv, e.kind_ == Kind::Table ? "file, track" : "height|depth, length, start, track");
+  return e;
+}
+
+double RoadEvent::height(double s, int track, double* slope) const {
+  *slope = 0;
+  if (!on_track(track)) return 0;
+  if (kind_ == Kind::Table) return interpolate(s_, track == 0 ? left_ : right_, s, slope);
+  const double xi = (s - start_) / length_;
+  if (xi <= 0) return 0;
+  if (kind_ == Kind::Ramp) {
+    if (xi >= 1) return height_;
+    *slope = height_ * 0.5 * pi * std::sin(pi * xi) / length_;
+    return height_ * 0.5 * (1 - std::cos(pi * xi));
+  }
+  if (xi >= 1) return 0;
+  const double sign = kind_ == Kind::Pothole ? -1.0 : 1.0;
+  *slope = sign * height_ * pi * std::sin(two_pi * xi) / length_;
+  return sign * height_ * 0.5 * (1 - std::cos(two_pi * xi));
+}
+
+std::vector<double> RoadEvent::breakpoints() const {
+  if (kind_ == Kind::Table) return s_;
+  return {start_, start_ + length_};
+}
+
+Waveform Waveform::step(double t0, double rise) {
+  Waveform w;
+  w.spec_ = "step";
+  w.kind_ = Kind::Step;
+  w.t0_ = t0;
+  w.rise_ = rise;
+  return w;
+}
+
+Waveform Waveform::sine(double f_hz, double t0) {
+  Waveform w;
+  w.spec_ = "sine";
+  w.kind_ = Kind::Sine;
+  w.f_ = f_hz;
+  w.t0_ = t0;
+  return w;
+}
+
+Waveform Waveform::parse(const std::string& spec) {
+  std::map<std::string, std::string> kv;
+  const std::string kind = split_spec(spec, kv);
+  Waveform w;
+  w.spec_ = spec;
+  if (kind == "step" || kind == "pulse") {
+    w.kind_ = kind == "step" ? Kind::Step : Kind::Pulse;
+    w.t0_ = number(spec, kv, "t0", "s", 0.0, 0.0, kMaxTime);
+    w.rise_ = number(spec, kv, "rise", "s", 1e-3, kMinRise, kMaxTime);
+    if (w.kind_ == Kind::Pulse) {
+      w.width_ = number(spec, kv, "width", "s", 0.0, 0.0, kMaxTime);
+      w.fall_ = number(spec, kv, "fall", "s", w.rise_, kMinRise, kMaxTime);
+    }
+    no_leftovers(spec, kv, w.kind_ == Kind::Step ? "t0, rise" : "t0, rise, width, fall");
+  } else if (kind == "sine") {
+    w.kind_ = Kind::Sine;
+    if (kv.find("f") == kv.end()) fail(spec, "a sine needs f=FREQUENCY (Hz)");
+    w.f_ = number(spec, kv, "f", "Hz", 0.0, 1e-6, kMaxFrequency);
+    w.t0_ = number(spec, kv, "t0", "s", 0.0, 0.0, kMaxTime);
+    w.cycles_ = number(spec, kv, "cycles", "1", 0.0, 0.0, 1e9);
+    no_leftovers(spec, kv, "f, t0, cycles");
+  } else if (kind == "table") {
+    w.kind_ = Kind::Table;
+    auto it = kv.find("file");
+    if (it == kv.end()) fail(spec, "a waveform table needs file=FILE (CSV rows t_s,value)");
+    for (const auto& r : read_table(spec, it->second, "waveform table", 2, 2)) {
+      w.t_.push_back(r[0]);
+      w.v_.push_back(r[1]);
+    }
+    kv.erase(it);
+    no_leftovers(spec, kv, "file");
+  } else {
+    fail(spec, "unknown waveform '" + kind + "' (step, pulse, sine, table)");
+  }
+  return w;
+}
+
+double Waveform::value(double t, double* rate) const {
+  *rate = 0;
+  switch (kind_) {
+    case Kind::Step:
+    case Kind::Pulse: {
+      const double t1 = t0_ + rise_, t2 = t1 + width_, t3 = t2 + fall_;
+      if (t <= t0_) return 0;
+      if (t < t1) {
+        *rate = 1 / rise_;
+        return (t - t0_) / rise_;
+      }
+      if (kind_ == Kind::Step || t <= t2) return 1;
+      if (t < t3) {
+        *rate = -1 / fall_;
+        return (t3 - t) / fall_;
+      }
+      return 0;
+    }
+    case Kind::Sine: {
+      const double tau = t - t0_;
+      if (tau <= 0 || (cycles_ > 0 && tau * f_ >= cycles_)) return 0;
+      *rate = two_pi * f_ * std::cos(two_pi * f_ * tau);
+      return std::sin(two_pi * f_ * tau);
+    }
+    case Kind::Table:
+      return interpolate(t_, v_, t, rate);
+  }
+  return 0;
+}
+
+std::vector<double> Waveform::breakpoints() const {
+  switch (kind_) {
+    case Kind::Step:
+      return {t0_, t0_ + rise_};
+    case Kind::Pulse:
+      return {t0_, t0_ + rise_, t0_ + rise_ + width_, t0_ + rise_ + width_ + fall_};
+    case Kind::Sine:
+      if (cycles_ > 0) return {t0_, t0_ + cycles_ / f_};
+      return {t0_};
+    case Kind::Table:
+      return t_;
+  }
+  return {};
+}
+
+}  // namespace hydronet
