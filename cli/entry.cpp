@@ -130,7 +130,13 @@ int main_entry(int argc, char** argv, Distribution distribution) {
                           {"precharge_volume", "--precharge-volume"},
                           {"working_pressure", "--working-pressure"},
                           {"gamma", "--gamma"},
-                          {"lumped_segments", "--segments"}});
+                          {"lumped_segments", "--segments"},
+                          {"input", "--input"},
+                          {"t_end", "--t-end"},
+                          {"dt_output", "--dt"},
+                          {"rtol", "--rtol"},
+                          {"max_order", "--max-order"},
+                          {"max_steps", "--max-steps"}});
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "hydronet: internal error: " << escape_text(e.what(), /*keep_newlines=*/true) << "\n";

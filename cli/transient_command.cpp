@@ -19,6 +19,7 @@ struct TransientCliOptions {
   std::vector<std::string> inputs, sets;
   double t_end = 0, dt = 0, rtol = 1e-6, speed_kmh = 0;
   int segments = 0, max_order = 2;
+  long max_steps = 10000000;
   bool quiet = false, list_outputs = false;
 };
 
@@ -34,13 +35,19 @@ TransientInputs parse_inputs(const std::vector<std::string>& specs, double speed
   TransientInputs in;
   in.speed_kmh = speed_kmh;
   for (const auto& spec : specs) {
-    const std::string head = spec.substr(0, spec.find_first_of(":="));
-    if (head == "bump" || head == "pothole" || head == "ramp" || head == "table") {
+    // KIND or KIND:... is a road event; NAME=... a source's waveform.
+    const auto sep = spec.find_first_of(":=");
+    if (sep == std::string::npos || spec[sep] == ':') {
+      const std::string head = spec.substr(0, sep);
+      if (head != "bump" && head != "pothole" && head != "ramp" && head != "table")
+        throw InputError::for_field("input", "'" + spec + "': unknown road event '" + head +
+                                                 "' (bump, pothole, ramp, table); a source's waveform is "
+                                                 "SOURCE=step|pulse|sine|table:...");
       in.road.push_back(RoadEvent::parse(spec));
       continue;
     }
-    const auto eq = spec.find('=');
-    if (eq == std::string::npos || eq == 0)
+    const auto eq = sep;
+    if (eq == 0)
       throw InputError::for_field("input",
                                   "'" + spec +
                                       "': expected a road event (bump:..., pothole:..., ramp:..., "
@@ -123,11 +130,14 @@ int run(const TransientCliOptions& o) {
   opts.dt_output = o.dt;
   opts.rtol = o.rtol;
   opts.max_order = o.max_order;
+  opts.max_steps = o.max_steps;
   opts.outputs = split_list(o.outputs);
-  if (!o.list_outputs) check_transient_options(opts);
   const bool table =
       !o.list_outputs && prepare_outputs({{"--json", o.json_out}, {"--csv", o.csv_out}}, o.quiet);
   const TransientInputs inputs = parse_inputs(o.inputs, o.speed_kmh);
+  if (!o.list_outputs && o.t_end == 0)
+    throw InputError::for_field("t_end", "the end time is required (--t-end T, in s)");
+  if (!o.list_outputs) check_transient_options(opts);
   TransientResult r;
   if (system) {
     const System sys = load_system(o.file, o.sets, o.segments);
@@ -178,6 +188,8 @@ void add_transient_command(CLI::App& app, CommandSet& commands) {
   cmd->add_option("--rtol", o->rtol, "Relative tolerance of the integration (default 1e-6)");
   cmd->add_option("--max-order", o->max_order,
                   "Highest BDF order 1..5 (default 2, A-stable: steps over the lines' kHz modes)");
+  cmd->add_option("--max-steps", o->max_steps,
+                  "Integration steps before the run is called failed (default 1e7)");
   cmd->add_option("--outputs", o->outputs,
                   "Outputs NAME1,NAME2,... (default: the vehicle's; --list-outputs)");
   cmd->add_flag("--list-outputs", o->list_outputs, "List the outputs this file can report and stop");

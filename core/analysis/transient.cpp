@@ -216,7 +216,7 @@ TransientResult integrate(const LinearDae& dae, const std::vector<OutputRow>& ou
   if (!s.jac || !s.ls) throw std::runtime_error("transient: the KLU linear solver could not be created");
   check_ida(IDASetLinearSolver(s.mem, s.ls, s.jac), "IDASetLinearSolver", run);
   check_ida(IDASetJacFn(s.mem, jacobian), "IDASetJacFn", run);
-  check_ida(IDASetMaxNumSteps(s.mem, 100000), "IDASetMaxNumSteps", run);
+  check_ida(IDASetMaxNumSteps(s.mem, o.max_steps), "IDASetMaxNumSteps", run);
   check_ida(IDASetMaxStep(s.mem, dt), "IDASetMaxStep", run);
   check_ida(IDASetMaxOrd(s.mem, o.max_order), "IDASetMaxOrd", run);
 
@@ -321,7 +321,7 @@ TransientResult integrate(const LinearDae& dae, const std::vector<OutputRow>& ou
         fail(t, flag);
         return res;
       }
-      if (target == tout) break;
+      if (target == tout || tout - t <= close) break;  // at the sample (to rounding)
     }
     sample(tout);
   }
@@ -665,6 +665,9 @@ void check_transient_options(const TransientOptions& o) {
   if (!(o.rtol >= 1e-12 && o.rtol <= 1e-2))
     throw InputError::for_field("rtol",
                                 "rtol = " + format_number(o.rtol) + " violates 1e-12 <= rtol <= 1e-2");
+  if (!(o.max_steps >= 1))
+    throw InputError::for_field("max_steps",
+                                "max_steps = " + std::to_string(o.max_steps) + " violates max_steps >= 1");
   if (!(o.max_order >= 1 && o.max_order <= 5))
     throw InputError::for_field(
         "max_order", "max_order = " + std::to_string(o.max_order) + " violates 1 <= max_order <= 5");

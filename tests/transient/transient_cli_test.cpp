@@ -1,0 +1,112 @@
+// hydronet transient: outputs, the failure path (samples kept and marked),
+// and bad input (exit 2 naming the flag, the key and the rule).
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/test_support.hpp"
+
+namespace hydronet {
+namespace {
+
+using test::run_cli;
+using test::source_path;
+
+std::string quarter() { return source_path("netlists/systems/quarter_car_strut.json"); }
+std::string his() { return source_path("netlists/systems/tri_axle_his.json"); }
+
+TEST(TransientCli, CsvAndJsonHoldTheSameSeries) {
+  const std::string dir = test::fresh_dir("transient_cli_series");
+  const auto r =
+      run_cli({"transient", quarter(), "--input", "bump:height=30 mm,length=0.4,start=1", "--t-end", "1",
+               "--dt", "0.01", "--csv", dir + "/t.csv", "--json", dir + "/t.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("sws."), std::string::npos) << r.out;
+  const std::string csv = test::slurp(dir + "/t.csv");
+  const nlohmann::json j = nlohmann::json::parse(test::slurp(dir + "/t.json"));
+  EXPECT_TRUE(j["complete"].get<bool>());
+  ASSERT_EQ(j["time"].size(), 101u);
+  EXPECT_EQ(j["units"]["time"], "s");
+  EXPECT_EQ(csv.substr(0, 4), "t_s,");
+  int rows = 0;
+  for (char c : csv) rows += c == '\n';
+  EXPECT_EQ(rows, 102);  // header + 101 samples
+  // The bump (30 mm) at 72 km/h: the strut compresses by a good part of it.
+  double peak = 0;
+  for (const auto& [name, series] : j["outputs"].items())
+    if (name.rfind("sws.", 0) == 0)
+      for (double v : series) peak = std::max(peak, std::fabs(v));
+  EXPECT_GT(peak, 1e-3);
+  EXPECT_LT(peak, 0.1);
+}
+
+TEST(TransientCli, FailedIntegrationKeepsTheSamplesAndSaysWhereItStopped) {
+  const std::string dir = test::fresh_dir("transient_cli_fail");
+  const auto r = run_cli({"transient", his(), "--input", "bump", "--t-end", "2", "--max-steps", "200",
+                          "--json", dir + "/t.json", "--csv", dir + "/t.csv"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("the integration failed at t = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("max_steps = 200"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the state with the largest error is"), std::string::npos) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(test::slurp(dir + "/t.json"));
+  EXPECT_FALSE(j["complete"].get<bool>());
+  EXPECT_NE(j["failure"].get<std::string>().find("failed at t"), std::string::npos);
+  EXPECT_GT(j["time"].size(), 1u);
+  EXPECT_LT(j["time"].back().get<double>(), 2.0);
+}
+
+TEST(TransientCli, BadInputIsRefusedNamingTheFlagAndTheRule) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::string nl = source_path("netlists/examples/strut_accumulator_line.json");
+  const std::vector<Case> cases = {
+      {{"--input", "bump", "--t-end", "0"}, "--t-end: the end time is required"},
+      {{"--input", "bump", "--t-end", "-1"}, "--t-end: t_end = -1 violates 0 < t_end"},
+      {{"--input", "bump", "--t-end", "1", "--rtol", "0.5"}, "--rtol: rtol = 0.5 violates"},
+      {{"--input", "bump", "--t-end", "1", "--dt", "2"}, "--dt: dt_output = 2 violates"},
+      {{"--input", "bump", "--t-end", "1", "--max-order", "7"}, "--max-order: max_order = 7 violates"},
+      {{"--input", "bump:hieght=1", "--t-end", "1"}, "--input: 'bump:hieght=1': unknown key 'hieght'"},
+      {{"--input", "bump:height=12 bar", "--t-end", "1"}, "has the dimension of pressure, expected length"},
+      {{"--input", "bump:height=20", "--t-end", "1"}, "height = 20 violates -10 <= height <= 10"},
+      {{"--input", "bump:track=middle", "--t-end", "1"}, "track = 'middle' must be left, right or both"},
+      {{"--input", "hump:height=1", "--t-end", "1"}, "unknown road event 'hump'"},
+      {{"--input", "=step", "--t-end", "1"}, "expected a road event"},
+      {{"--input", "table:file=/nonexistent.csv", "--t-end", "1"}, "/nonexistent.csv"},
+      {{"--input", "src=step", "--t-end", "1"}, "the system has no netlist, so no sources"},
+      {{"--input", "bump", "--t-end", "1", "--outputs", "sws.s,nope"}, "--outputs: no output named 'nope'"},
+      {{"--input", "bump", "--t-end", "1", "--speed-kmh", "1e9"}, "--speed-kmh: speed_kmh = 1e+09 violates"},
+  };
+  const std::string q = source_path("netlists/systems/half_car.json");
+  for (const Case& c : cases) {
+    std::vector<std::string> args = {"transient",
+                                     c.message.find("no sources") != std::string::npos ? q : quarter()};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << c.message << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << "expected: " << c.message << "\ngot: " << r.err;
+  }
+  // A netlist: its sources need waveforms; a road event has no meaning there.
+  const auto none = run_cli({"transient", nl, "--t-end", "1"});
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find("nothing drives the transient"), std::string::npos) << none.err;
+  const auto road = run_cli({"transient", nl, "--t-end", "1", "--input", "bump"});
+  EXPECT_EQ(road.exit_code, 2);
+  EXPECT_NE(road.err.find("a netlist has no road"), std::string::npos) << road.err;
+  const auto wrong = run_cli({"transient", nl, "--t-end", "1", "--input", "nosuch=step"});
+  EXPECT_EQ(wrong.exit_code, 2);
+  EXPECT_NE(wrong.err.find("no component named 'nosuch'"), std::string::npos) << wrong.err;
+}
+
+TEST(TransientCli, ListOutputsNamesTheNetworkPressures) {
+  const auto r = run_cli({"transient", his(), "--list-outputs"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("roll_angle"), std::string::npos);
+  EXPECT_NE(r.out.find("pressure."), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(on request)"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hydronet
