@@ -29,35 +29,6 @@ bool is_system_file(const std::string& path) {
   return doc.is_object() && (doc.contains("vehicle") || doc.contains("bodies"));
 }
 
-// "bump:...", "pothole:...", "ramp:...", "table:file=..." are road events;
-// "NAME=WAVEFORM" drives the source NAME.
-TransientInputs parse_inputs(const std::vector<std::string>& specs, double speed_kmh) {
-  TransientInputs in;
-  in.speed_kmh = speed_kmh;
-  for (const auto& spec : specs) {
-    // KIND or KIND:... is a road event; NAME=... a source's waveform.
-    const auto sep = spec.find_first_of(":=");
-    if (sep == std::string::npos || spec[sep] == ':') {
-      const std::string head = spec.substr(0, sep);
-      if (head != "bump" && head != "pothole" && head != "ramp" && head != "table")
-        throw InputError::for_field("input", "'" + spec + "': unknown road event '" + head +
-                                                 "' (bump, pothole, ramp, table); a source's waveform is "
-                                                 "SOURCE=step|pulse|sine|table:...");
-      in.road.push_back(RoadEvent::parse(spec));
-      continue;
-    }
-    const auto eq = sep;
-    if (eq == 0)
-      throw InputError::for_field("input",
-                                  "'" + spec +
-                                      "': expected a road event (bump:..., pothole:..., ramp:..., "
-                                      "table:file=...) or SOURCE=WAVEFORM (step:..., pulse:..., sine:..., "
-                                      "table:file=...)");
-    in.sources.emplace_back(spec.substr(0, eq), Waveform::parse(spec.substr(eq + 1)));
-  }
-  return in;
-}
-
 struct Summary {
   double min, max, t_min, t_max, rms, last;
 };
@@ -134,7 +105,8 @@ int run(const TransientCliOptions& o) {
   opts.outputs = split_list(o.outputs);
   const bool table =
       !o.list_outputs && prepare_outputs({{"--json", o.json_out}, {"--csv", o.csv_out}}, o.quiet);
-  const TransientInputs inputs = parse_inputs(o.inputs, o.speed_kmh);
+  TransientInputs inputs = parse_transient_inputs(o.inputs);
+  inputs.speed_kmh = o.speed_kmh;
   if (!o.list_outputs && o.t_end == 0)
     throw InputError::for_field("t_end", "the end time is required (--t-end T, in s)");
   if (!o.list_outputs) check_transient_options(opts);

@@ -245,6 +245,75 @@ py::dict response(const System& sys, std::optional<double> speed_kmh, const std:
 }
 
 // ---------------------------------------------------------------------------
+// Transient
+
+TransientOptions transient_options(double t_end, double dt, double rtol,
+                                   const std::vector<std::string>& outputs, int max_order, long max_steps) {
+  TransientOptions o;
+  o.t_end = t_end;
+  o.dt_output = dt;
+  o.rtol = rtol;
+  o.outputs = outputs;
+  o.max_order = max_order;
+  o.max_steps = max_steps;
+  check_transient_options(o);
+  return o;
+}
+
+// The result as the CLI's --json has it, with NumPy arrays; a failed run
+// returns its samples with complete = False and 'failure' (the CLI's message).
+py::dict transient_dict(const TransientResult& r) {
+  py::dict out, series, units;
+  out["time"] = DArray(static_cast<py::ssize_t>(r.time.size()), r.time.data());
+  for (std::size_t i = 0; i < r.names.size(); ++i) {
+    series[py::str(r.names[i])] = DArray(static_cast<py::ssize_t>(r.values[i].size()), r.values[i].data());
+    units[py::str(r.names[i])] = r.units[i];
+  }
+  units["time"] = "s";
+  out["outputs"] = series;
+  out["units"] = units;
+  out["complete"] = r.complete;
+  if (!r.complete) out["failure"] = r.failure;
+  out["steps"] = r.steps;
+  return out;
+}
+
+py::dict transient_system(const System& sys_in, const std::vector<std::string>& inputs, double t_end,
+                          double dt, double rtol, const std::optional<std::vector<std::string>>& outputs,
+                          int max_order, long max_steps, std::optional<double> speed_kmh, int segments) {
+  System sys = sys_in;
+  if (segments > 0) sys.set_lumped_segments(segments);
+  TransientInputs in = parse_transient_inputs(inputs);
+  in.speed_kmh = speed_kmh.value_or(0.0);
+  const TransientOptions o =
+      transient_options(t_end, dt, rtol, outputs.value_or(std::vector<std::string>{}), max_order, max_steps);
+  TransientResult r;
+  {
+    py::gil_scoped_release release;
+    const SystemModel model = sys.build(default_registry());
+    solve_all(sys.file(), [&] { r = transient(model, in, o); });
+  }
+  return transient_dict(r);
+}
+
+py::dict transient_netlist(const Netlist& nl, const std::vector<std::string>& inputs, double t_end, double dt,
+                           double rtol, const std::optional<std::vector<std::string>>& outputs, int max_order,
+                           long max_steps, int segments) {
+  const TransientInputs in = parse_transient_inputs(inputs);
+  const TransientOptions o =
+      transient_options(t_end, dt, rtol, outputs.value_or(std::vector<std::string>{}), max_order, max_steps);
+  TransientResult r;
+  {
+    py::gil_scoped_release release;
+    BuildOptions b;
+    b.distributed_as_lumped_segments = segments > 0 ? segments : 4;
+    const Network net = nl.build(default_registry(), b);
+    solve_all(nl.file(), [&] { r = transient(net, in, o); });
+  }
+  return transient_dict(r);
+}
+
+// ---------------------------------------------------------------------------
 // Sweeps
 
 // vary: {name: "START:STOP:COUNT[:log]" | [v1, v2, ...]}, in the dict's order
@@ -461,6 +530,17 @@ PYBIND11_MODULE(_hydronet, m) {
         py::arg("band_max_hz") = 80.0, py::arg("tolerance") = 1e-3,
         "Random-road response: a dict with 'rms' (keys of `hydronet response --json`), 'static_load' [N], "
         "'psd_frequencies_hz' and 'psd' (one-sided PSDs, NumPy arrays), 'grid_points', 'converged'.");
+  m.def(
+      "transient", &transient_system, py::arg("system"), py::arg("inputs"), py::arg("t_end"),
+      py::arg("dt") = 0.0, py::arg("rtol") = 1e-6, py::arg("outputs") = py::none(), py::arg("max_order") = 2,
+      py::arg("max_steps") = 10000000L, py::arg("speed_kmh") = py::none(), py::arg("segments") = 0,
+      "Time-domain response (IDA) to road events, e.g. inputs=['bump:height=50 mm,track=left']: a dict with "
+      "'time' [s], 'outputs' (NumPy arrays), 'units', 'complete', 'steps' and, when the integration failed, "
+      "'failure' (the samples up to it are kept). docs/transient.md.");
+  m.def("transient", &transient_netlist, py::arg("netlist"), py::arg("inputs"), py::arg("t_end"),
+        py::arg("dt") = 0.0, py::arg("rtol") = 1e-6, py::arg("outputs") = py::none(),
+        py::arg("max_order") = 2, py::arg("max_steps") = 10000000L, py::arg("segments") = 0,
+        "Time-domain response of a netlist to its sources' waveforms, e.g. inputs=['src=step:t0=1 ms'].");
   m.def("_sweep", &sweep, py::arg("system"), py::arg("vary"), py::arg("metrics"), py::arg("jobs"),
         py::arg("sets"), py::arg("speed_kmh"), py::arg("road"), py::arg("coherence"), py::arg("checkpoint"),
         py::arg("resume"));

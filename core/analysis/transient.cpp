@@ -655,6 +655,34 @@ LinearDae network_dae(const Network& net, const TransientInputs& in, std::vector
 
 }  // namespace
 
+// "bump:...", "pothole:...", "ramp:...", "table:file=..." are road events;
+// "NAME=WAVEFORM" drives the source NAME.
+TransientInputs parse_transient_inputs(const std::vector<std::string>& specs) {
+  TransientInputs in;
+  for (const auto& spec : specs) {
+    // KIND or KIND:... is a road event; NAME=... a source's waveform.
+    const auto sep = spec.find_first_of(":=");
+    if (sep == std::string::npos || spec[sep] == ':') {
+      const std::string head = spec.substr(0, sep);
+      if (head != "bump" && head != "pothole" && head != "ramp" && head != "table")
+        throw InputError::for_field("input", "'" + spec + "': unknown road event '" + head +
+                                                 "' (bump, pothole, ramp, table); a source's waveform is "
+                                                 "SOURCE=step|pulse|sine|table:...");
+      in.road.push_back(RoadEvent::parse(spec));
+      continue;
+    }
+    const auto eq = sep;
+    if (eq == 0)
+      throw InputError::for_field("input",
+                                  "'" + spec +
+                                      "': expected a road event (bump:..., pothole:..., ramp:..., "
+                                      "table:file=...) or SOURCE=WAVEFORM (step:..., pulse:..., sine:..., "
+                                      "table:file=...)");
+    in.sources.emplace_back(spec.substr(0, eq), Waveform::parse(spec.substr(eq + 1)));
+  }
+  return in;
+}
+
 void check_transient_options(const TransientOptions& o) {
   if (!(o.t_end > 0 && o.t_end <= 1e6))
     throw InputError::for_field("t_end",

@@ -59,6 +59,11 @@ struct TransientInputs {
   double speed_kmh = 0;                                   // 0: the system's operating point
 };
 
+// The inputs as the CLI and Python give them: "bump:...", "pothole:...",
+// "ramp:...", "table:file=..." (KIND or KIND:... is a road event) and
+// "SOURCE=WAVEFORM" (a netlist source's waveform). InputError::for_field("input").
+TransientInputs parse_transient_inputs(const std::vector<std::string>& specs);
+
 struct TransientResult {
   std::vector<double> time;  // [s]
   std::vector<std::string> names, units;

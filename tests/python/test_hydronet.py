@@ -179,6 +179,34 @@ def test_response_matches_cli(tmp_path):
     assert psd.shape == r["psd_frequencies_hz"].shape and np.all(psd >= 0)
 
 
+def test_transient_bit_for_bit_with_cli(tmp_path):
+    sys_ = hydronet.System.load(HALF_CAR_HIS)
+    inputs = ["bump:height=30 mm,length=0.4,start=1,track=left"]
+    r = hydronet.transient(sys_, inputs, 1.0, dt=0.01, outputs=["roll_angle", "sws.l", "sws.r"])
+    ref = cli_json(tmp_path, "transient", HALF_CAR_HIS, "--input", inputs[0], "--t-end", "1", "--dt", "0.01",
+                   "--outputs", "roll_angle,sws.l,sws.r")
+    assert r["complete"] and ref["complete"]
+    assert same_bits(r["time"], np.asarray(ref["time"], dtype=float))
+    for name in ("roll_angle", "sws.l", "sws.r"):
+        assert same_bits(r["outputs"][name], np.asarray(ref["outputs"][name], dtype=float))
+        assert r["units"][name] == ref["units"][name]
+    assert np.max(np.abs(r["outputs"]["sws.l"])) > 1e-3
+
+
+def test_transient_failure_keeps_samples_and_bad_input_raises():
+    sys_ = hydronet.System.load(TRUCK_HIS)
+    r = hydronet.transient(sys_, ["bump"], 2.0, max_steps=200)
+    assert not r["complete"] and "failed at t" in r["failure"]
+    assert 1 < len(r["time"]) and r["time"][-1] < 2.0
+    with pytest.raises(hydronet.InputError, match="unknown key 'hieght'"):
+        hydronet.transient(sys_, ["bump:hieght=1"], 1.0)
+    with pytest.raises(hydronet.InputError, match="t_end = -1 violates"):
+        hydronet.transient(sys_, ["bump"], -1.0)
+    nl = hydronet.Netlist.load(EXAMPLE)
+    with pytest.raises(hydronet.InputError, match="nothing drives the transient"):
+        hydronet.transient(nl, [], 1.0)
+
+
 def test_system_set_moves_results():
     a = hydronet.System.load(TRUCK_HIS)
     b = hydronet.System.load(TRUCK_HIS)

@@ -20,55 +20,20 @@
 #include <hydronet/analysis/transient.hpp>
 
 #include "support/test_support.hpp"
+#include "transient/rlc_network.hpp"
 
 namespace hydronet {
 namespace {
 
-constexpr double kBeta = 1073741824.0;  // 2^30 Pa: V / beta is exact, so C matches the deck bit for bit
-
-struct Element {
-  char kind;  // R, L, C
-  std::string a, b;
-  double value;
-};
-
 TEST(TransientNgspice, PulseIntoRlcNetworkAgreesWithNgspiceTran) {
-  // A branched RLC network: two inertive branches, leaks to tank, five compliances.
-  const std::vector<Element> elements = {
-      {'R', "n1", "n2", 1.0e9},  {'L', "n2", "n3", 1.5e7},  {'R', "n3", "n4", 2.0e9},
-      {'L', "n4", "n5", 4.0e6},  {'R', "n5", "0", 6.0e9},   {'R', "n3", "n6", 3.0e8},
-      {'L', "n6", "n7", 2.5e7},  {'R', "n7", "0", 9.0e9},   {'C', "n1", "0", 4.0e-13},
-      {'C', "n3", "0", 9.0e-13}, {'C', "n5", "0", 2.0e-13}, {'C', "n7", "0", 6.0e-13},
-      {'C', "n4", "0", 1.0e-13}};
+  const std::vector<test::Element> elements = test::rlc_elements();
   const double q = 1e-4;                                                  // m^3 s^-1
   const double td = 1e-3, tr = 1e-3, tf = 2e-3, pw = 5e-3, t_end = 0.05;  // s
-
-  std::ostringstream nl, deck;
-  nl << "{\"fluid\": {\"density\": 870, \"kinematic_viscosity\": 3.2e-5, \"bulk_modulus\": "
-     << test::num(kBeta) << "}, \"components\": [\n"
-     << "{\"name\": \"src\", \"type\": \"FlowSource\", \"ports\": {\"a\": \"tank\", \"b\": \"n1\"}, "
-        "\"params\": "
-        "{\"flow\": "
-     << test::num(q) << "}}";
+  std::ostringstream deck;
   deck << "hydronet transient oracle\n";
-  int k = 0;
-  for (const Element& e : elements) {
-    ++k;
-    const std::string a = e.a == "0" ? "tank" : e.a, b = e.b == "0" ? "tank" : e.b;
-    nl << ",\n{\"name\": \"" << e.kind << k << "\", ";
-    if (e.kind == 'R')
-      nl << "\"type\": \"Valve\", \"ports\": {\"a\": \"" << a << "\", \"b\": \"" << b
-         << "\"}, \"params\": {\"loss_coefficient\": " << test::num(e.value) << "}}";
-    else if (e.kind == 'L')
-      nl << "\"type\": \"Inertance\", \"ports\": {\"a\": \"" << a << "\", \"b\": \"" << b
-         << "\"}, \"params\": {\"inertance\": " << test::num(e.value) << "}}";
-    else
-      nl << "\"type\": \"Volume\", \"ports\": {\"a\": \"" << a
-         << "\"}, \"params\": {\"volume\": " << test::num(e.value * kBeta)
-         << ", \"bulk_modulus\": " << test::num(kBeta) << "}}";
-    deck << e.kind << k << " " << e.a << " " << e.b << " " << test::num(e.value) << "\n";
-  }
-  nl << "]}\n";
+  for (std::size_t i = 0; i < elements.size(); ++i)
+    deck << test::element_name(elements, i) << " " << elements[i].a << " " << elements[i].b << " "
+         << test::num(elements[i].value) << "\n";
   const std::string dir = test::fresh_dir("transient_ngspice");
   const std::string data = dir + "/tran.txt";
   // PULSE(V1 V2 TD TR TF PW PER): current from node 0 through the source into n1.
@@ -99,7 +64,7 @@ TEST(TransientNgspice, PulseIntoRlcNetworkAgreesWithNgspiceTran) {
   }
   ASSERT_GT(st.size(), 1000u);
 
-  const Network net = test::build_text(nl.str());
+  const Network net = test::build_text(test::rlc_netlist(elements, q));
   TransientInputs in;
   in.sources.emplace_back("src", Waveform::parse("pulse:t0=1e-3,rise=1e-3,width=5e-3,fall=2e-3"));
   TransientOptions opt;
