@@ -4,7 +4,12 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <random>
 #include <sstream>
+
+#include <unsupported/Eigen/FFT>
+
+#include <hydronet/analysis/road.hpp>
 
 #include <hydronet/base/constants.hpp>
 #include <hydronet/base/diagnostics.hpp>
@@ -168,8 +173,26 @@ RoadEvent RoadEvent::parse(const std::string& spec) {
       if (std::fabs(e.left_.back()) > kMaxRoadHeight || std::fabs(e.right_.back()) > kMaxRoadHeight)
         fail(spec, "a height beyond +-" + format_number(kMaxRoadHeight) + " m at s = " + format_number(r[0]));
     }
+  } else if (kind == "random") {
+    e.kind_ = Kind::Random;
+    for (const char* key : {"road", "coherence"}) {
+      auto it = kv.find(key);
+      if (it == kv.end()) continue;
+      (std::string(key) == "road" ? e.road_ : e.coherence_) = it->second;
+      kv.erase(it);
+    }
+    RoadSpectrum::parse(e.road_);   // the road's own message when it is not one
+    parse_coherence(e.coherence_);  // likewise
+    e.seed_ = static_cast<unsigned long long>(number(spec, kv, "seed", "1", 1, 0, 1e15));
+    e.f_min_ = number(spec, kv, "f_min", "Hz", 0.5, 1e-3, 1e4);
+    e.f_max_ = number(spec, kv, "f_max", "Hz", 80.0, 1e-3, 1e4);
+    e.period_ = number(spec, kv, "period", "s", 100.0, 1.0, 1e5);
+    e.fade_ = number(spec, kv, "fade", "s", 1.0, 0.0, 1e5);
+    if (!(e.f_max_ > e.f_min_)) fail(spec, "f_max must be above f_min");
+    if (e.f_max_ - e.f_min_ < 2.0 / e.period_)
+      fail(spec, "the band holds fewer than two harmonics of 1/period: widen it or lengthen the period");
   } else {
-    fail(spec, "unknown road event '" + kind + "' (bump, pothole, ramp, table)");
+    fail(spec, "unknown road event '" + kind + "' (bump, pothole, ramp, table, random)");
   }
   if (auto it = kv.find("track"); it != kv.end()) {
     if (it->second == "left")
@@ -182,13 +205,101 @@ RoadEvent RoadEvent::parse(const std::string& spec) {
       fail(spec, "track = '" + it->second + "' must be left, right or both");
     kv.erase(it);
   }
-  no_leftovers(spec, kv, e.kind_ == Kind::Table ? "file, track" : "height|depth, length, start, track");
+  no_leftovers(spec, kv,
+               e.kind_ == Kind::Table    ? "file, track"
+               : e.kind_ == Kind::Random ? "road, coherence, seed, f_min, f_max, period, fade, track"
+                                         : "height|depth, length, start, track");
   return e;
+}
+
+void RoadEvent::realise(double speed, double track_separation) {
+  if (kind_ != Kind::Random) return;
+  auto r = std::make_shared<RoadRealisation>();
+  const RoadSpectrum road = RoadSpectrum::parse(road_);
+  const Coherence coherence = parse_coherence(coherence_);
+  r->length = speed * period_;
+  r->fade = speed * fade_;
+  const double dn = 1.0 / r->length;
+  // At least 20 grid points per shortest wavelength, a power of two for the FFT.
+  const double needed = 20.0 * f_max_ * period_;
+  if (needed > double(1 << 24))
+    fail(spec_, "the realisation would need " + format_number(needed) +
+                    " grid points (20 per shortest wavelength over the period): lower f_max or the period");
+  std::size_t m = 1024;
+  while (static_cast<double>(m) < needed) m *= 2;
+  r->ds = r->length / static_cast<double>(m);
+  const auto k_min = static_cast<std::size_t>(std::ceil(f_min_ * period_));
+  const auto k_max = static_cast<std::size_t>(std::floor(f_max_ * period_));
+  std::mt19937_64 gen(seed_);
+  auto phase = [&] { return two_pi * static_cast<double>(gen() >> 11) * 0x1.0p-53; };
+  std::vector<std::complex<double>> spec_h[2], spec_d[2];
+  for (int t = 0; t < 2; ++t) {
+    spec_h[t].assign(m, 0.0);
+    spec_d[t].assign(m, 0.0);
+  }
+  for (std::size_t k = k_min; k <= k_max; ++k) {
+    const double n = static_cast<double>(k) * dn;
+    const double amp = std::sqrt(2.0 * road.spatial_psd(n) * dn);
+    const double gamma = coherence == Coherence::Full ? 1.0
+                         : coherence == Coherence::None
+                             ? 0.0
+                             : isotropic_coherence(n, track_separation, road.waviness());
+    const double phi = phase(), psi = phase();  // both drawn for every k: one seed, one road
+    const std::complex<double> left = std::polar(amp, phi);
+    const std::complex<double> right =
+        amp *
+        (gamma * std::polar(1.0, phi) + std::sqrt(std::max(0.0, 1 - gamma * gamma)) * std::polar(1.0, psi));
+    r->n.push_back(n);
+    r->c[0].push_back(left);
+    r->c[1].push_back(right);
+    for (int t = 0; t < 2; ++t) {
+      const std::complex<double> c = t == 0 ? left : right;
+      spec_h[t][k % m] += c;
+      spec_d[t][k % m] += c * std::complex<double>(0, two_pi * n);  // d/ds
+    }
+  }
+  Eigen::FFT<double> fft;
+  fft.SetFlag(Eigen::FFT<double>::Unscaled);  // h_j = sum_k c_k e^(+j 2 pi k j / m)
+  std::vector<std::complex<double>> out;
+  for (int t = 0; t < 2; ++t) {
+    fft.inv(out, spec_h[t]);
+    r->height[t].resize(m);
+    for (std::size_t j = 0; j < m; ++j) r->height[t][j] = out[j].real();
+    fft.inv(out, spec_d[t]);
+    r->slope[t].resize(m);
+    for (std::size_t j = 0; j < m; ++j) r->slope[t][j] = out[j].real();
+  }
+  realised_ = std::move(r);
 }
 
 double RoadEvent::height(double s, int track, double* slope) const {
   *slope = 0;
   if (!on_track(track)) return 0;
+  if (kind_ == Kind::Random) {
+    if (!realised_ || s <= 0) return 0;
+    const RoadRealisation& r = *realised_;
+    // Cubic Hermite on the periodic grid, then the fade-in (raised cosine).
+    const double u = std::fmod(s, r.length) / r.ds;
+    const auto m = r.height[track].size();
+    const auto j = static_cast<std::size_t>(u) % m, j1 = (j + 1) % m;
+    const double x = u - std::floor(u), h = r.ds;
+    const double x2 = x * x, x3 = x2 * x;
+    const double h00 = 2 * x3 - 3 * x2 + 1, h10 = x3 - 2 * x2 + x, h01 = -2 * x3 + 3 * x2, h11 = x3 - x2;
+    const auto& y = r.height[track];
+    const auto& d = r.slope[track];
+    double v = h00 * y[j] + h10 * h * d[j] + h01 * y[j1] + h11 * h * d[j1];
+    double dv = ((6 * x2 - 6 * x) * y[j] + (3 * x2 - 4 * x + 1) * h * d[j] + (-6 * x2 + 6 * x) * y[j1] +
+                 (3 * x2 - 2 * x) * h * d[j1]) /
+                h;
+    if (s < r.fade) {
+      const double w = 0.5 * (1 - std::cos(pi * s / r.fade)),
+                   dw = 0.5 * pi / r.fade * std::sin(pi * s / r.fade);
+      dv = dv * w + v * dw;
+      v *= w;
+    }
+    *slope = dv;
+    return v;
+  }
   if (kind_ == Kind::Table) return interpolate(s_, track == 0 ? left_ : right_, s, slope);
   const double xi = (s - start_) / length_;
   if (xi <= 0) return 0;
@@ -205,6 +316,7 @@ double RoadEvent::height(double s, int track, double* slope) const {
 
 std::vector<double> RoadEvent::breakpoints() const {
   if (kind_ == Kind::Table) return s_;
+  if (kind_ == Kind::Random) return {};  // smooth: C1 everywhere (Hermite, raised-cosine fade)
   return {start_, start_ + length_};
 }
 

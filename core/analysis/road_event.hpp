@@ -23,20 +23,36 @@
 //   table  file=FILE: CSV rows "t_s,value", linear between rows, held outside
 #pragma once
 
+#include <complex>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace hydronet {
 
+// A random road realised for one run (RoadEvent::realise).
+struct RoadRealisation {
+  double ds = 0, length = 0, fade = 0;      // grid spacing, period and fade-in length [m]
+  std::vector<double> height[2], slope[2];  // per track, on the grid over one period
+  // The series: spatial frequencies [cycle/m] and complex amplitudes per track [m].
+  std::vector<double> n;
+  std::vector<std::complex<double>> c[2];
+};
+
 class RoadEvent {
  public:
-  enum class Kind { Bump, Pothole, Ramp, Table };
+  enum class Kind { Bump, Pothole, Ramp, Table, Random };
   enum class Track { Both, Left, Right };
   // Throws InputError::for_field("input", ...) naming the key and the rule.
   static RoadEvent parse(const std::string& spec);
   static RoadEvent bump(double height, double length, double start, Track track = Track::Both);
   // Height [m] and slope dh/ds [1] on track (0 left, 1 right).
   double height(double s, int track, double* slope) const;
+  // A random road's realisation at speed [m s^-1], for tracks `track_separation`
+  // [m] apart (the frequency domain's B); nothing for the other kinds.
+  // Throws InputError::for_field("input") when the grid would be too large.
+  void realise(double speed, double track_separation);
+  const RoadRealisation* realisation() const { return realised_.get(); }
   // Distances where the profile's slope or curvature jumps.
   std::vector<double> breakpoints() const;
   bool on_track(int track) const {
@@ -51,6 +67,10 @@ class RoadEvent {
   Track track_ = Track::Both;
   double height_ = 0.05, length_ = 0.5, start_ = 5.0;
   std::vector<double> s_, left_, right_;  // table rows
+  std::string road_ = "gravel", coherence_ = "isotropic";
+  unsigned long long seed_ = 1;
+  double f_min_ = 0.5, f_max_ = 80.0, period_ = 100.0, fade_ = 1.0;
+  std::shared_ptr<const RoadRealisation> realised_;
 };
 
 class Waveform {

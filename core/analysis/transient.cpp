@@ -553,6 +553,17 @@ LinearDae system_dae(const SystemModel& sys, const TransientInputs& in, std::vec
   const double speed = kmh / 3.6;
   double x_lead = -std::numeric_limits<double>::infinity();
   for (const auto& r : v.road_inputs) x_lead = std::max(x_lead, r.x);
+  // Random roads are realised once for the run: at its speed, for the track
+  // separation the frequency domain uses (mean y of the left inputs minus mean
+  // y of the right ones, road.hpp).
+  std::vector<RoadEvent> road = in.road;
+  {
+    double yl = 0, yr = 0;
+    int nl = 0, nr = 0;
+    for (const auto& r : v.road_inputs) (r.y >= 0 ? (yl += r.y, ++nl) : (yr += r.y, ++nr));
+    const double b = nl > 0 && nr > 0 ? yl / nl - yr / nr : 0.0;
+    for (auto& e : road) e.realise(speed, b);
+  }
   const std::size_t first_road_input = dae.inputs.size();
   for (std::size_t k = 0; k < v.road_inputs.size(); ++k) {
     InputColumn col;
@@ -566,7 +577,7 @@ LinearDae system_dae(const SystemModel& sys, const TransientInputs& in, std::vec
     const int track = v.road_inputs[k].y >= 0 ? 0 : 1;
     const double lag = x_lead - v.road_inputs[k].x;
     std::vector<RoadEvent> events;
-    for (const auto& e : in.road)
+    for (const auto& e : road)
       if (e.on_track(track)) events.push_back(e);
     for (const auto& e : events)
       for (double s : e.breakpoints()) dae.breakpoints.push_back((s + lag) / speed);
@@ -664,10 +675,11 @@ TransientInputs parse_transient_inputs(const std::vector<std::string>& specs) {
     const auto sep = spec.find_first_of(":=");
     if (sep == std::string::npos || spec[sep] == ':') {
       const std::string head = spec.substr(0, sep);
-      if (head != "bump" && head != "pothole" && head != "ramp" && head != "table")
-        throw InputError::for_field("input", "'" + spec + "': unknown road event '" + head +
-                                                 "' (bump, pothole, ramp, table); a source's waveform is "
-                                                 "SOURCE=step|pulse|sine|table:...");
+      if (head != "bump" && head != "pothole" && head != "ramp" && head != "table" && head != "random")
+        throw InputError::for_field("input",
+                                    "'" + spec + "': unknown road event '" + head +
+                                        "' (bump, pothole, ramp, table, random); a source's waveform is "
+                                        "SOURCE=step|pulse|sine|table:...");
       in.road.push_back(RoadEvent::parse(spec));
       continue;
     }
