@@ -1,6 +1,8 @@
 // hydronet draw NETLIST|SYSTEM: the circuit diagram (the library's
-// netlist_diagram / system_diagram) as Graphviz DOT, or rendered to SVG or PNG
-// by Graphviz's `dot` (run without a shell).
+// netlist_diagram / system_diagram) rendered to SVG (the default) or PNG by
+// Graphviz's `dot` (run without a shell), or as the DOT text itself. Without
+// -o it goes to <file stem>.<format> in the current directory; without
+// Graphviz and without a format asked for, the DOT text is written instead.
 #include <unistd.h>
 
 #include <cstdio>
@@ -70,12 +72,23 @@ std::string render(const std::string& dot_text, const std::string& format) {
   return read_text_file(out, "rendered diagram");
 }
 
+// The format asked for: --format, else the extension of -o (.svg, .png,
+// .dot, .gv); "" when neither says.
+std::string requested_format(const DrawOptions& o) {
+  if (!o.format.empty()) return o.format;
+  const std::string ext = std::filesystem::path(o.output).extension().string();
+  if (ext == ".svg" || ext == ".png") return ext.substr(1);
+  if (ext == ".dot" || ext == ".gv") return "dot";
+  return "";
+}
+
 int run(const DrawOptions& o) {
-  std::string format = o.format;
-  if (format.empty()) {  // from the output's extension
-    const std::string ext = std::filesystem::path(o.output).extension().string();
-    format = ext == ".svg" ? "svg" : ext == ".png" ? "png" : "dot";
-  }
+  std::string format = requested_format(o);
+  const bool fallback = format.empty() && find_dot().empty();  // SVG wanted, no Graphviz: DOT
+  if (format.empty()) format = fallback ? "dot" : "svg";
+  // Without -o: <file stem>.<format> in the current directory.
+  const std::string output =
+      o.output.empty() ? std::filesystem::path(o.file).stem().string() + "." + format : o.output;
   // A system (or vehicle) file names its vehicle (or has bodies); anything else is read as a netlist.
   const nlohmann::json doc = read_json_file(o.file);
   const bool system = doc.is_object() && (doc.contains("vehicle") || doc.contains("bodies"));
@@ -83,7 +96,22 @@ int run(const DrawOptions& o) {
                                    ? system_diagram(load_system(o.file, o.sets), default_registry())
                                    : netlist_diagram(load_with_overrides(o.file, o.sets), default_registry());
   const std::string text = format == "dot" ? dot_text : render(dot_text, format);
-  write_outputs({{o.output.empty() ? "-" : o.output, text}});
+  write_outputs({{output, text}});
+  const std::string where = output == "-" ? "standard output" : escape_text(output);
+  if (fallback) {
+    const std::string svg = std::filesystem::path(output).replace_extension(".svg").string();
+    const std::string how =
+        output == "-" ? "" : "; render it with: dot -Tsvg -o " + escape_text(svg) + " " + where;
+    std::fprintf(
+        stderr,
+        "hydronet: note: Graphviz's 'dot' was not found on PATH (install graphviz or set HYDRONET_DOT): "
+        "wrote the diagram as DOT to %s instead of SVG%s\n",
+        where.c_str(), how.c_str());
+  } else if (o.output.empty()) {
+    std::fprintf(stderr,
+                 "hydronet: note: wrote the diagram to %s (-o FILE to choose, -o - for standard output)\n",
+                 where.c_str());
+  }
   return 0;
 }
 
@@ -93,8 +121,11 @@ void add_draw_command(CLI::App& app, CommandSet& commands) {
   auto o = std::make_shared<DrawOptions>();
   CLI::App* cmd = app.add_subcommand("draw", "Draw the circuit diagram of a netlist or system (Graphviz)");
   cmd->add_option("FILE", o->file, "Netlist or system JSON file")->required();
-  cmd->add_option("-o,--output", o->output, "Write the diagram to FILE (default: standard output; - too)");
-  cmd->add_option("--format", o->format, "dot | svg | png (default: from the -o extension, else dot)")
+  cmd->add_option("-o,--output", o->output,
+                  "Write the diagram to FILE, - for standard output (default: <FILE stem>.<format> in the "
+                  "current directory)");
+  cmd->add_option("--format", o->format,
+                  "svg | png | dot (default: from the -o extension, else svg; dot when Graphviz is missing)")
       ->check(CLI::IsMember({"dot", "svg", "png"}));
   add_set_option(cmd, o->sets);
   commands.add(cmd, [o] { return run(*o); });

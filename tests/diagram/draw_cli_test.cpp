@@ -1,7 +1,10 @@
-// hydronet draw: DOT on standard output, SVG/PNG through Graphviz's dot (when
-// installed), bad input and a missing or failing dot refused with exit 2 and
-// nothing written.
+// hydronet draw: SVG by default (<file stem>.svg in the current directory),
+// PNG through Graphviz's dot too, DOT text with --format dot or without
+// Graphviz; `-o -` is standard output; bad input and a missing or failing dot
+// for a format asked for refused with exit 2 and nothing written.
 #include <gtest/gtest.h>
+
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -45,8 +48,18 @@ class ScopedEnv {
   bool had_ = false;
 };
 
+// Runs the test's hydronet in `dir` (a fresh directory), restored after.
+class ScopedCwd {
+ public:
+  explicit ScopedCwd(const std::string& dir) : old_(fs::current_path()) { fs::current_path(dir); }
+  ~ScopedCwd() { fs::current_path(old_); }
+
+ private:
+  fs::path old_;
+};
+
 TEST(DrawCli, WritesDotToStandardOutput) {
-  const CliResult r = run_cli({"draw", source_path(kTriAxle)});
+  const CliResult r = run_cli({"draw", source_path(kTriAxle), "--format", "dot", "-o", "-"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const DotGraph g = parse_dot(r.out);
   ASSERT_TRUE(g.ok) << g.error;
@@ -55,7 +68,8 @@ TEST(DrawCli, WritesDotToStandardOutput) {
 }
 
 TEST(DrawCli, SystemFileAddsTheVehicleStruts) {
-  const CliResult r = run_cli({"draw", source_path("netlists/systems/tri_axle_his.json"), "--format", "dot"});
+  const CliResult r =
+      run_cli({"draw", source_path("netlists/systems/tri_axle_his.json"), "--format", "dot", "-o", "-"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const DotGraph g = parse_dot(r.out);
   ASSERT_TRUE(g.ok) << g.error;
@@ -64,7 +78,8 @@ TEST(DrawCli, SystemFileAddsTheVehicleStruts) {
 }
 
 TEST(DrawCli, SetChangesTheLabel) {
-  const CliResult r = run_cli({"draw", source_path(kTriAxle), "--set", "D_main=0.025"});
+  const CliResult r =
+      run_cli({"draw", source_path(kTriAxle), "--set", "D_main=0.025", "-o", "-", "--format", "dot"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const DotGraph g = parse_dot(r.out);
   ASSERT_TRUE(g.ok) << g.error;
@@ -87,8 +102,8 @@ TEST(DrawCli, RendersTheTriAxleToSvgWithBothCircuits) {
 
 TEST(DrawCli, RendersPngToStandardOutput) {
   if (!graphviz_installed()) GTEST_SKIP() << "Graphviz's dot is not installed";
-  const CliResult r =
-      run_cli({"draw", source_path("netlists/examples/strut_accumulator_line.json"), "--format", "png"});
+  const CliResult r = run_cli(
+      {"draw", source_path("netlists/examples/strut_accumulator_line.json"), "--format", "png", "-o", "-"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 }
@@ -104,6 +119,55 @@ TEST(DrawCli, HostileNamesRenderThroughDot) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // The name as written, XML-escaped by dot.
   EXPECT_TRUE(has(slurp(out), "Volume q&quot;u\\o\\N}{;&#45;&gt;&amp;amp;&lt;b&gt;")) << slurp(out);
+}
+
+// The "done when": `hydronet draw CIRCUIT` alone gives an SVG of both circuits.
+TEST(DrawCli, DefaultIsAnSvgInTheCurrentDirectory) {
+  if (!graphviz_installed()) GTEST_SKIP() << "Graphviz's dot is not installed";
+  const std::string dir = fresh_dir("draw_default");
+  CliResult r;
+  {
+    const ScopedCwd cwd(dir);
+    r = run_cli({"draw", source_path(kTriAxle)});
+  }
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_TRUE(has(r.err, "hydronet: note: wrote the diagram to roll_resistant_tri_axle.svg")) << r.err;
+  const std::string svg = slurp(dir + "/roll_resistant_tri_axle.svg");
+  EXPECT_TRUE(has(svg, "</svg>")) << svg.substr(0, 80);
+  EXPECT_TRUE(has(svg, "I (his_circuit)"));
+  EXPECT_TRUE(has(svg, "II (his_circuit)"));
+  // The same picture as asking for it by name.
+  const std::string named = dir + "/named.svg";
+  ASSERT_EQ(run_cli({"draw", source_path(kTriAxle), "-o", named}).exit_code, 0);
+  EXPECT_EQ(slurp(named), svg);
+}
+
+TEST(DrawCli, StandardOutputDefaultsToSvg) {
+  if (!graphviz_installed()) GTEST_SKIP() << "Graphviz's dot is not installed";
+  const CliResult r = run_cli({"draw", source_path(kTriAxle), "-o", "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "</svg>"));
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+TEST(DrawCli, WithoutGraphvizTheDefaultIsDotWithANote) {
+  const ScopedEnv dot("HYDRONET_DOT", "");
+  const ScopedEnv path("PATH", fresh_dir("draw_no_graphviz_path"));
+  const std::string dir = fresh_dir("draw_no_graphviz");
+  CliResult r;
+  {
+    const ScopedCwd cwd(dir);
+    r = run_cli({"draw", source_path(kTriAxle)});
+  }
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has(r.err, "hydronet: note: Graphviz's 'dot' was not found on PATH")) << r.err;
+  EXPECT_TRUE(has(r.err, "wrote the diagram as DOT to roll_resistant_tri_axle.dot instead of SVG")) << r.err;
+  EXPECT_TRUE(has(r.err, "dot -Tsvg -o roll_resistant_tri_axle.svg roll_resistant_tri_axle.dot")) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/roll_resistant_tri_axle.svg"));
+  const DotGraph g = parse_dot(slurp(dir + "/roll_resistant_tri_axle.dot"));
+  ASSERT_TRUE(g.ok) << g.error;
+  EXPECT_EQ(g.clusters.size(), 2u);
 }
 
 TEST(DrawCli, MissingFileIsExit2) {

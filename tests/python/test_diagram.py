@@ -14,7 +14,9 @@ TRUCK_HIS = os.path.join(ROOT, "netlists/systems/tri_axle_his.json")
 
 
 def cli_draw(*args):
-    return subprocess.run([CLI, "draw", *args], capture_output=True, text=True, check=True).stdout
+    """The DOT text on standard output (the default is an SVG file)."""
+    return subprocess.run([CLI, "draw", *args, "--format", "dot", "-o", "-"], capture_output=True, text=True,
+                          check=True).stdout
 
 
 def test_netlist_to_dot_is_the_cli_output():
