@@ -20,21 +20,21 @@ struct FrfOptions {
   bool quiet = false;
 };
 
+// "m s^-2" -> "m s^-2 m^-1": the output per metre of road input (as in the JSON).
+std::string per_metre(const std::string& unit) {
+  return unit.empty() || unit == "1" ? "m^-1" : unit + " m^-1";
+}
+
 void print_table(const FrfResult& r, const std::string& system) {
   std::printf("# frequency response of %s per metre of road input\n", system.c_str());
-  std::printf("%12s %-34s %-6s %16s %10s  %s\n", "f [Hz]", "output", "road", "|H|", "arg [deg]", "unit/m");
+  std::printf("%12s %-34s %-6s %16s %10s  %s\n", "f [Hz]", "output", "road", "|H|", "arg [deg]", "unit");
   for (std::size_t k = 0; k < r.frequencies_hz.size(); ++k)
     for (std::size_t o = 0; o < r.outputs.size(); ++o)
       for (std::size_t i = 0; i < r.roads.size(); ++i) {
         const cplx h = r.response[k][o][r.road_index[i]];
         std::printf("%12.6g %-34s %-6s %16.8e %10.4f  %s\n", r.frequencies_hz[k], r.outputs[o].name.c_str(),
-                    r.roads[i].c_str(), std::abs(h), phase_deg(h), r.outputs[o].unit.c_str());
+                    r.roads[i].c_str(), std::abs(h), phase_deg(h), per_metre(r.outputs[o].unit).c_str());
       }
-}
-
-// "m" -> "m/m", "m s^-2" -> "(m s^-2)/m": the output per metre of road input.
-std::string per_metre(const std::string& unit) {
-  return unit.find_first_of(" /") == std::string::npos ? unit + "/m" : "(" + unit + ")/m";
 }
 
 // A Bode figure per output, a curve per road input.

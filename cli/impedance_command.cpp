@@ -58,7 +58,7 @@ FrequencyPlot impedance_plot(const ImpedanceResult& r, const std::string& netlis
                                             ") = p_" + r.ports[i] + " / q_" + r.ports[i]
                                       : "Transfer impedance Z(" + r.ports[i] + ", " + r.ports[j] + ") = p_" +
                                             r.ports[i] + " / q_" + r.ports[j];
-      plot.add_complex("impedance_" + r.ports[i] + "_" + r.ports[j], what + " of " + file, "Z", "Pa s/m^3",
+      plot.add_complex("impedance_" + r.ports[i] + "_" + r.ports[j], what + " of " + file, "Z", "Pa s m^-3",
                        series);
     }
   return plot;

@@ -33,9 +33,9 @@ struct ModeUnits {
   const char* damping;
 };
 ModeUnits mode_units(const std::string& mode) {
-  if (mode == "bounce") return {"N/m", "N s/m"};
-  if (mode == "warp") return {"N m^3", "N m^3 s"};  // F_TCM's warp row: N m^2 per 1/m
-  return {"N m/rad", "N m s/rad"};
+  if (mode == "bounce") return {"N m^-1", "N s m^-1"};
+  if (mode == "warp") return {"N m^3", "N m^3 s"};  // F_TCM's warp row: N m^2 per m^-1
+  return {"N m rad^-1", "N m s rad^-1"};
 }
 
 // Entries below 1e-12 of the matrix's largest entry are zero by symmetry
@@ -68,8 +68,10 @@ std::vector<std::string> absent_body_modes(const std::vector<std::string>& prese
 }
 
 void print_results(const std::string& system, const std::vector<ModeStiffnessResult>& res) {
-  std::printf("# added mode stiffness [N/m, N m/rad] and damping [N s/m, N m s/rad] of the network in %s\n",
-              system.c_str());
+  std::printf(
+      "# added mode stiffness [N m^-1, N m rad^-1] and damping [N s m^-1, N m s rad^-1] of the network in "
+      "%s\n",
+      system.c_str());
   std::printf("# positive = the circuit stiffens / damps the mode (Ding et al. 2016 print these negative)\n");
   std::printf("# entries below %g of their matrix's largest are zero by symmetry: printed as 0\n",
               kZeroRelative);
@@ -78,7 +80,7 @@ void print_results(const std::string& system, const std::vector<ModeStiffnessRes
     if (!absent.empty())
       std::printf("# body modes absent (the vehicle has no DOF for them): %s\n", join(absent).c_str());
     if (res.front().has_wheel_stations)
-      std::printf("# wheel-station warp: stiffness in N m^3 (N m^2 per 1/m), damping in N m^3 s\n");
+      std::printf("# wheel-station warp: stiffness in N m^3 (N m^2 per m^-1), damping in N m^3 s\n");
     else
       std::printf("# no wheel-station modes (the vehicle declares no wheel_stations)\n");
   }
@@ -168,7 +170,7 @@ void print_limit(const IncompressibleLimitCheck& lim) {
     return;
   }
   const PaperClosedForm& cf = *lim.closed_form;
-  std::printf("# C = %.6e m^3/Pa, sum S^ = %.6e m^2, sum S~ l = %.6e m^3\n", cf.capacity, cf.sum_s_hat,
+  std::printf("# C = %.6e m^3 Pa^-1, sum S^ = %.6e m^2, sum S~ l = %.6e m^3\n", cf.capacity, cf.sum_s_hat,
               cf.roll_term);
   for (std::size_t k = 0; k < lim.terms.size(); ++k) {
     std::printf("f = %g Hz\n  %-26s %16s %16s %12s\n", lim.numeric[k].frequency_hz, "term", "numeric",
@@ -208,9 +210,10 @@ int run(const StiffnessOptions& o) {
     out["sign"] = "positive when the circuit stiffens or damps the mode";
     out["units"] = {
         {"frequencies_hz", "Hz"},
-        {"stiffness", {{"bounce", "N/m"}, {"pitch", "N m/rad"}, {"roll", "N m/rad"}, {"warp", "N m^3"}}},
+        {"stiffness",
+         {{"bounce", "N m^-1"}, {"pitch", "N m rad^-1"}, {"roll", "N m rad^-1"}, {"warp", "N m^3"}}},
         {"damping",
-         {{"bounce", "N s/m"}, {"pitch", "N m s/rad"}, {"roll", "N m s/rad"}, {"warp", "N m^3 s"}}},
+         {{"bounce", "N s m^-1"}, {"pitch", "N m s rad^-1"}, {"roll", "N m s rad^-1"}, {"warp", "N m^3 s"}}},
         {"off_diagonal", "the product of the two modes' units"}};
     out["results"] = to_json(res);
     out["incompressible_limit"] = to_json(lim.numeric);

@@ -28,7 +28,7 @@ PHASE_LABEL = "phase [deg]"
 
 
 def label(quantity, unit):
-    """'|Z|', 'Pa s/m^3' -> '|Z| [Pa s/m$^{3}$]'; a dimensionless quantity gets [1]."""
+    """'|Z|', 'Pa s m^-3' -> '|Z| [Pa s m$^{-3}$]'; a dimensionless quantity gets [1]."""
     return f"{quantity} [{unit_tex(unit) if unit else '1'}]"
 
 

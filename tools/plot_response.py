@@ -11,15 +11,16 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from plot_common import unit_tex  # noqa: E402  (tools/, beside this script)
 
 # (file stem, figure title, [(CSV column, panel title, PSD unit)])
 FIGURES = [
-    ("psd_roll_angle", "Body roll angle (Fig. 5)", [("roll_angle", "", "rad$^2$/Hz")]),
+    ("psd_roll_angle", "Body roll angle (Fig. 5)", [("roll_angle", "", "rad^2 Hz^-1")]),
     ("psd_suspension_roll_angle", "Suspension roll angle (body relative to axles)",
-     [("suspension_roll_angle", "", "rad$^2$/Hz")]),
+     [("suspension_roll_angle", "", "rad^2 Hz^-1")]),
     ("psd_wheel_station_modes", "Wheel-station roll and warp modes (Fig. 6)",
-     [("wheel_station_displacement.roll", "roll mode displacement", "rad$^2$/Hz"),
-      ("wheel_station_displacement.warp", "warp mode displacement", "m$^{-2}$/Hz")]),
+     [("wheel_station_displacement.roll", "roll mode displacement", "rad^2 Hz^-1"),
+      ("wheel_station_displacement.warp", "warp mode displacement", "m^-2 Hz^-1")]),
 ]
 # The PSD axis stops this far below the peak: the wheelbase filter's notches
 # reach 1e-16 of it and would squash the curves into the top of the plot.
@@ -55,8 +56,8 @@ def main() -> int:
                     curves.append(s[key])
                     drawn = True
             y_floor(ax, curves)
-            ax.set_xlabel("frequency [Hz]")
-            ax.set_ylabel(f"PSD [{unit}]")
+            ax.set_xlabel("f [Hz]")
+            ax.set_ylabel(f"PSD [{unit_tex(unit)}]")
             if panel:
                 ax.set_title(panel, fontsize=9)
             ax.grid(True, which="both", alpha=0.3)

@@ -51,7 +51,7 @@ MAX_RADAR_OTHERS = 5
 
 
 # Units of the variables that are not netlist parameters.
-VARIABLE_UNITS = {"speed_kmh": "km/h"}
+VARIABLE_UNITS = {"speed_kmh": "km h^-1"}
 # A unit at the end of a parameter's doc: "direction damper valves [kg s^-1 m^-4]".
 DOC_UNIT = re.compile(r"\[([^\]]+)\]")
 

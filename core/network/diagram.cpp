@@ -55,19 +55,20 @@ struct Scale {
   const char* unit;
 };
 
-// The units a value may be shown in, largest first (the SI unit among them).
+// The units a value may be shown in, largest first (the SI unit among them),
+// written as the tables write units: symbols with signed exponents, no '/'.
 const std::vector<Scale>* scales(const std::string& unit) {
   static const std::map<std::string, std::vector<Scale>> table{
       {"m", {{1, "m"}, {1e-3, "mm"}, {1e-6, "\xc2\xb5m"}}},
       {"Pa", {{1e9, "GPa"}, {1e6, "MPa"}, {1e3, "kPa"}, {1, "Pa"}}},
       {"m^3", {{1, "m^3"}, {1e-3, "L"}, {1e-6, "mL"}}},
       {"m^2", {{1, "m^2"}, {1e-4, "cm^2"}, {1e-6, "mm^2"}}},
-      {"m^3 s^-1", {{1e-3 / 60, "L/min"}}},
-      {"N s m^-1", {{1e3, "kN s/m"}, {1, "N s/m"}}},
-      {"kg s^-1 m^-4", {{1, "Pa s/m^3"}}},
-      {"kg m^-4", {{1, "kg/m^4"}}},
-      {"kg m^-3", {{1, "kg/m^3"}}},
-      {"m^3 s^-1 Pa^-1", {{1, "m^3/(s Pa)"}}},
+      {"m^3 s^-1", {{1e-3 / 60, "L min^-1"}}},
+      {"N s m^-1", {{1e3, "kN s m^-1"}, {1, "N s m^-1"}}},
+      {"kg s^-1 m^-4", {{1, "Pa s m^-3"}}},
+      {"kg m^-4", {{1, "kg m^-4"}}},
+      {"kg m^-3", {{1, "kg m^-3"}}},
+      {"m^3 s^-1 Pa^-1", {{1, "m^3 s^-1 Pa^-1"}}},
   };
   const auto it = table.find(unit);
   return it == table.end() ? nullptr : &it->second;

@@ -49,7 +49,8 @@ void expect_png(const std::string& path) {
   EXPECT_TRUE(fs::exists(path.substr(0, path.size() - 3) + "svg")) << path;
 }
 
-// Every axis of every figure the script lists carries a unit in brackets.
+// Every axis of every figure the script lists carries a unit in brackets,
+// written as the tables and JSON write units (no '/', docs/cli.md).
 void expect_units(const std::string& dir, size_t figures) {
   const json m = read_json(dir + "/plots.json");
   ASSERT_EQ(m["figures"].size(), figures) << m.dump(1);
@@ -62,7 +63,9 @@ void expect_units(const std::string& dir, size_t figures) {
         EXPECT_TRUE(has(a["xlabel"], "Re ") && has(a["xlabel"], "]")) << f.dump();
       else
         EXPECT_EQ(a["xlabel"], "f [Hz]") << f.dump();
-      EXPECT_TRUE(has(a["ylabel"], "[") && has(a["ylabel"], "]")) << f.dump();
+      const std::string y = a["ylabel"];
+      EXPECT_TRUE(has(y, "[") && has(y, "]")) << f.dump();
+      EXPECT_FALSE(has(y.substr(y.rfind('[') + 1), "/")) << y;
       EXPECT_FALSE(a["legend"].empty()) << f.dump();
     }
   }
@@ -80,7 +83,7 @@ TEST(FrequencyPlotCli, ImpedanceBodePerPortPairWithUnits) {
   expect_units(dir, 3);
   EXPECT_TRUE(fs::exists(dir + "/impedance_I_acc_II_acc.png"));
   const json m = read_json(dir + "/plots.json");
-  EXPECT_EQ(m["figures"][0]["axes"][0]["ylabel"], "|Z| [Pa s/m$^{3}$]");
+  EXPECT_EQ(m["figures"][0]["axes"][0]["ylabel"], "|Z| [Pa s m$^{-3}$]");
   EXPECT_EQ(m["figures"][0]["axes"][1]["ylabel"], "phase [deg]");
   EXPECT_TRUE(has(m["figures"][0]["title"], "half_car_roll_his.json")) << m["figures"][0]["title"];
 }
@@ -130,7 +133,7 @@ TEST(FrequencyPlotCli, FrfBodePerOutput) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_units(dir, 1);
   const json m = read_json(dir + "/plots.json");
-  EXPECT_EQ(m["figures"][0]["axes"][0]["ylabel"], "|H| [(m s$^{-2}$)/m]");
+  EXPECT_EQ(m["figures"][0]["axes"][0]["ylabel"], "|H| [m s$^{-2}$ m$^{-1}$]");
 }
 
 // A plotting failure: exit 2 naming --plot, and nothing written (no figure, no
@@ -207,7 +210,7 @@ TEST(FrequencyPlotCli, HalfCarStiffnessChangesSignAsTheDenseOracle) {
   expect_units(dir, 2);
   const json m = read_json(dir + "/plots.json");
   EXPECT_EQ(m["figures"][1]["stem"], "stiffness_body_roll");
-  EXPECT_EQ(m["figures"][1]["axes"][0]["ylabel"], "K [N m/rad]");
+  EXPECT_EQ(m["figures"][1]["axes"][0]["ylabel"], "K [N m rad$^{-1}$]");
   EXPECT_EQ(m["figures"][1]["axes"][1]["ylabel"], "C [N m s/rad]");
 
   const Network net = Netlist::load(source_path(kHalfCarCircuit)).build(default_registry());

@@ -98,7 +98,7 @@ TEST(Diagram, LabelsGiveTypeNameAndParametersWithUnits) {
   const DotGraph g = parse_dot(netlist_diagram(nl, default_registry()));
   ASSERT_TRUE(g.ok) << g.error;
   EXPECT_EQ(label(g, "c:I/line"), "Pipe line\nL = 10 m, d = 12 mm");
-  EXPECT_EQ(label(g, "c:I/v"), "Valve v\nR = 1e9 Pa s/m^3 ($R)");
+  EXPECT_EQ(label(g, "c:I/v"), "Valve v\nR = 1e9 Pa s m^-3 ($R)");
   EXPECT_EQ(label(g, "c:I/gas"), "Accumulator gas\nP_P = 2 MPa, V_P = 3 L\nP_W = 3.5 MPa");
   EXPECT_EQ(label(g, "c:cyl"), "Cylinder cyl\nS_top = 50 cm^2, S_bottom = 30 cm^2");
   EXPECT_EQ(label(g, "n:I/m", "xlabel"), "m");
@@ -237,11 +237,11 @@ TEST(Diagram, EngineeringValues) {
   EXPECT_EQ(engineering_value(1.1e9, "Pa"), "1.1 GPa");
   EXPECT_EQ(engineering_value(0.003, "m^3"), "3 L");
   EXPECT_EQ(engineering_value(0.0002, "m^3"), "200 mL");
-  EXPECT_EQ(engineering_value(1e9, "kg s^-1 m^-4"), "1e9 Pa s/m^3");
-  EXPECT_EQ(engineering_value(0, "kg s^-1 m^-4"), "0 Pa s/m^3");
+  EXPECT_EQ(engineering_value(1e9, "kg s^-1 m^-4"), "1e9 Pa s m^-3");
+  EXPECT_EQ(engineering_value(0, "kg s^-1 m^-4"), "0 Pa s m^-3");
   EXPECT_EQ(engineering_value(0, "m"), "0 m");
   EXPECT_EQ(engineering_value(1.4, "1"), "1.4");
-  EXPECT_EQ(engineering_value(2.5e-5, "m^3 s^-1 Pa^-1"), "2.5e-5 m^3/(s Pa)");
+  EXPECT_EQ(engineering_value(2.5e-5, "m^3 s^-1 Pa^-1"), "2.5e-5 m^3 s^-1 Pa^-1");
   EXPECT_EQ(engineering_value(-0.9, "m"), "-900 mm");
 }
 

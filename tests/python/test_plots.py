@@ -29,8 +29,15 @@ def load_tool(name):
 
 
 def has_unit(label):
-    """'|Z| [Pa s/m$^{3}$]' -> True; a label without '[...]' -> False."""
+    """'|Z| [Pa s m$^{-3}$]' -> True; a label without '[...]' -> False."""
     return "[" in label and label.rstrip().endswith("]") and label.index("[") < len(label) - 2
+
+
+def one_notation(label):
+    """The unit of '|Z| [Pa s m$^{-3}$]' is written as in the tables, CSV and JSON
+    (docs/cli.md): symbols separated by spaces with signed exponents, no '/'."""
+    unit = label[label.rindex("[") + 1:label.rindex("]")].replace("$^{", "^").replace("}$", "")
+    return "/" not in unit and "(" not in unit
 
 
 def cartesian_axes(fig):
@@ -50,6 +57,8 @@ def check_units(fig, where):
             continue
         assert has_unit(ax.get_xlabel()), (where, "x", ax.get_xlabel())
         assert has_unit(ax.get_ylabel()), (where, "y", ax.get_ylabel())
+        assert one_notation(ax.get_xlabel()), (where, "x", ax.get_xlabel())
+        assert one_notation(ax.get_ylabel()), (where, "y", ax.get_ylabel())
 
 
 @pytest.fixture
@@ -70,19 +79,19 @@ def saved(monkeypatch):
 def frequency_data(nyquist=False):
     f = np.logspace(-1, 2, 40)
     s = 2j * np.pi * f
-    z = 1e9 / (s * 1e-2 + 1)  # a first-order lag [Pa s/m^3]
+    z = 1e9 / (s * 1e-2 + 1)  # a first-order lag [Pa s m^-3]
     return {
         "format": "hydronet-frequency-plot/1", "frequencies_hz": f.tolist(), "nyquist": nyquist,
         "figures": [
             {"kind": "complex", "stem": "impedance_a_a", "title": "Driving-point impedance Z(a, a) of x.json",
-             "quantity": "Z", "unit": "Pa s/m^3",
+             "quantity": "Z", "unit": "Pa s m^-3",
              "series": [{"label": "Z(a, a)", "re": z.real.tolist(), "im": z.imag.tolist()}]},
             {"kind": "complex", "stem": "transfer", "title": "Pressure transfer", "quantity": "H", "unit": "",
              "series": [{"label": "p_b / p_a", "re": [1.0] * 40, "im": [0.0] * 40}]},
             {"kind": "real", "stem": "stiffness_body_roll", "title": "Added body roll stiffness",
-             "panels": [{"quantity": "K", "unit": "N m/rad", "title": "", "series": [
+             "panels": [{"quantity": "K", "unit": "N m rad^-1", "title": "", "series": [
                  {"label": "network", "y": (1e5 - 1e3 * f ** 2).tolist()}]},
-                 {"quantity": "C", "unit": "N m s/rad", "title": "", "series": [
+                 {"quantity": "C", "unit": "N m s rad^-1", "title": "", "series": [
                      {"label": "network", "y": [1e4] * 40}]}]},
         ],
     }
@@ -99,7 +108,7 @@ def test_frequency_figures_have_units_and_the_data():
         for ax in fig.axes:
             assert ax.get_legend() is not None, stem
     mag, phase = figs["impedance_a_a"].axes
-    assert mag.get_ylabel() == "|Z| [Pa s/m$^{3}$]"
+    assert mag.get_ylabel() == "|Z| [Pa s m$^{-3}$]"
     assert mag.get_xscale() == "log" and mag.get_yscale() == "log"
     assert phase.get_ylabel() == "phase [deg]" and phase.get_yscale() == "linear"
     assert figs["transfer"].axes[0].get_ylabel() == "|H| [1]"
@@ -109,9 +118,9 @@ def test_frequency_figures_have_units_and_the_data():
     np.testing.assert_allclose(mag.lines[0].get_ydata(), np.abs(z), rtol=1e-12)
     np.testing.assert_allclose(phase.lines[0].get_ydata(), np.degrees(np.angle(z)), atol=1e-9)
     nyq = figs["impedance_a_a_nyquist"].axes[0]
-    assert nyq.get_xlabel() == "Re Z [Pa s/m$^{3}$]" and nyq.get_ylabel() == "Im Z [Pa s/m$^{3}$]"
+    assert nyq.get_xlabel() == "Re Z [Pa s m$^{-3}$]" and nyq.get_ylabel() == "Im Z [Pa s m$^{-3}$]"
     k = figs["stiffness_body_roll"].axes[0]
-    assert k.get_ylabel() == "K [N m/rad]" and k.get_xscale() == "log"
+    assert k.get_ylabel() == "K [N m rad$^{-1}$]" and k.get_xscale() == "log"
     # Titles are drawn inside the figure (not clipped).
     for stem, fig in figs.items():
         fig.canvas.draw()
@@ -178,6 +187,7 @@ def test_response_psd_floor_units_and_titles(tmp_path, saved, monkeypatch):
             assert "wheel_station_displacement" not in ax.get_title(), ax.get_title()  # readable names
     ws = [fig for p, fig in saved if "wheel_station" in p][0]
     assert [ax.get_title() for ax in ws.axes] == ["roll mode displacement", "warp mode displacement"]
+    assert [ax.get_ylabel() for ax in ws.axes] == ["PSD [rad$^{2}$ Hz$^{-1}$]", "PSD [m$^{-2}$ Hz$^{-1}$]"]
     assert ws._suptitle.get_text() == "Wheel-station roll and warp modes (Fig. 6)"
 
 
