@@ -274,34 +274,45 @@ void print_selection(const SweepResult& r) {
   }
 }
 
-// The files of the output options (and the checkpoint), checked before any work.
+// The JSON file the plotting script reads: --json FILE, else (none, or "-")
+// DIR/sweep.json with --plot DIR; "" without --plot.
+std::string plot_json_path(const OutputOptions& o) {
+  if (o.plot_dir.empty()) return "";
+  if (!o.json.empty() && o.json != "-") return o.json;
+  return (std::filesystem::path(o.plot_dir) / "sweep.json").string();
+}
+
+// The files of the output options (and the checkpoint), checked before any
+// work: distinct files, at most one "-" (docs/cli.md, "Output files").
 void check_outputs(const OutputOptions& o, const std::string& checkpoint = "") {
-  const std::string json_path = !o.json.empty() || o.plot_dir.empty()
-                                    ? o.json
-                                    : (std::filesystem::path(o.plot_dir) / "sweep.json").string();
-  check_distinct_outputs(
-      {{o.json.empty() ? "--plot" : "--json", json_path}, {"--csv", o.csv}, {"--checkpoint", checkpoint}});
+  const std::string plot_json = plot_json_path(o);
+  (void)prepare_outputs({{"--json", o.json},
+                         {"--plot", plot_json == o.json ? "" : plot_json},
+                         {"--csv", o.csv},
+                         {"--checkpoint", checkpoint}},
+                        /*quiet=*/false);
 }
 
 // JSON, CSV and plots: all or nothing (a failed plot leaves no result behind).
 void write_result(const SweepResult& r, const OutputOptions& o) {
-  std::string json_path = o.json;
-  if (json_path.empty() && !o.plot_dir.empty())
-    json_path = (std::filesystem::path(o.plot_dir) / "sweep.json").string();
+  const std::string json_path = plot_json_path(o);
   if (!o.plot_dir.empty()) make_output_dir(o.plot_dir, "--plot");
-  const std::string text = json_path.empty() ? "" : dump_json(r.to_json(), 1) + "\n";
-  write_outputs({{json_path, text}, {o.csv, o.csv.empty() ? "" : r.to_csv()}});
+  const std::string text = o.json.empty() && json_path.empty() ? "" : dump_json(r.to_json(), 1) + "\n";
+  write_outputs({{o.json, o.json.empty() ? "" : text},
+                 {json_path == o.json ? "" : json_path, text},
+                 {o.csv, o.csv.empty() ? "" : r.to_csv()}});
   if (o.plot_dir.empty()) return;
   try {
     run_plot(json_path, o.plot_dir);
   } catch (const InputError&) {
-    for (const std::string& f : {json_path, o.csv})
-      if (!f.empty()) std::remove(f.c_str());
+    for (const std::string& f : {json_path, o.json, o.csv})
+      if (!f.empty() && f != "-") std::remove(f.c_str());
     throw;
   }
 }
 
-// Selection, the summary on stdout, the output files; 3 when points failed.
+// Selection, the summary on stdout (none when an output is "-": it goes
+// there alone), the output files; 3 when points failed.
 int finish_sweep(SweepResult& r, const OutputOptions& o, const SelectionOptions& so, const std::string& label,
                  const std::string& time_note) {
   const SelectionSpec ss = selection_spec(so);
@@ -312,6 +323,10 @@ int finish_sweep(SweepResult& r, const OutputOptions& o, const SelectionOptions&
       ++failed;
     else if (!p.converged)
       ++unconverged;
+  }
+  if (o.json == "-" || o.csv == "-") {
+    write_result(r, o);
+    return failed > 0 ? 3 : 0;
   }
   std::printf(
       "# %s of %s: %zu of %ld points%s, %zu metrics\n", label.c_str(), r.system.c_str(), r.points.size(),
@@ -354,8 +369,8 @@ SweepSpec sweep_spec(const SweepCommandOptions& o, bool speed_given) {
 // Explicit, or beside the first output (DIR/sweep.json with --plot alone).
 std::string checkpoint_name(const SweepCommandOptions& o) {
   if (!o.checkpoint.empty()) return o.checkpoint;
-  if (!o.out.json.empty()) return o.out.json + ".checkpoint";
-  if (!o.out.csv.empty()) return o.out.csv + ".checkpoint";
+  if (!o.out.json.empty() && o.out.json != "-") return o.out.json + ".checkpoint";
+  if (!o.out.csv.empty() && o.out.csv != "-") return o.out.csv + ".checkpoint";
   if (!o.out.plot_dir.empty())
     return (std::filesystem::path(o.out.plot_dir) / "sweep.json.checkpoint").string();
   return "";
@@ -457,7 +472,8 @@ CLI::App* add_sweep(CLI::App& app, SweepCommandOptions& o) {
       "sweep", "Full-factorial parameter sweep of the random-road indexes (threads, shards, resume)");
   c->add_option("SYSTEM", o.system, "System JSON file")->required();
   c->add_option("--vary", o.vary,
-                "NAME=START:STOP:COUNT[:log] or NAME=V1,V2,... (repeatable; NAME a parameter or speed_kmh)");
+                "NAME=START:STOP:COUNT[:log] or NAME=V1,V2,... (repeatable; NAME a parameter or speed_kmh; "
+                "values SI or with a unit: \"P_W=20 bar:40 bar:5\")");
   c->add_option("--set", o.sets, "Fixed override NAME=VALUE applied before the variables (repeatable)");
   c->add_option("--metrics", o.metrics,
                 "Metrics M1,M2,... ('all', keys of `response --json`, prefixes like dlc.*; default Table 1)");

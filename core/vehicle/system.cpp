@@ -201,17 +201,22 @@ void System::set_from_string(const std::string& assignment) {
     netlist_->set_from_string(assignment);
     return;
   }
-  ParameterTable probe;  // parse NAME=VALUE with the shared rules
   const auto eq = assignment.find('=');
   const std::string name = eq == std::string::npos ? assignment : assignment.substr(0, eq);
-  probe[name] = {};
-  // The defining file's unit, so that "P_P=35bar" is checked against it.
-  if (netlist_ && netlist_->parameters().count(name))
-    probe[name].unit = netlist_->parameters().at(name).unit;
-  else if (vehicle_.parameters().count(name))
-    probe[name].unit = vehicle_.parameters().at(name).unit;
-  set_parameter_from_string(probe, file_, assignment);
-  set(name, probe[name].value);
+  // Through the defining tables, so that "P_P=35bar" is checked against the
+  // unit P_P is defined with, or (one defined by a bare number) keeps its unit
+  // for the build to check against the component parameters that use it.
+  const bool in_netlist = netlist_ && netlist_->parameters().count(name);
+  const bool in_vehicle = vehicle_.parameters().count(name) > 0;
+  if (!in_netlist && !in_vehicle) {
+    ParameterTable probe;  // the NAME=VALUE syntax first, then "defines no parameter"
+    probe[name] = {};
+    set_parameter_from_string(probe, file_, assignment);
+    set(name, probe[name].value);
+    return;
+  }
+  if (in_netlist) netlist_->set_from_string(assignment);
+  if (in_vehicle) vehicle_.set_from_string(assignment);
 }
 
 void System::set_lumped_segments(int n) {

@@ -119,6 +119,50 @@ TEST(SweepCli, JobsIdenticalAndCsv) {
   }
 }
 
+// Values with units ("200 cm^3:400 cm^3:2", "1 GPa s/m^3,...") give the very
+// points and metrics of the SI form, bit for bit; a unit of the wrong dimension
+// or mixed with bare numbers is refused before any point is evaluated.
+TEST(SweepCli, VaryTakesUnitsBitIdenticalToSi) {
+  const std::string dir = fresh_dir("sweep_cli/units");
+  const std::vector<std::string> tail = {"--metrics", "sws.s,dlc.w", "--no-progress", "--quiet"};
+  const CliResult si = run_cli(cat({"sweep", quarter(), "--vary", "R_B=1e9,2e9", "--vary", "V_P=2e-4:4e-4:3",
+                                    "--vary", "speed_kmh=36,72", "--json", dir + "/si.json"},
+                                   tail));
+  ASSERT_EQ(si.exit_code, 0) << si.err;
+  const CliResult units = run_cli(
+      cat({"sweep", quarter(), "--vary", "R_B=1 GPa s/m^3, 2e9 Pa s m^-3", "--vary", "V_P=200 cm^3:0.4 L:3",
+           "--vary", "speed_kmh=10 m/s,72 km/h", "--json", dir + "/units.json"},
+          tail));
+  ASSERT_EQ(units.exit_code, 0) << units.err;
+  const json a = json::parse(slurp(dir + "/si.json")), b = json::parse(slurp(dir + "/units.json"));
+  ASSERT_EQ(a["points"].size(), 12u);
+  ASSERT_EQ(b["points"].size(), 12u);
+  for (std::size_t p = 0; p < 12; ++p) {
+    const json& x = a["points"][p];
+    const json& y = b["points"][p];
+    for (std::size_t k = 0; k < 3; ++k)  // exact: 1 GPa = 1e9, 200 cm^3 = 2e-4, 10 m/s = 36 km/h
+      EXPECT_EQ(x["values"][k].get<double>(), y["values"][k].get<double>()) << p << " " << k;
+    for (std::size_t k = 0; k < 2; ++k)
+      EXPECT_EQ(x["metrics"][k].get<double>(), y["metrics"][k].get<double>()) << p << " " << k;
+  }
+  EXPECT_EQ(b["variables"][1]["spec"], "V_P=200 cm^3:0.4 L:3");  // recorded as given
+
+  auto expect_refused = [&](const std::string& vary, const std::vector<std::string>& parts) {
+    const CliResult r = run_cli(
+        {"sweep", quarter(), "--vary", vary, "--json", dir + "/bad.json", "--no-progress", "--quiet"});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_TRUE(has(r.err, "hydronet: error: --vary: " + vary + ": ")) << r.err;
+    for (const auto& p : parts) EXPECT_TRUE(has(r.err, p)) << "expected '" << p << "' in\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir + "/bad.json"));
+  };
+  // V_P is defined by a bare number: its Accumulator's precharge_volume [m^3] checks it.
+  expect_refused("V_P=2 bar:4 bar:2", {"pressure", "volume"});
+  expect_refused("V_P=200:400 cm^3:2", {"'200' has no unit while '400 cm^3' has one"});
+  expect_refused("V_P=200 cm^3,3 bar", {"'3 bar' has the dimension of pressure while '200 cm^3'"});
+  expect_refused("V_P=2 barr:3 barr:2", {"V_P = \"2 barr\" has an unknown unit 'barr'"});
+  expect_refused("speed_kmh=10 bar,20 bar", {"speed_kmh = \"10 bar\" has the dimension of pressure"});
+}
+
 // --shard 0/2 and 1/2, then merge (in either order): byte-identical to the single run.
 TEST(SweepCli, ShardsMergeToSingleRun) {
   const std::string dir = fresh_dir("sweep_cli/shards");

@@ -187,8 +187,8 @@ TEST(SweepParse, BadInputNamesTextAndRule) {
   EXPECT_TRUE(
       throws_field_error(parse("R_T=1:2"), "variables", {"R_T=1:2: ", "a range is START:STOP:COUNT"}));
   EXPECT_TRUE(throws_input_error(parse("R_T=1:2:3:lin"), {"fourth field must be 'log', not 'lin'"}));
-  EXPECT_TRUE(
-      throws_field_error(parse("R_T=a:2:3"), "variables", {"R_T=a:2:3: ", "START and STOP must be numbers"}));
+  EXPECT_TRUE(throws_field_error(parse("R_T=a:2:3"), "variables",
+                                 {"R_T=a:2:3: ", "'a' is not a number or a quantity such as \"35 bar\""}));
   EXPECT_TRUE(throws_field_error(parse("R_T=1,x,3"), "variables", {"R_T=1,x,3: ", "'x' is not a number"}));
   EXPECT_TRUE(throws_input_error(parse("R_T=1,,3"), {"'' is not a number"}));
   EXPECT_TRUE(throws_input_error(parse("R_T=1,inf"), {"'inf' is not a number"}));

@@ -78,10 +78,32 @@ SweepEvaluator::SweepEvaluator(SweepSpec spec, const Registry& registry)
   check_random_response_options(options);
   for (const auto& a : spec_.sets) base_.set_from_string(a);
   check_variables();
+  // Values given with a unit are checked as --set checks them: against the unit
+  // the parameter is defined with, or (one defined by a bare number) by the
+  // build below against the component parameters that use it.
+  for (const auto& v : spec_.variables) {
+    if (v.first_quantity.empty()) continue;
+    try {
+      base_.set_from_string(v.name + "=" + v.first_quantity);
+    } catch (const InputError& e) {
+      throw InputError::for_field("variables", v.spec + ": " + e.what());
+    }
+  }
   // The metrics from the system as given (built once: a broken system fails here, not per point).
   SystemBuildOptions bo;
   bo.skip_lumped_network = true;
-  const SystemModel m = base_.build(registry_, bo);
+  const SystemModel m = [&] {
+    try {
+      return base_.build(registry_, bo);
+    } catch (const InputError& e) {
+      // A variable's unit refused where its parameter is used: say it is --vary's.
+      const std::string what = e.what();
+      for (const auto& v : spec_.variables)
+        if (!v.first_quantity.empty() && what.find("$" + v.name + " ") != std::string::npos)
+          throw InputError::for_field("variables", v.spec + ": " + what);
+      throw;
+    }
+  }();
   metrics_ = resolve_metrics(random_response_metrics(m.vehicle), spec_.metrics);
   // Record the speed actually used (the system's operating point when not given).
   if (!spec_.speed_kmh) spec_.speed_kmh = m.operating_point.speed_kmh;

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <utility>
 
 #include <hydronet/base/diagnostics.hpp>
 #include <hydronet/base/limits.hpp>
+#include <hydronet/base/units.hpp>
 
 namespace hydronet {
 
@@ -13,31 +15,80 @@ using nlohmann::json;
 
 namespace {
 
+// The values of one variable as they are read: each a bare number (SI, km/h
+// for speed_kmh) or a quantity converted to that; a parameter's quantities
+// share one dimension and are not mixed with bare numbers (a slip: "20:40 bar").
+class ValueReader {
+ public:
+  ValueReader(SweepVariable& v, std::string where) : v_(v), where_(std::move(where)) {}
+
+  InputError bad(const std::string& why) const { return InputError::for_field("variables", where_ + why); }
+
+  double read(std::string text) {
+    const auto first = text.find_first_not_of(" \t");
+    text = first == std::string::npos ? "" : text.substr(first, text.find_last_not_of(" \t") - first + 1);
+    if (const auto x = parse_number(text)) {
+      note(text, false, "");
+      return *x;
+    }
+    const bool speed = v_.name == "speed_kmh";
+    const Quantity q = parse_quantity(text, speed ? "km/h" : "");
+    if (!q.ok) {
+      if (!looks_like_quantity(text))
+        throw bad("'" + text + "' is not a number or a quantity such as \"35 bar\"");
+      throw bad(v_.name + " = \"" + text + "\" " + q.error);
+    }
+    if (!speed) note(text, q.has_unit, q.si_unit);
+    if (!speed && v_.first_quantity.empty()) v_.first_quantity = text;
+    return q.value;
+  }
+
+ private:
+  // Every value of a parameter with a unit of one dimension, or none.
+  void note(const std::string& text, bool has_unit, const std::string& si_unit) {
+    if (v_.name == "speed_kmh") return;
+    if (count_++ == 0) {
+      first_ = text;
+      v_.unit = has_unit ? si_unit : "";
+      return;
+    }
+    if (has_unit != !v_.unit.empty())
+      throw bad("'" + (has_unit ? first_ : text) + "' has no unit while '" + (has_unit ? text : first_) +
+                "' has one; give every value with a unit or none (a bare number is SI)");
+    if (has_unit && si_unit != v_.unit)
+      throw bad("'" + text + "' has the dimension of " + dimension_name(si_unit) + " while '" + first_ +
+                "' has the dimension of " + dimension_name(v_.unit));
+  }
+
+  SweepVariable& v_;
+  std::string where_, first_;
+  long count_ = 0;
+};
+
 // START:STOP:COUNT[:log] -> COUNT values with exact end points.
-std::vector<double> range_values(const std::string& rhs, const std::string& where) {
-  auto bad = [&](const std::string& why) { return InputError::for_field("variables", where + why); };
+std::vector<double> range_values(const std::string& rhs, ValueReader& reader) {
   const std::vector<std::string> f = split(rhs, ':');
-  if (f.size() != 3 && f.size() != 4) throw bad("a range is START:STOP:COUNT or START:STOP:COUNT:log");
-  const auto a = parse_number(f[0]), b = parse_number(f[1]), n = parse_number(f[2]);
-  if (!a || !b) throw bad("START and STOP must be numbers");
+  if (f.size() != 3 && f.size() != 4) throw reader.bad("a range is START:STOP:COUNT or START:STOP:COUNT:log");
+  const double a = reader.read(f[0]), b = reader.read(f[1]);
+  const auto n = parse_number(f[2]);
   if (!n || *n < 1 || *n != std::floor(*n) || *n > static_cast<double>(kMaxSweepValues))
-    throw bad("COUNT '" + f[2] + "' must be a whole number from 1 to " + std::to_string(kMaxSweepValues) +
-              " (the limit on a variable's values)");
+    throw reader.bad("COUNT '" + f[2] + "' must be a whole number from 1 to " +
+                     std::to_string(kMaxSweepValues) + " (the limit on a variable's values)");
   const bool log = f.size() == 4;
-  if (log && f[3] != "log") throw bad("the fourth field must be 'log', not '" + f[3] + "'");
-  if (log && !(*a > 0 && *b > 0)) throw bad("a log range needs START > 0 and STOP > 0");
+  if (log && f[3] != "log") throw reader.bad("the fourth field must be 'log', not '" + f[3] + "'");
+  if (log && !(a > 0 && b > 0)) throw reader.bad("a log range needs START > 0 and STOP > 0");
   const int count = static_cast<int>(*n);
   std::vector<double> values;
   for (int i = 0; i < count; ++i) {
     if (count == 1) {
-      values.push_back(*a);
+      values.push_back(a);
       break;
     }
     const double t = static_cast<double>(i) / (count - 1);
     // a (1 - t) + b t cannot overflow where a + (b - a) t can.
-    double x = log ? std::exp(std::log(*a) + (std::log(*b) - std::log(*a)) * t) : *a * (1.0 - t) + *b * t;
-    if (i == 0) x = *a;
-    if (i == count - 1) x = *b;  // exact end points
+    double x = log ? std::exp(std::log(a) + (std::log(b) - std::log(a)) * t) : a * (1.0 - t) + b * t;
+    if (i == 0) x = a;
+    if (i == count - 1) x = b;  // exact end points
     values.push_back(x);
   }
   return values;
@@ -54,19 +105,15 @@ SweepVariable parse_sweep_variable(const std::string& text) {
   v.name = text.substr(0, eq);
   v.spec = text;
   const std::string rhs = text.substr(eq + 1);
+  ValueReader reader(v, where);
   if (rhs.find(':') != std::string::npos) {
-    v.values = range_values(rhs, where);
+    v.values = range_values(rhs, reader);
   } else {
     const std::vector<std::string> items = split(rhs, ',');
     if (static_cast<long>(items.size()) > kMaxSweepValues)
       throw bad(std::to_string(items.size()) + " values, more than the limit of " +
                 std::to_string(kMaxSweepValues) + " on a variable's values");
-    for (std::string item : items) {
-      while (!item.empty() && std::isspace(static_cast<unsigned char>(item.back()))) item.pop_back();
-      const auto x = parse_number(item);
-      if (!x) throw bad("'" + item + "' is not a number");
-      v.values.push_back(*x);
-    }
+    for (const std::string& item : items) v.values.push_back(reader.read(item));
   }
   for (std::size_t i = 0; i < v.values.size(); ++i)
     if (!std::isfinite(v.values[i])) throw bad("value " + std::to_string(i + 1) + " is not finite");

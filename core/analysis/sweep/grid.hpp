@@ -2,7 +2,9 @@
 // and the split of the points into shards.
 //
 // A variable is NAME=START:STOP:COUNT[:log] or NAME=V1,V2,... (NAME a netlist
-// or vehicle parameter, or speed_kmh). Point p of the grid has the variable
+// or vehicle parameter, or speed_kmh). The values are numbers (SI; km/h for
+// speed_kmh) or quantities ("20 bar:40 bar:5", "2 L,3 L"), converted to SI as
+// --set converts them (core/base/units.hpp; speed_kmh to km/h). Point p of the grid has the variable
 // indices of a nested loop with the LAST variable fastest:
 // p = ((i_0 n_1 + i_1) n_2 + i_2) ...
 #pragma once
@@ -16,12 +18,18 @@
 namespace hydronet {
 
 struct SweepVariable {
-  std::string name;  // parameter name, or "speed_kmh"
-  std::string spec;  // as given: "R_T=0.5e9:2e9:21:log"
-  std::vector<double> values;
+  std::string name;            // parameter name, or "speed_kmh"
+  std::string spec;            // as given: "R_T=0.5e9:2e9:21:log"
+  std::vector<double> values;  // SI (speed_kmh: km/h)
+  // Values of a parameter given with a unit ("P_W=20 bar:40 bar:5"): their SI
+  // unit ("m^-1 kg s^-2") and the first as written ("20 bar"), which the
+  // evaluator checks as --set would; both "" for bare numbers and speed_kmh.
+  std::string unit, first_quantity;
 };
 
-// "NAME=START:STOP:COUNT[:log]" or "NAME=V1,V2,...". Throws InputError (field "variables").
+// "NAME=START:STOP:COUNT[:log]" or "NAME=V1,V2,...", each value a number or a
+// quantity; every value of a parameter has a unit of one dimension, or none.
+// Throws InputError (field "variables").
 SweepVariable parse_sweep_variable(const std::string& text);
 
 // The variables' values at grid point `index` (last variable fastest).
