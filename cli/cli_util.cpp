@@ -116,7 +116,7 @@ bool prepare_outputs(const std::vector<OutputFile>& outputs, bool quiet) {
   }
   if (quiet && !any) {
     std::vector<std::string> names;
-    for (const OutputFile& o : outputs) names.push_back(o.option + " FILE");
+    for (const OutputFile& o : outputs) names.push_back(o.option + (o.option == "--plot" ? " DIR" : " FILE"));
     std::fprintf(stderr,
                  "hydronet: note: --quiet without %s: the results are computed but not shown or written\n",
                  names.empty() ? "an output file" : join(names, " or ").c_str());

@@ -140,7 +140,7 @@ TEST(HisCli, DesignAccumulator) {
   const CliResult r = run_cli({"design", "accumulator", "--precharge-pressure", "1e6", "--precharge-volume",
                                "3e-3", "--working-pressure", "2e6", "--json", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(has(r.out, "capacity C            = 5.357143e-10 m^3/Pa")) << r.out;
+  EXPECT_TRUE(has(r.out, "capacity C            = 5.357143e-10 m^3 Pa^-1")) << r.out;
   EXPECT_TRUE(has(r.out, "volume-change ratio   = 50.00 %")) << r.out;
   EXPECT_TRUE(has(r.out, "capacity-change ratio = 75.00 %")) << r.out;
   const json j = read_json(out);
@@ -214,6 +214,66 @@ TEST(HisCli, DesignAreas) {
   EXPECT_TRUE(has(g.out, "   1.000     1.0000")) << g.out;  // lambda = 1 row of the table: lambda_f = 1
   expect_input_error(run_cli({"design", "areas", "--lambda", "0.6", "--mu", "0.7"}), "give the geometry");
   expect_input_error(run_cli({"design", "areas", tucs_system(), "--lambda", "0.6"}), "--mu");
+}
+
+// --csv, --quiet and "-" on every design rule: the CSV holds the JSON's values
+// bit for bit with the JSON's units; lambda_f against its closed form
+// 1 + 2 mu (1 - lambda); "-" sends one output alone to standard output.
+TEST(HisCli, DesignCsvQuietAndStandardOutput) {
+  const std::vector<std::string> areas = {"design", "areas", his_system(), "--lambda", "0.6", "--mu", "0.7"};
+  auto with = [](std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  };
+  const std::string out = fresh_output("areas_q.json");
+  const CliResult q = run_cli(with(areas, {"--json", out, "--quiet"}));
+  ASSERT_EQ(q.exit_code, 0) << q.err;
+  EXPECT_EQ(q.out, "");
+  const json j = read_json(out);
+  EXPECT_EQ(j["units"]["pitch_factor"], "m^2");
+  EXPECT_EQ(j["units"]["lambda_f"], "1");
+  EXPECT_DOUBLE_EQ(j["lambda_f"].get<double>(), 1 + 2 * 0.7 * (1 - 0.6));
+
+  const CliResult c = run_cli(with(areas, {"--csv", "-"}));
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  std::istringstream in(c.out);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "quantity,value,unit");
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string key, value, unit;
+    std::getline(row, key, ',');
+    std::getline(row, value, ',');
+    std::getline(row, unit, ',');
+    ASSERT_TRUE(j.contains(key)) << line;
+    EXPECT_EQ(std::strtod(value.c_str(), nullptr), j[key].get<double>()) << line;
+    EXPECT_EQ(unit, j["units"][key].get<std::string>()) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 5);  // lambda, lambda_f, mu, pitch_factor, roll_factor: nothing but the CSV on stdout
+
+  const CliResult dash = run_cli({"design", "accumulator", his_system(), "--json", "-"});
+  ASSERT_EQ(dash.exit_code, 0) << dash.err;
+  const json a = json::parse(dash.out);  // the JSON alone
+  EXPECT_EQ(a["units"]["capacity"], "m^3 Pa^-1");
+  EXPECT_EQ(a["units"]["gas_volume_rule.max_roll_angle_deg"], "deg");
+  EXPECT_DOUBLE_EQ(a["capacity"].get<double>(), accumulator_design(2e6, 3e-3, 3.5e6).capacity);
+
+  const std::string csv = fresh_output("roll.csv");
+  const CliResult r =
+      run_cli({"design", "roll-frequency", his_system(), "--range", "2e-3:5e-3", "--csv", csv, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(has(slurp(csv), "\nvalue,")) << slurp(csv);
+  EXPECT_TRUE(has(slurp(csv), "\nrange.1,0.0050000000000000001,m^3\n")) << slurp(csv);  // V_P's doc: [m^3]
+  EXPECT_TRUE(has(slurp(csv), "\nparameter,V_P,\n")) << slurp(csv);
+
+  const CliResult nothing = run_cli(with(areas, {"--quiet"}));
+  ASSERT_EQ(nothing.exit_code, 0) << nothing.err;
+  EXPECT_TRUE(has(nothing.err, "hydronet: note: --quiet without --json FILE or --csv FILE")) << nothing.err;
+  expect_input_error(run_cli(with(areas, {"--json", "-", "--csv", "-"})), "only one output may be \"-\"");
 }
 
 TEST(HisCli, DesignRollFrequency) {

@@ -69,5 +69,42 @@ TEST(RegressionWorkflow, UpdatePassFailStale) {
       << r.err;
 }
 
+// --json, --csv and --quiet: the same verdicts as the table, the failing
+// quantity where the edit put it; "-" carries the JSON alone; the exit code
+// still tells.
+TEST(RegressionWorkflow, JsonCsvAndQuiet) {
+  test::write_temp("golden_out/net.json", R"({
+    "fluid": {"density": 870, "kinematic_viscosity": 3.2e-5, "bulk_modulus": 1.1e9},
+    "components": [{"name": "v", "type": "Valve", "ports": {"a": "p", "b": "tank"}, "params": {"loss_coefficient": 2e9}}]})");
+  const std::string golden = test::write_temp("golden_out/net.golden.json", R"({"cases": [
+    {"name": "valve, two", "analysis": "impedance", "input": "net.json",
+     "options": {"ports": ["p"], "freq_hz": [1, 10]}, "tolerance": {"relative": 1e-9}}]})");
+  ASSERT_EQ(test::run_cli({"regress", "--update", golden, "--quiet", "--json", "/dev/null"}).exit_code, 0);
+  json doc = json::parse(std::ifstream(golden));
+  doc["cases"][0]["expected"]["impedance"][1][0][0][0] = 2e9 * (1 + 2e-9);  // outside the tolerance
+  std::ofstream(golden) << doc.dump();
+
+  const auto r = test::run_cli({"regress", golden, "--json", "-"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const json j = json::parse(r.out);  // the JSON alone on standard output
+  ASSERT_EQ(j["cases"].size(), 1u);
+  EXPECT_EQ(j["cases"][0]["case"], "valve, two");
+  EXPECT_EQ(j["cases"][0]["status"], "FAIL");
+  EXPECT_EQ(j["cases"][0]["pass"], false);
+  ASSERT_EQ(j["cases"][0]["quantities"].size(), 1u);
+  EXPECT_EQ(j["cases"][0]["quantities"][0]["where"], "f = 10 Hz, Z(p,p)");
+  EXPECT_GT(j["cases"][0]["quantities"][0]["worst_ratio"].get<double>(), 1.0);
+
+  const std::string csv = test::write_temp("golden_out/r.csv", "");
+  const auto c = test::run_cli({"regress", golden, "--csv", csv, "--quiet"});
+  EXPECT_EQ(c.exit_code, 3);
+  EXPECT_EQ(c.out, "");
+  const std::string text = test::slurp(csv);
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "file,case,analysis,status,quantity,worst_ratio,worst_relative,where,pass");
+  EXPECT_NE(text.find(",\"valve, two\",impedance,FAIL,"), std::string::npos) << text;
+  EXPECT_NE(text.find(",\"f = 10 Hz, Z(p,p)\",0\n"), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace hydronet
