@@ -311,6 +311,11 @@ struct Expansion {
   std::map<std::string, Footprint> footprints;        // what one instance of a sub-circuit expands to
   std::set<std::string> in_progress;                  // footprints being computed (recursion)
   bool stopped = false;                               // a limit was reached: expand no further
+  // --set INSTANCE.PARAM: the overrides (indices into Netlist::overrides_) that
+  // set a sub-circuit parameter of an instance, and each instance's sub-circuit
+  // (flattened name "I", "I/J" -> its SubcircuitDef) for resolve_overrides' messages.
+  std::set<std::size_t> instance_overrides;
+  std::map<std::string, const SubcircuitDef*> instances;
 };
 
 namespace {
@@ -551,10 +556,23 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
     x.bytes += static_cast<long>(sc.parameters.size()) * kScopeEntryBytes;
     std::map<std::string, std::string> inner_ports;
     bool ok = instance_ports(e, sc, type, label, rename, inner_ports, d);
+    // --set INSTANCE.PARAM=VALUE for a parameter the sub-circuit declares: as
+    // if the instance's "params" gave it (read, checked and reported the same way).
+    x.instances[prefix + name] = &sc;
+    ComponentEntry patched = e;
+    for (std::size_t k = 0; k < overrides_.size(); ++k) {
+      std::string target = overrides_[k].component;
+      std::replace(target.begin(), target.end(), '.', '/');
+      if (target != prefix + name || !sc.parameters.count(overrides_[k].param)) continue;
+      if (!patched.json.contains("params")) patched.json["params"] = json::object();
+      if (patched.json["params"].is_object())
+        patched.json["params"][overrides_[k].param] = overrides_[k].value;
+      x.instance_overrides.insert(k);
+    }
     // Parameter scope: enclosing names, then the sub-circuit's (instance values win).
     x.tables.emplace_back(*table);
     ParameterTable& scope = x.tables.back();
-    ok = instance_scope(e, sc, type, label, *table, scope, d) && ok;
+    ok = instance_scope(patched, sc, type, label, *table, scope, d) && ok;
     if (!ok) continue;
     stack.push_back(type);
     expand(sc.components, prefix + name + "/", inner_ports, &scope, x, d, registry);
@@ -583,13 +601,22 @@ void Netlist::set_from_string(const std::string& assignment) {
     set_parameter_from_string(parameters_, file_, assignment, "the netlist");
   } catch (const InputError& e) {
     // A parameter of a sub-circuit is set per instance, not at the top level.
-    std::vector<std::string> owners;
+    std::vector<std::string> owners, instances;
     for (const auto& [sc_name, sc] : subcircuits_)
       if (sc.parameters.count(name)) owners.push_back(sc_name);
     if (owners.empty()) throw;
-    throw InputError::for_field(
-        "set", std::string(e.what()) + "; '" + name + "' is a parameter of sub-circuit " + join(owners) +
-                   ": each instance gives it in its \"params\" (or the sub-circuit's default applies)");
+    for (const auto& c : components_)  // the top-level instances of those sub-circuits
+      if (c.json.is_object() && c.json.contains("name") && c.json["name"].is_string() &&
+          std::find(owners.begin(), owners.end(), entry_type_name(c.json)) != owners.end())
+        instances.push_back(c.json["name"].get<std::string>());
+    const std::string per_instance =
+        instances.empty() ? ""
+                          : "; --set " + instances.front() + "." + name +
+                                "=VALUE sets it for one instance (instances: " + join(instances) + ")";
+    throw InputError::for_field("set", std::string(e.what()) + "; '" + name +
+                                           "' is a parameter of sub-circuit " + join(owners) +
+                                           ": each instance gives it in its \"params\" (or the " +
+                                           "sub-circuit's default applies)" + per_instance);
   }
 }
 
@@ -612,8 +639,9 @@ namespace {
 // expanded components: an unknown component or parameter is an InputError
 // with the field "set" (every problem, one per line).
 std::map<std::string, std::map<std::string, json>> resolve_overrides(
-    const std::vector<ComponentOverride>& overrides, const std::vector<Expanded>& entries,
-    const Registry& registry, const std::string& file) {
+    const std::vector<ComponentOverride>& overrides, const Expansion& x, const Registry& registry,
+    const std::string& file, const ParameterTable& top) {
+  const std::vector<Expanded>& entries = x.out;
   std::map<std::string, std::map<std::string, json>> out;
   if (overrides.empty()) return out;
   std::map<std::string, const ComponentType*> types;  // flattened name -> its type (null: unknown type)
@@ -625,7 +653,9 @@ std::map<std::string, std::map<std::string, json>> resolve_overrides(
       names.push_back(n);
     }
   std::vector<std::string> problems;
-  for (const ComponentOverride& o : overrides) {
+  for (std::size_t k = 0; k < overrides.size(); ++k) {
+    if (x.instance_overrides.count(k)) continue;  // an instance's sub-circuit parameter (expand)
+    const ComponentOverride& o = overrides[k];
     std::string comp = o.component;
     if (!types.count(comp)) {  // "inst.cyl" for "inst/cyl"
       std::string slashed = comp;
@@ -638,12 +668,29 @@ std::map<std::string, std::map<std::string, json>> resolve_overrides(
       std::vector<std::string> inside;  // the components of an instance of that name
       for (const auto& n : names)
         if (n.rfind(comp + "/", 0) == 0) inside.push_back(n);
-      problems.push_back(what + (inside.empty()
-                                     ? file + " has no component '" + o.component + "'" +
-                                           did_you_mean(o.component, names) + "; components: " + join(names)
-                                     : "'" + o.component +
-                                           "' is a sub-circuit instance; name a component inside it (" +
-                                           join(inside) + ") as INSTANCE/COMPONENT.PARAM"));
+      std::string slashed = o.component;
+      std::replace(slashed.begin(), slashed.end(), '.', '/');
+      const auto inst = x.instances.find(slashed);
+      std::string declared;  // what the instance's sub-circuit lets --set INSTANCE.PARAM set
+      if (inst != x.instances.end()) {
+        std::vector<std::string> params;
+        for (const auto& kv : inst->second->parameters) params.push_back(kv.first);
+        declared = params.empty() ? "; sub-circuit " + inst->second->name + " declares no parameters"
+                                  : "; sub-circuit " + inst->second->name + " declares " + join(params) +
+                                        did_you_mean(o.param, params) + " (" + o.component + "." +
+                                        params.front() + "=VALUE sets one for this instance)";
+        if (top.count(o.param))  // "$R_T" inside the sub-circuit reads the netlist's R_T
+          declared += "; " + o.param +
+                      " is a named parameter of the netlist, shared by every instance: --set " + o.param +
+                      "=VALUE";
+      }
+      problems.push_back(what +
+                         (inside.empty() && inst == x.instances.end()
+                              ? file + " has no component '" + o.component + "'" +
+                                    did_you_mean(o.component, names) + "; components: " + join(names)
+                              : "'" + o.component + "' is a sub-circuit instance with no parameter '" +
+                                    o.param + "'" + declared + "; to change one component of it, name " +
+                                    "the component as INSTANCE/COMPONENT.PARAM (" + join(inside) + ")"));
       continue;
     }
     if (it->second == nullptr) continue;  // the unknown type is reported by build
@@ -776,7 +823,7 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options,
   expand(components_, "", {}, &parameters_, expansion, d, registry);
   if (expansion.stopped) d.throw_if_any();  // the components are incomplete: build nothing
   const std::map<std::string, std::map<std::string, json>> overrides =
-      resolve_overrides(overrides_, expansion.out, registry, file_);
+      resolve_overrides(overrides_, expansion, registry, file_, parameters_);
 
   for (const auto& entry : expansion.out) {
     const json& c = entry.c;

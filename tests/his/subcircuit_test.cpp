@@ -159,6 +159,57 @@ TEST(Subcircuit, InstanceParametersOverrideDefaultsAndNamesResolveInstanceThenGl
   EXPECT_LT(max_rel_diff(nl.build(default_registry()), build(flat), {"n1", "n2", "n3"}), 1e-13);
 }
 
+// --set INSTANCE.PARAM=VALUE sets a sub-circuit parameter of one instance: the
+// same circuit as the flat netlist with that instance's values written by
+// hand; a quantity gives the same bits as the number; the other instance keeps
+// its values; the messages name the parameters an instance has.
+TEST(Subcircuit, SetInstanceParameterEqualsTheFlatCircuitWithThatValue) {
+  const auto with_sets = [](const std::vector<std::string>& sets) {
+    Netlist nl = Netlist::parse(two_leg_netlist(), "t.json");
+    for (const auto& a : sets) nl.set_from_string(a);
+    return nl.build(default_registry());
+  };
+  const std::string y_changed = std::string("{") + kFluid + R"(, "components": [)" +
+                                flat_leg("X", "n1", "n2", "2.5e9", "3.5") + ",\n" +
+                                flat_leg("Y", "n2", "n3", "4e9", "3.5") + R"(,
+      {"name": "vol", "type": "Volume", "ports": {"a": "n3"}, "params": {"volume": 4e-4}},
+      {"name": "drain", "type": "Valve", "ports": {"a": "n3", "b": "tank"}, "params": {"loss_coefficient": 3e9}}]})";
+  const std::vector<std::string> ports{"n1", "n2", "n3"};
+  const Network set = with_sets({"Y.R=4e9", "Y.L=$L_long"});
+  EXPECT_LT(max_rel_diff(set, build(y_changed), ports), 1e-13);
+  // Sensitive: without the overrides it is another circuit.
+  EXPECT_GT(max_rel_diff(build(two_leg_netlist()), build(y_changed), ports), 1e-3);
+  // "4e9 Pa s/m^3" is the very double 4e9: bit-identical impedances.
+  const Network quantity = with_sets({"Y.R=4e9 Pa s/m^3", "Y.L=3500 mm"});
+  EXPECT_EQ(max_rel_diff(quantity, set, ports), 0.0);
+  // The value lands on Y's valve only.
+  const auto r_of = [](const Network& n, const std::string& name) {
+    const auto* v = dynamic_cast<const SeriesBranch*>(n.find_component(name));
+    EXPECT_NE(v, nullptr) << name;
+    return v ? v->resistance() : std::nan("");
+  };
+  EXPECT_EQ(r_of(set, "Y/v"), 4e9);
+  EXPECT_EQ(r_of(set, "X/v"), 2.5e9);
+
+  const std::string unknown = error_of([&] { with_sets({"Y.Q=1"}); });
+  EXPECT_TRUE(has(unknown,
+                  "Y.Q: 'Y' is a sub-circuit instance with no parameter 'Q'; sub-circuit leg declares "
+                  "L, R (Y.L=VALUE sets one for this instance); to change one component of it, name "
+                  "the component as INSTANCE/COMPONENT.PARAM (Y/v, Y/acc, Y/p)"))
+      << unknown;
+  // D is the netlist's, read inside the sub-circuit as $D: the message says so.
+  const std::string global = error_of([&] { with_sets({"Y.D=0.02"}); });
+  EXPECT_TRUE(has(global, "D is a named parameter of the netlist, shared by every instance: --set D=VALUE"))
+      << global;
+  const std::string wrong_unit = error_of([&] { with_sets({"Y.L=3 bar"}); });
+  EXPECT_TRUE(has(wrong_unit, "/components/1/params/L")) << wrong_unit;
+  EXPECT_TRUE(has(wrong_unit, "pressure")) << wrong_unit;
+  const std::string top =
+      error_of([&] { Netlist::parse(two_leg_netlist(), "t.json").set_from_string("R=1"); });
+  EXPECT_TRUE(has(top, "'R' is a parameter of sub-circuit leg")) << top;
+  EXPECT_TRUE(has(top, "--set X.R=VALUE")) << top;
+}
+
 TEST(Subcircuit, GeneratedNodeAndComponentNames) {
   const Network net = build(two_leg_netlist());
   const std::vector<std::string> nodes = net.node_names();
