@@ -454,14 +454,27 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
     if (!write_all(STDOUT_FILENO, contents)) throw InputError("-: cannot write standard output");
     return;
   }
-  const std::string target = resolve_links(path);
+  // stat follows every link, the kernel's /proc/self/fd ones too (/dev/stdout
+  // of a pipe is "pipe:[N]", which no path resolution reaches).
   struct stat st {};
-  const bool exists = ::stat(target.c_str(), &st) == 0;
+  const bool exists = ::stat(path.c_str(), &st) == 0;
   if (exists && S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory");
+  if (exists) {
+    // This process's standard output or error (/dev/stdout redirected to a
+    // file): written to that descriptor after what it holds, as "-" is.
+    for (const int std_fd : {STDOUT_FILENO, STDERR_FILENO}) {
+      struct stat sf {};
+      if (::fstat(std_fd, &sf) != 0 || sf.st_dev != st.st_dev || sf.st_ino != st.st_ino) continue;
+      std::fflush(std_fd == STDOUT_FILENO ? stdout : stderr);
+      if (!write_all(std_fd, contents)) throw InputError(cannot_write(path));
+      return;
+    }
+  }
+  const std::string target = resolve_links(path);
   if (exists && !S_ISREG(st.st_mode)) {
-    // A device or FIFO (/dev/stdout, /dev/null, a pipe): written in place,
-    // never renamed over.
-    const int fd = ::open(target.c_str(), O_WRONLY | O_CLOEXEC);
+    // A device or FIFO (/dev/null, a named pipe): written in place, never
+    // renamed over.
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
     if (fd < 0) throw InputError(cannot_write(path));
     const bool ok = write_all(fd, contents);
     const int saved = errno;
