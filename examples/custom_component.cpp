@@ -80,7 +80,7 @@ int main() {
     Eigen::MatrixXcd z;
     port.compute({0.0, 2.0 * M_PI}, z);
     const double expected = 128.0 * 870 * 3.2e-5 * 0.05 / (M_PI * 1e-12);
-    std::printf("Z(in) = %.6e Pa s/m^3 (Hagen-Poiseuille: %.6e)\n", z(0, 0).real(), expected);
+    std::printf("Z(in) = %.6e Pa s m^-3 (Hagen-Poiseuille: %.6e)\n", z(0, 0).real(), expected);
     return std::abs(z(0, 0).real() / expected - 1.0) < 1e-12 ? 0 : 1;
   } catch (const hydronet::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

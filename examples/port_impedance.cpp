@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
 
     const double area = M_PI * 0.05 * 0.05 / 4.0;  // S [m^2]
     Eigen::MatrixXcd z;
-    std::printf("%10s %14s %10s %14s\n", "f [Hz]", "|Z| [Pa s/m3]", "arg [deg]", "c [N s/m]");
+    std::printf("%10s %14s %10s %14s\n", "f [Hz]", "|Z| [Pa s m^-3]", "arg [deg]", "c [N s m^-1]");
     for (double f_hz : hydronet::log_grid(0.5, 50.0, 11)) {
       port.compute({0.0, 2.0 * M_PI * f_hz}, z);
       const std::complex<double> zp = z(0, 0);

@@ -41,9 +41,9 @@ int main(int argc, char** argv) {
     if (model.has_network()) {
       // K_H(s) seen by the six struts, and its projection on the body roll mode.
       const Eigen::MatrixXcd& kh = response.strut_stiffness();
-      std::printf("K_H(fl, fl) at %g Hz = %.4e %+.4e j N/m\n", f_hz, kh(0, 0).real(), kh(0, 0).imag());
+      std::printf("K_H(fl, fl) at %g Hz = %.4e %+.4e j N m^-1\n", f_hz, kh(0, 0).real(), kh(0, 0).imag());
       const auto added = hydronet::added_mode_stiffness(model, {f_hz});
-      std::printf("added roll stiffness %.4e N m/rad, roll damping %.4e N m s/rad\n",
+      std::printf("added roll stiffness %.4e N m rad^-1, roll damping %.4e N m s rad^-1\n",
                   added[0].body_stiffness(2, 2), added[0].body_damping(2, 2));
     }
     for (const auto& m : hydronet::compute_modes(model))

@@ -451,11 +451,10 @@ PYBIND11_MODULE(_hydronet, m) {
         "Natural frequencies [Hz], damping ratios, eigenvalues and shapes of the coupled lumped system, as "
         "a list of dicts sorted by frequency. segments: lumped segments per distributed line (0: the "
         "system's).");
-  m.def(
-      "stiffness", &stiffness, py::arg("system"), py::arg("freqs_hz"),
-      "Added mode stiffness [N/m, N m/rad] and damping [N s/m, N m s/rad] of the system's network: body "
-      "(F, 3, 3) [bounce, pitch, roll] and, with wheel stations, (F, 4, 4). Positive = the circuit stiffens "
-      "/ damps the mode.");
+  m.def("stiffness", &stiffness, py::arg("system"), py::arg("freqs_hz"),
+        "Added mode stiffness [N m^-1, N m rad^-1] and damping [N s m^-1, N m s rad^-1] of the system's "
+        "network: body (F, 3, 3) [bounce, pitch, roll] and, with wheel stations, (F, 4, 4). Positive = the "
+        "circuit stiffens / damps the mode.");
   m.def("response", &response, py::arg("system"), py::arg("speed_kmh") = py::none(),
         py::arg("road") = "gravel", py::arg("coherence") = "isotropic", py::arg("band_min_hz") = 0.5,
         py::arg("band_max_hz") = 80.0, py::arg("tolerance") = 1e-3,

@@ -25,9 +25,9 @@ def main(out_dir):
     for r_t in (0.5e9, 2e9, 8e9):
         nl.set("R_T", r_t)
         z = hydronet.impedance(nl, ["chamber"], f)[:, 0, 0]  # [Pa s m^-3]
-        ax_mag.loglog(f, np.abs(z), label=f"R_T = {r_t:.1e} Pa s/m$^3$")
+        ax_mag.loglog(f, np.abs(z), label=f"R_T = {r_t:.1e} Pa s m$^{-3}$")
         ax_ph.semilogx(f, np.degrees(np.angle(z)))
-    ax_mag.set_ylabel("|Z| [Pa s/m$^3$]")
+    ax_mag.set_ylabel("|Z| [Pa s m$^{-3}$]")
     ax_ph.set_ylabel("arg Z [deg]")
     ax_ph.set_xlabel("frequency [Hz]")
     ax_mag.set_title("Port impedance at the chamber (p = Z q)")

@@ -28,13 +28,13 @@ def main(out_dir, count=7):
     roll = np.degrees(s.column("roll_angle")).reshape(len(r_t), len(r_b))
     a_w = s.column("a_w").reshape(len(r_t), len(r_b))
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
-    for ax, z, title in ((axes[0], roll, "RMS body roll [deg]"), (axes[1], a_w, "a_w [m/s$^2$]")):
+    for ax, z, title in ((axes[0], roll, "RMS body roll [deg]"), (axes[1], a_w, "a_w [m s$^{-2}$]")):
         cs = ax.contourf(r_b, r_t, z, levels=12)
         fig.colorbar(cs, ax=ax)
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("R_B [Pa s/m$^3$]")
-        ax.set_ylabel("R_T [Pa s/m$^3$]")
+        ax.set_xlabel("R_B [Pa s m$^{-3}$]")
+        ax.set_ylabel("R_T [Pa s m$^{-3}$]")
         ax.set_title(title)
     os.makedirs(out_dir, exist_ok=True)
     path = os.path.join(out_dir, "rt_rb_contour.png")

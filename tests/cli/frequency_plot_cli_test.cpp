@@ -211,7 +211,7 @@ TEST(FrequencyPlotCli, HalfCarStiffnessChangesSignAsTheDenseOracle) {
   const json m = read_json(dir + "/plots.json");
   EXPECT_EQ(m["figures"][1]["stem"], "stiffness_body_roll");
   EXPECT_EQ(m["figures"][1]["axes"][0]["ylabel"], "K [N m rad$^{-1}$]");
-  EXPECT_EQ(m["figures"][1]["axes"][1]["ylabel"], "C [N m s/rad]");
+  EXPECT_EQ(m["figures"][1]["axes"][1]["ylabel"], "C [N m s rad$^{-1}$]");
 
   const Network net = Netlist::load(source_path(kHalfCarCircuit)).build(default_registry());
   const double l_s = 0.7;  // netlists/vehicles/half_car_roll.json

@@ -191,19 +191,23 @@ TEST(Subcircuit, SetInstanceParameterEqualsTheFlatCircuitWithThatValue) {
   EXPECT_EQ(r_of(set, "Y/v"), 4e9);
   EXPECT_EQ(r_of(set, "X/v"), 2.5e9);
 
-  const std::string unknown = error_of([&] { with_sets({"Y.Q=1"}); });
-  EXPECT_TRUE(has(unknown,
-                  "Y.Q: 'Y' is a sub-circuit instance with no parameter 'Q'; sub-circuit leg declares "
-                  "L, R (Y.L=VALUE sets one for this instance); to change one component of it, name "
-                  "the component as INSTANCE/COMPONENT.PARAM (Y/v, Y/acc, Y/p)"))
+  const std::string unknown = error_of([&] { with_sets({"Y.Rx=1"}); });
+  EXPECT_TRUE(has(
+      unknown,
+      "Y.Rx: 'Y' is a sub-circuit instance with no parameter 'Rx'; sub-circuit leg declares "
+      "L, R (did you mean 'R'?) (Y.L=VALUE sets one for this instance); to change one component of it, name "
+      "the component as INSTANCE/COMPONENT.PARAM (Y/v, Y/acc, Y/p)"))
       << unknown;
   // D is the netlist's, read inside the sub-circuit as $D: the message says so.
   const std::string global = error_of([&] { with_sets({"Y.D=0.02"}); });
   EXPECT_TRUE(has(global, "D is a named parameter of the netlist, shared by every instance: --set D=VALUE"))
       << global;
   const std::string wrong_unit = error_of([&] { with_sets({"Y.L=3 bar"}); });
-  EXPECT_TRUE(has(wrong_unit, "/components/1/params/L")) << wrong_unit;
-  EXPECT_TRUE(has(wrong_unit, "pressure")) << wrong_unit;
+  // L is defined by a bare number: the Pipe that reads it refuses the pressure.
+  EXPECT_TRUE(has(wrong_unit,
+                  "Pipe 'Y/p': length = $L = 300000 m^-1 kg s^-2 has the dimension of pressure, "
+                  "expected length"))
+      << wrong_unit;
   const std::string top =
       error_of([&] { Netlist::parse(two_leg_netlist(), "t.json").set_from_string("R=1"); });
   EXPECT_TRUE(has(top, "'R' is a parameter of sub-circuit leg")) << top;
