@@ -163,6 +163,27 @@ TEST(SweepCli, VaryTakesUnitsBitIdenticalToSi) {
   expect_refused("speed_kmh=10 bar,20 bar", {"speed_kmh = \"10 bar\" has the dimension of pressure"});
 }
 
+// "-" is standard output: the CSV (or JSON) alone, no summary, no file named
+// "-" or checkpoint "-.checkpoint"; the same rows as a CSV file.
+TEST(SweepCli, DashIsStandardOutputAlone) {
+  const std::string dir = fresh_dir("sweep_cli/dash");
+  const std::vector<std::string> grid = {"sweep",     quarter(), "--vary",       "V_P=2e-4,3e-4",
+                                         "--metrics", "sws.s",   "--no-progress"};
+  const CliResult csv = run_cli(cat(grid, {"--csv", "-"}));
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  ASSERT_EQ(run_cli(cat(grid, {"--csv", dir + "/s.csv"})).exit_code, 0);
+  EXPECT_EQ(csv.out, slurp(dir + "/s.csv"));
+  EXPECT_EQ(csv.out.rfind("index,V_P,sws.s,", 0), 0u) << csv.out;
+  EXPECT_FALSE(fs::exists("-"));
+  EXPECT_FALSE(fs::exists("-.checkpoint"));
+  const CliResult js = run_cli(cat(grid, {"--json", "-", "--quiet"}));
+  ASSERT_EQ(js.exit_code, 0) << js.err;
+  EXPECT_EQ(json::parse(js.out)["num_points"], 2);
+  const CliResult two = run_cli(cat(grid, {"--json", "-", "--csv", "-"}));
+  EXPECT_EQ(two.exit_code, 2);
+  EXPECT_TRUE(has(two.err, "only one output may be \"-\"")) << two.err;
+}
+
 // --shard 0/2 and 1/2, then merge (in either order): byte-identical to the single run.
 TEST(SweepCli, ShardsMergeToSingleRun) {
   const std::string dir = fresh_dir("sweep_cli/shards");
