@@ -9,4 +9,9 @@ std::uint64_t physical_memory_bytes() {
   return pages > 0 && page > 0 ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page) : 0;
 }
 
+double usable_memory_bytes() {
+  const std::uint64_t m = physical_memory_bytes();
+  return static_cast<double>(m > 0 ? m : kAssumedMemoryBytes);
+}
+
 }  // namespace hydronet

@@ -33,15 +33,19 @@ inline constexpr int kMaxIncludeDepth = 32;
 // Sub-circuit instances nested deeper than this are refused (a strut inside a
 // corner inside an axle inside a vehicle is 4 levels).
 inline constexpr int kMaxSubcircuitDepth = 16;
-// Components of a netlist after its sub-circuit instances are expanded. A
-// vehicle circuit has tens to hundreds; a million builds in seconds. Nested
-// instances multiply, so a few lines of JSON could otherwise ask for 10^16.
-inline constexpr long kMaxNetlistComponents = 1000000;
-// Bytes of JSON text the expansion of sub-circuit instances generates (each
-// generated component's text and its instance's parameter scope): a million
-// components of ~250 bytes. It bounds memory when few but large components
-// are instantiated many times.
-inline constexpr long kMaxExpansionBytes = 256L << 20;
+// Components of a netlist after its sub-circuit instances are expanded. The
+// limit is memory: a netlist whose expansion would need more than this
+// machine's physical memory (physical_memory_bytes) is refused before anything
+// is expanded, at kBytesPerNetlistComponent per component (the JSON document,
+// the expansion, the network and the per-frequency solver together, measured
+// on the explicit ladder of bench/ladder_vs_ngspice.py: ~2.0 kB at 3 x 10^5
+// components) plus the JSON text the instances generate. Nested instances
+// multiply, so a few lines of JSON can ask for 10^16: the counts saturate at
+// kMaxNetlistComponents, a bound on the indices (32-bit, KLU's int), not on use.
+inline constexpr long kMaxNetlistComponents = 1000000000;
+inline constexpr long kBytesPerNetlistComponent = 2000;
+// The memory assumed when the machine's cannot be read [bytes].
+inline constexpr unsigned long long kAssumedMemoryBytes = 8ull << 30;
 
 // Sections of one lumped Pipe ("segments"): each adds two unknowns and seven
 // matrix entries, and the indices are 32-bit (KLU's int): 10^8 sections is
@@ -52,6 +56,8 @@ inline constexpr long kMaxLumpedPipeSections = 100000000;
 inline constexpr long kBytesPerLumpedSection = 600;
 // The machine's physical memory [bytes] (sysconf), 0 when unknown.
 std::uint64_t physical_memory_bytes();
+// physical_memory_bytes(), or kAssumedMemoryBytes when it is unknown.
+double usable_memory_bytes();
 
 // ---- Systems (vehicle: System) ----
 

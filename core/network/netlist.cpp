@@ -66,7 +66,7 @@ struct IncludeState {
 };
 
 Netlist Netlist::load(const std::string& path) {
-  const json doc = read_json_file(path);
+  json doc = read_json_file(path);
   Netlist nl;
   nl.file_ = path;
   nl.files_.push_back(path);
@@ -80,7 +80,7 @@ Netlist Netlist::load(const std::string& path) {
 }
 
 Netlist Netlist::parse(const std::string& text, const std::string& file_label, const std::string& base_dir) {
-  const json doc = parse_json_text(text, file_label);
+  json doc = parse_json_text(text, file_label);
   Netlist nl;
   nl.file_ = file_label;
   Diagnostics d;
@@ -91,8 +91,9 @@ Netlist Netlist::parse(const std::string& text, const std::string& file_label, c
   return nl;
 }
 
-void Netlist::read_document(const json& doc, const std::string& file, const std::string& base_dir,
+void Netlist::read_document(json& document, const std::string& file, const std::string& base_dir,
                             bool is_main, IncludeState& includes, Diagnostics& d) {
+  const json& doc = document;  // read only; the components are moved out of `document` last
   if (!doc.is_object()) {
     d.error(file, "", "", "a netlist must be a JSON object, got " + show_json(doc));
     return;
@@ -117,7 +118,7 @@ void Netlist::read_document(const json& doc, const std::string& file, const std:
   if (doc.contains("parameters")) read_parameter_table(doc["parameters"], file, is_main, parameters_, d);
   if (doc.contains("subcircuits")) read_subcircuits(doc["subcircuits"], file, d);
   if (doc.contains("fluid")) read_fluid(doc["fluid"], file, d);
-  if (is_main) read_components(doc, file, d);
+  if (is_main) read_components(document, file, d);
 }
 
 void Netlist::read_includes(const json& inc, const std::string& file, const std::string& base_dir,
@@ -233,8 +234,11 @@ void Netlist::read_fluid(const json& fluid, const std::string& file, Diagnostics
   }
 }
 
-// The main file's components (and the check that some file gave the fluid).
-void Netlist::read_components(const json& doc, const std::string& file, Diagnostics& d) {
+// The main file's components (and the check that some file gave the fluid),
+// moved out of the document: it is dropped after reading, and a copy would
+// double the peak memory of a large netlist.
+void Netlist::read_components(json& document, const std::string& file, Diagnostics& d) {
+  const json& doc = document;
   if (!doc.contains("components")) {
     d.error(file, "", "", "missing key 'components' (an array of {name, type, ports, params})");
   } else if (!doc["components"].is_array()) {
@@ -242,9 +246,10 @@ void Netlist::read_components(const json& doc, const std::string& file, Diagnost
   } else if (doc["components"].empty()) {
     d.error(file, "/components", "", "the netlist has no components");
   } else {
-    const json& cs = doc["components"];
+    json& cs = document["components"];
+    components_.reserve(cs.size());
     for (std::size_t i = 0; i < cs.size(); ++i)
-      components_.push_back({cs[i], file, "/components/" + std::to_string(i)});
+      components_.push_back({std::move(cs[i]), file, "/components/" + std::to_string(i)});
   }
   if (!has_fluid_)
     d.error(file, "", "",
@@ -290,18 +295,23 @@ void Netlist::read_subcircuit(const std::string& name, const json& def, const st
 }
 
 struct Expanded {
-  json c;  // component with generated name and nodes
-  std::string file, pointer;
-  const ParameterTable* table;  // scope for "$NAME"
-  bool generated;               // inside a sub-circuit instance
+  const ComponentEntry* source;  // the entry as written: its file and pointer
+  json renamed;                  // inside an instance: the entry with generated name and nodes
+  const ParameterTable* table;   // scope for "$NAME"
+  bool generated;                // inside a sub-circuit instance
+  // The component: the entry itself at the top level (not copied: a large
+  // netlist is held once), its renamed copy inside an instance.
+  const json& c() const { return generated ? renamed : source->json; }
+  const std::string& file() const { return source->file; }
+  const std::string& pointer() const { return source->pointer; }
 };
 
 // The state of one expansion (Netlist::build): the instances being expanded,
 // their parameter scopes, the flattened components, and what they cost
-// against kMaxNetlistComponents and kMaxExpansionBytes.
+// against this machine's memory (limits.hpp, kBytesPerNetlistComponent).
 struct Expansion {
   struct Footprint {
-    long components = 0, bytes = 0;  // capped just past the limits
+    long components = 0, bytes = 0;  // saturating just past kMaxNetlistComponents, kMaxExpansionBytes
   };
   std::vector<std::string> stack;     // sub-circuits being expanded, outermost first
   std::deque<ParameterTable> tables;  // instance scopes (stable addresses)
@@ -318,6 +328,24 @@ namespace {
 // An instance's parameter scope copies the enclosing names: its cost per name
 // in the expansion size.
 constexpr long kScopeEntryBytes = 128;
+// Where the estimated bytes of generated JSON saturate: past any memory, and
+// far from overflowing a long when added.
+constexpr long kMaxExpansionBytes = 1L << 60;
+
+// The memory [bytes] an expansion to `components` components with `bytes` of
+// generated JSON text needs (a lower bound: the text's DOM costs more).
+double expansion_need(long components, long bytes) {
+  return static_cast<double>(components) * static_cast<double>(kBytesPerNetlistComponent) +
+         static_cast<double>(bytes);
+}
+
+// "would need about 200 GB (...); this machine has 23.6 GB"
+std::string memory_message(double need) {
+  auto gb = [](double bytes) { return format_number(std::round(bytes / 1e8) / 10.0); };  // 0.1 GB
+  return "would need about " + gb(need) + " GB (about " + std::to_string(kBytesPerNetlistComponent) +
+         " bytes per component, and the JSON text the instances generate); this machine has " +
+         gb(usable_memory_bytes()) + " GB";
+}
 
 // a + b for a, b in [0, cap + 1], saturating at cap + 1 (no overflow).
 long capped_add(long a, long b, long cap) { return a > cap - b ? cap + 1 : a + b; }
@@ -449,7 +477,8 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
   };
   // Names at this level (components and instances): an instance sharing its
   // name with a sibling would merge their generated nodes silently.
-  std::map<std::string, std::string> level_names, instance_names;  // name -> pointer of its first use
+  // name -> pointer of its first use (the entry's own string: entries outlive the expansion)
+  std::map<std::string, const std::string*> level_names, instance_names;
   auto duplicate = [&](const ComponentEntry& e, const std::string& label, const std::string& name,
                        const std::string& first_use) {
     d.error(e.file, e.pointer + "/name", label,
@@ -459,10 +488,8 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
   // Limits: a few nested instances multiply, so count before copying.
   const std::string too_many_components =
       "more than " + std::to_string(kMaxNetlistComponents) +
-      " components (the limit on a netlist's components, sub-circuit instances expanded)";
-  const std::string too_many_bytes =
-      "more than " + std::to_string(kMaxExpansionBytes) +
-      " bytes of components and parameter scopes (the limit on the expansion of sub-circuit instances)";
+      " components (the bound on a netlist's components, sub-circuit instances expanded: indices are 32-bit)";
+  const double have = usable_memory_bytes();
   auto over = [&](const std::string& file, const std::string& ptr, const std::string& label,
                   const std::string& what) {
     d.error(file, ptr, label, what + "; nothing is built");
@@ -476,9 +503,9 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
     if (sc_it == subcircuits_.end() || registry.find(type)) {
       if (c.is_object() && c.contains("name") && c["name"].is_string()) {
         const std::string n = c["name"].get<std::string>();
-        level_names.emplace(n, e.pointer);  // duplicates among plain components: build()
-        if (instance_names.count(n)) {
-          duplicate(e, "'" + prefix + n + "'", n, instance_names[n]);
+        level_names.emplace(n, &e.pointer);  // duplicates among plain components: build()
+        if (const auto inst = instance_names.find(n); inst != instance_names.end()) {
+          duplicate(e, "'" + prefix + n + "'", n, *inst->second);
           continue;
         }
       }
@@ -488,20 +515,25 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
       }
       if (!prefix.empty()) {
         const long ports = c.is_object() && c.contains("ports") ? static_cast<long>(c["ports"].size()) : 0;
-        x.bytes += entry_text_bytes(x, e) + static_cast<long>(prefix.size()) * (1 + ports);
-        if (x.bytes > kMaxExpansionBytes) {
-          over(e.file, e.pointer, "", "the sub-circuit instances expand to " + too_many_bytes);
+        x.bytes = capped_add(x.bytes, entry_text_bytes(x, e) + static_cast<long>(prefix.size()) * (1 + ports),
+                             kMaxExpansionBytes);
+        const double need = expansion_need(static_cast<long>(x.out.size()) + 1, x.bytes);
+        if (need > have) {
+          over(e.file, e.pointer, "",
+               "the sub-circuit instances expand to " + std::to_string(x.out.size() + 1) +
+                   " components and " + std::to_string(x.bytes) + " bytes of JSON, which " +
+                   memory_message(need));
           return;
         }
       }
-      Expanded flat{c, e.file, e.pointer, table, !prefix.empty()};
+      Expanded flat{&e, prefix.empty() ? json() : c, table, !prefix.empty()};
       if (!prefix.empty() && c.is_object()) {
         if (c.contains("name") && c["name"].is_string()) {
           const std::string n = c["name"].get<std::string>();
-          if (is_name(n)) flat.c["name"] = prefix + n;
+          if (is_name(n)) flat.renamed["name"] = prefix + n;
         }
         if (c.contains("ports") && c["ports"].is_object())
-          for (auto it = flat.c["ports"].begin(); it != flat.c["ports"].end(); ++it)
+          for (auto it = flat.renamed["ports"].begin(); it != flat.renamed["ports"].end(); ++it)
             if (it->is_string() && is_name(it->get<std::string>())) *it = rename(it->get<std::string>());
       }
       x.out.push_back(std::move(flat));
@@ -517,12 +549,12 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
       d.error(e.file, e.pointer + "/name", label, "an instance needs a name without spaces, '$' or '/'");
       continue;
     }
-    const auto first = level_names.emplace(name, e.pointer);
+    const auto first = level_names.emplace(name, &e.pointer);
     if (!first.second) {
-      duplicate(e, label, name, first.first->second);
+      duplicate(e, label, name, *first.first->second);
       continue;
     }
-    instance_names.emplace(name, e.pointer);
+    instance_names.emplace(name, &e.pointer);
     if (std::find(stack.begin(), stack.end(), type) != stack.end()) {
       d.error(e.file, e.pointer + "/type", label,
               "sub-circuit '" + type + "' instantiates itself (" + join(stack, " -> ") + " -> " + type + ")");
@@ -537,15 +569,18 @@ void Netlist::expand(const std::vector<ComponentEntry>& entries, const std::stri
     // What the instance expands to, before expanding it.
     const Expansion::Footprint f =
         footprint(type, subcircuits_, registry, x, static_cast<int>(stack.size()) + 1);
-    if (capped_add(static_cast<long>(x.out.size()), f.components, kMaxNetlistComponents) >
-        kMaxNetlistComponents) {
+    const long components = capped_add(static_cast<long>(x.out.size()), f.components, kMaxNetlistComponents);
+    if (components > kMaxNetlistComponents) {
       over(e.file, e.pointer + "/type", label, "the instance expands the netlist to " + too_many_components);
       return;
     }
     // The scope copies the enclosing names: they count against the expansion size.
     x.bytes = capped_add(x.bytes, static_cast<long>(table->size()) * kScopeEntryBytes, kMaxExpansionBytes);
-    if (capped_add(x.bytes, f.bytes, kMaxExpansionBytes) > kMaxExpansionBytes) {
-      over(e.file, e.pointer + "/type", label, "the instance expands to " + too_many_bytes);
+    const long bytes = capped_add(x.bytes, f.bytes, kMaxExpansionBytes);
+    if (const double need = expansion_need(components, bytes); need > have) {
+      over(e.file, e.pointer + "/type", label,
+           "the instance expands the netlist to " + std::to_string(components) + " components, which " +
+               memory_message(need));
       return;
     }
     x.bytes += static_cast<long>(sc.parameters.size()) * kScopeEntryBytes;
@@ -619,9 +654,9 @@ std::map<std::string, std::map<std::string, json>> resolve_overrides(
   std::map<std::string, const ComponentType*> types;  // flattened name -> its type (null: unknown type)
   std::vector<std::string> names;
   for (const auto& e : entries)
-    if (e.c.is_object() && e.c.contains("name") && e.c["name"].is_string()) {
-      const std::string n = e.c["name"].get<std::string>();
-      types[n] = registry.find(entry_type_name(e.c));
+    if (e.c().is_object() && e.c().contains("name") && e.c()["name"].is_string()) {
+      const std::string n = e.c()["name"].get<std::string>();
+      types[n] = registry.find(entry_type_name(e.c()));
       names.push_back(n);
     }
   std::vector<std::string> problems;
@@ -666,10 +701,11 @@ bool valid_name(const Expanded& entry, const std::string& n) {
 
 // Its name ("#<index>" when missing or bad, so later messages still say which);
 // duplicates are reported against the first use.
-std::string entry_name(const Expanded& entry, std::map<std::string, std::string>& names, Diagnostics& d) {
-  const json& c = entry.c;
-  const std::string& file = entry.file;
-  const std::string& ptr = entry.pointer;
+std::string entry_name(const Expanded& entry, std::map<std::string, const std::string*>& names,
+                       Diagnostics& d) {
+  const json& c = entry.c();
+  const std::string& file = entry.file();
+  const std::string& ptr = entry.pointer();
   std::string name = "#" + ptr.substr(ptr.rfind('/') + 1);
   if (!c.contains("name")) {
     d.error(file, ptr, "", "missing key 'name'");
@@ -678,10 +714,10 @@ std::string entry_name(const Expanded& entry, std::map<std::string, std::string>
             "name = " + show_json(c["name"]) + " must be a non-empty string without spaces, '$' or '/'");
   } else {
     name = c["name"].get<std::string>();
-    const auto first = names.emplace(name, ptr);
+    const auto first = names.emplace(name, &ptr);
     if (!first.second)
       d.error(file, ptr + "/name", "'" + name + "'",
-              "duplicate component name '" + name + "' (already used by " + first.first->second +
+              "duplicate component name '" + name + "' (already used by " + *first.first->second +
                   "); component names must be unique");
   }
   return name;
@@ -690,9 +726,9 @@ std::string entry_name(const Expanded& entry, std::map<std::string, std::string>
 // Its registered type; nullptr after reporting.
 const ComponentType* entry_type(const Expanded& entry, const std::string& name, const Registry& registry,
                                 const std::vector<std::string>& type_names, Diagnostics& d) {
-  const json& c = entry.c;
-  const std::string& file = entry.file;
-  const std::string& ptr = entry.pointer;
+  const json& c = entry.c();
+  const std::string& file = entry.file();
+  const std::string& ptr = entry.pointer();
   if (!c.contains("type")) {
     d.error(file, ptr, "'" + name + "'", "missing key 'type'; types: " + join(type_names));
     return nullptr;
@@ -714,9 +750,9 @@ const ComponentType* entry_type(const Expanded& entry, const std::string& name, 
 // each to a node name ("" for one that is missing or bad, after reporting).
 std::vector<std::string> entry_nodes(const Expanded& entry, const ComponentType& type,
                                      const std::string& label, Diagnostics& d) {
-  const json& c = entry.c;
-  const std::string& file = entry.file;
-  const std::string& ptr = entry.pointer;
+  const json& c = entry.c();
+  const std::string& file = entry.file();
+  const std::string& ptr = entry.pointer();
   std::vector<std::string> nodes(type.ports.size());
   std::vector<std::string> port_names;
   for (const auto& p : type.ports) port_names.push_back(p.name);
@@ -756,16 +792,20 @@ std::vector<std::string> entry_nodes(const Expanded& entry, const ComponentType&
 }  // namespace
 
 Network Netlist::build(const Registry& registry, const BuildOptions& options) const {
-  std::vector<BuiltComponent> built;
-  return build(registry, options, built);
+  return build_network(registry, options, nullptr);
 }
 
 Network Netlist::build(const Registry& registry, const BuildOptions& options,
                        std::vector<BuiltComponent>& built) const {
+  return build_network(registry, options, &built);
+}
+
+Network Netlist::build_network(const Registry& registry, const BuildOptions& options,
+                               std::vector<BuiltComponent>* built) const {
   Diagnostics d;
   const Fluid fluid = Fluid::read(fluid_, {fluid_file_, "/fluid", "fluid"}, parameters_, d);
   NetworkBuilder builder;
-  std::map<std::string, std::string> names;  // component name -> pointer of its first use
+  std::map<std::string, const std::string*> names;  // component name -> pointer of its first use
   const std::vector<std::string> type_names = registry.names();
 
   for (const auto& kv : subcircuits_)
@@ -779,9 +819,9 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options,
       resolve_overrides(overrides_, expansion.out, registry, file_);
 
   for (const auto& entry : expansion.out) {
-    const json& c = entry.c;
-    const std::string& file = entry.file;
-    const std::string& ptr = entry.pointer;
+    const json& c = entry.c();
+    const std::string& file = entry.file();
+    const std::string& ptr = entry.pointer();
     if (!c.is_object()) {
       d.error(file, ptr, "",
               "a component must be an object {name, type, ports, params}, got " + show_json(c));
@@ -796,16 +836,22 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options,
     if (c.contains("doc") && !c["doc"].is_string())
       d.error(file, ptr + "/doc", label, "doc must be a string");
     if (!type) continue;
-    const std::vector<std::string> nodes = entry_nodes(entry, *type, label, d);
+    std::vector<std::string> nodes = entry_nodes(entry, *type, label, d);
     std::vector<Domain> domains;
     for (const auto& p : type->ports) domains.push_back(p.domain);
 
-    json params = c.contains("params") ? c["params"] : json::object();
+    // The entry's params as written (not copied), or with the overrides applied.
     // A non-object "params" is reported by read_params as it is.
-    if (const auto ov = overrides.find(name); ov != overrides.end() && params.is_object())
-      for (const auto& [param, value] : ov->second) params[param] = value;
+    static const json kNoParams = json::object();
+    const json* params = c.contains("params") ? &c["params"] : &kNoParams;
+    json overridden;
+    if (const auto ov = overrides.find(name); ov != overrides.end() && params->is_object()) {
+      overridden = *params;
+      for (const auto& [param, value] : ov->second) overridden[param] = value;
+      params = &overridden;
+    }
     const Where where{file, ptr + "/params", label};
-    const ParamValues values = read_params(type->params, params, where, *entry.table, d);
+    const ParamValues values = read_params(type->params, *params, where, *entry.table, d);
     if (d.size() != errors_before) continue;  // do not build on bad values
 
     ComponentContext ctx(name, values, fluid, options, where, d);
@@ -817,8 +863,8 @@ Network Netlist::build(const Registry& registry, const BuildOptions& options,
       continue;
     }
     if (!comp || ctx.failed()) continue;
-    built.push_back({name, type->name, nodes, values});
-    builder.add(std::move(comp), nodes, domains);
+    if (built) built->push_back({name, type->name, nodes, values});
+    builder.add(std::move(comp), std::move(nodes), std::move(domains));
   }
   d.throw_if_any();
   return builder.finish(file_);

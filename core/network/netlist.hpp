@@ -97,19 +97,23 @@ class Netlist {
   const std::map<std::string, SubcircuitDef>& subcircuits() const { return subcircuits_; }
 
  private:
+  // build(), listing the components into `built` when it is not null (the
+  // listing holds every resolved parameter: most callers need none of it).
+  Network build_network(const Registry& registry, const BuildOptions& options,
+                        std::vector<BuiltComponent>* built) const;
   void read_subcircuit(const std::string& name, const nlohmann::json& def, const std::string& file,
                        const std::string& ptr, Diagnostics& diags);
   void expand(const std::vector<ComponentEntry>& entries, const std::string& prefix,
               const std::map<std::string, std::string>& port_map, const ParameterTable* table, Expansion& x,
               Diagnostics& diags, const Registry& registry) const;
-  void read_document(const nlohmann::json& doc, const std::string& file, const std::string& base_dir,
-                     bool is_main, IncludeState& includes, Diagnostics& diags);
+  void read_document(nlohmann::json& doc, const std::string& file, const std::string& base_dir, bool is_main,
+                     IncludeState& includes, Diagnostics& diags);
   // Stages of read_document, in order.
   void read_includes(const nlohmann::json& inc, const std::string& file, const std::string& base_dir,
                      IncludeState& includes, Diagnostics& diags);
   void read_subcircuits(const nlohmann::json& subs, const std::string& file, Diagnostics& diags);
   void read_fluid(const nlohmann::json& fluid, const std::string& file, Diagnostics& diags);
-  void read_components(const nlohmann::json& doc, const std::string& file, Diagnostics& diags);
+  void read_components(nlohmann::json& doc, const std::string& file, Diagnostics& diags);
 
   std::string file_;
   std::vector<std::string> files_;

@@ -178,24 +178,54 @@ TEST(IncludeLimits, ControlCharactersInAnIncludeAreRefusedAtTheEntry) {
 
 // ---------------------------------------------------------------- sub-circuits
 
-// 1000 instances of a sub-circuit whose component carries a 300 kB doc: 300 MB
-// of generated JSON, refused before any of it is copied.
-TEST(SubcircuitLimits, ExpansionOverTheByteLimitIsRefusedBeforeCopying) {
+// A sub-circuit of `count` instances of sub-circuit `type`, each on port p.
+json copies_of(const std::string& type, int count) {
+  json sc = {{"ports", {"p"}}, {"components", json::array()}};
+  for (int i = 0; i < count; ++i)
+    sc["components"].push_back({{"name", "i" + std::to_string(i)}, {"type", type}, {"ports", {{"p", "p"}}}});
+  return sc;
+}
+
+// 10^9 instances (1000 x 1000 x 1000) of a sub-circuit whose component
+// carries a 300 kB doc: 3 x 10^14 bytes of generated JSON, more than any
+// machine's memory, refused before any of it is copied.
+TEST(SubcircuitLimits, ExpansionOverTheMemoryIsRefusedBeforeCopying) {
   json big = json::parse(R"({"ports": ["p"], "components": [{"name": "v", "type": "Volume",
       "ports": {"a": "p"}, "params": {"volume": 1e-4}}]})");
   big["components"][0]["doc"] = std::string(300000, 'x');
-  json many = {{"ports", {"p"}}, {"components", json::array()}};
-  for (int i = 0; i < 1000; ++i)
-    many["components"].push_back(
-        {{"name", "i" + std::to_string(i)}, {"type", "big"}, {"ports", {{"p", "p"}}}});
+
   json doc = json::parse(std::string("{") + kFluid + "}");
-  doc["subcircuits"] = {{"big", big}, {"many", many}};
-  doc["components"] = json::parse(R"([{"name": "top", "type": "many", "ports": {"p": "c"}}])");
+  doc["subcircuits"] = {{"big", big},
+                        {"k1", copies_of("big", 1000)},
+                        {"k2", copies_of("k1", 1000)},
+                        {"k3", copies_of("k2", 1000)}};
+  doc["components"] = json::parse(R"([{"name": "top", "type": "k3", "ports": {"p": "c"}}])");
   const Netlist nl = Netlist::parse(doc.dump(), "big.json");
   const std::string m = input_error([&] { (void)nl.build(default_registry()); }).what();
+  // 10^9 components at kBytesPerNetlistComponent and the text: 3 x 10^14 bytes and more.
+  EXPECT_TRUE(has(m,
+                  "big.json: /components/0/type: sub-circuit k3 'top': the instance expands the netlist to "
+                  "1000000000 components, which would need about 30"))
+      << m;
   EXPECT_TRUE(
-      has(m, "big.json: /components/0/type: sub-circuit many 'top': the instance expands to more than " +
-                 std::to_string(kMaxExpansionBytes) + " bytes"))
+      has(m, "GB (about " + std::to_string(kBytesPerNetlistComponent) +
+                 " bytes per component, and the JSON text the instances generate); this machine has "))
+      << m;
+}
+
+// One more nesting level: past the index bound, whatever the machine.
+TEST(SubcircuitLimits, ExpansionPastTheIndexBoundIsRefused) {
+  json doc = json::parse(std::string("{") + kFluid + "}");
+  doc["subcircuits"]["s0"] = json::parse(R"({"ports": ["p"], "components": [{"name": "v", "type": "Volume",
+      "ports": {"a": "p"}, "params": {"volume": 1e-4}}]})");
+  for (int k = 1; k <= 10; ++k)
+    doc["subcircuits"]["s" + std::to_string(k)] = copies_of("s" + std::to_string(k - 1), 10);
+  doc["components"] = json::parse(R"([{"name": "top", "type": "s10", "ports": {"p": "c"}}])");
+  const Netlist nl = Netlist::parse(doc.dump(), "huge.json");
+  const std::string m = input_error([&] { (void)nl.build(default_registry()); }).what();
+  EXPECT_TRUE(has(m,
+                  "huge.json: /components/0/type: sub-circuit s10 'top': the instance expands the netlist "
+                  "to more than 1000000000 components (the bound on a netlist's components"))
       << m;
 }
 
