@@ -24,7 +24,10 @@ model "distributed": the exact transmission-line two-port (line_model.hpp)
                           (laminar frequency-dependent, Bessel functions).
 model "lumped": `segments` Pi sections, each C/2N | R/N + sL/N | C/2N with
   R = 128 mu l/(pi d^4), L = rho l/A, C = A l/beta_e ("lossless": R = 0).
-  Lumped error against the exact line falls as 1/N^2.
+  Lumped error against the exact line falls as 1/N^2. impedance and transfer
+  stamp the N sections as their exact two-port (G = N g, cosh g = 1 + z y/2
+  for one section's z = (R + sL)/N, y = sC/N): the same result, at a cost
+  per frequency independent of N.
 Effective bulk modulus: the pipe's bulk_modulus if given, else the fluid's;
 a compliant hose wall (thickness e, modulus E) adds 1/beta_e += d/(E e).
 When a network is built for modal analysis (BuildOptions) a distributed line
@@ -32,26 +35,26 @@ is realised as N lumped segments; "dissipative" then uses its low-frequency
 limit R = 128 mu l/(pi d^4), L = (4/3) rho l/A.
 )";
 
-class DistributedPipe final : public Component {
+// A line stamped as the exact Pi equivalent of its two-port: shunt
+// y_sh = tanh(G/2)/Z_c at each end and a series branch of admittance
+// y_se = csch(G)/Z_c carrying the flow q (a -> b):
+//   row a: y_sh p_a + q    row b: y_sh p_b - q    row q: y_se (p_a - p_b) - q = 0.
+// Same admittance as (1/Z_c)[[coth, -csch], [-csch, coth]], but the shunt is
+// computed directly: the nodal form loses ~1/|G|^2 digits to cancellation
+// (coth - csch) at low frequency, this does not; and no term overflows for
+// long lossy lines.
+class PiTwoPort : public Component {
  public:
-  DistributedPipe(std::string name, line::Geometry g, line::Friction f)
-      : Component("Pipe", std::move(name)), g_(g), f_(f) {}
-  // Stamped as the exact Pi equivalent of the two-port: shunt
-  // y_sh = tanh(G/2)/Z_c at each end and a series branch of admittance
-  // y_se = csch(G)/Z_c carrying the flow q (a -> b):
-  //   row a: y_sh p_a + q    row b: y_sh p_b - q    row q: y_se (p_a - p_b) - q = 0.
-  // Same admittance as (1/Z_c)[[coth, -csch], [-csch, coth]], but the shunt is
-  // computed directly: the nodal form loses ~1/|G|^2 digits to cancellation
-  // (coth - csch) at low frequency, this does not; and no term overflows for
-  // long lossy lines.
-  void setup(SetupContext& ctx) override {
+  using Component::Component;
+  void setup(SetupContext& ctx) final {
     const int q = ctx.add_unknown("q", UnknownKind::Flow);
     e_.reserve(ctx, {ctx.port(0), ctx.port(1), q},
                {{kA, kA}, {kB, kB}, {kA, kQ}, {kB, kQ}, {kQ, kA}, {kQ, kB}, {kQ, kQ}});
   }
-  void stamp(cplx s, Stamp& out) const override {
-    cplx y_shunt, y_series;
-    line::pi_admittances(line::propagate(g_, f_, s), y_shunt, y_series);
+  Topology topology() const final { return {true, true}; }
+
+ protected:
+  void stamp_pi(Stamp& out, cplx y_shunt, cplx y_series) const {
     out.add(e_(kA, kA), y_shunt);
     out.add(e_(kB, kB), y_shunt);
     out.add(e_(kA, kQ), 1.0);
@@ -60,13 +63,25 @@ class DistributedPipe final : public Component {
     out.add(e_(kQ, kB), -y_series);
     out.add(e_(kQ, kQ), -1.0);
   }
-  Topology topology() const override { return {true, true}; }
 
  private:
   enum : std::size_t { kA, kB, kQ };  // local unknowns: ports a, b, then the flow q
+  LocalEntries<3> e_;
+};
+
+class DistributedPipe final : public PiTwoPort {
+ public:
+  DistributedPipe(std::string name, line::Geometry g, line::Friction f)
+      : PiTwoPort("Pipe", std::move(name)), g_(g), f_(f) {}
+  void stamp(cplx s, Stamp& out) const override {
+    cplx y_shunt, y_series;
+    line::pi_admittances(line::propagate(g_, f_, s), y_shunt, y_series);
+    stamp_pi(out, y_shunt, y_series);
+  }
+
+ private:
   line::Geometry g_;
   line::Friction f_;
-  LocalEntries<3> e_;
 };
 
 class LumpedPipe final : public LumpedComponent {
@@ -104,6 +119,41 @@ class LumpedPipe final : public LumpedComponent {
   std::vector<LocalEntries<3>> seg_;
 };
 
+// The same N sections condensed to their two-port (BuildOptions::
+// condense_lumped_lines), exact for the discrete ladder. One section has
+// series impedance z = (R + sL)/N and shunt y = sC/N (C/2N at each end); N
+// identical symmetric sections cascade to the line two-port of
+//   G = N g,  g = 2 asinh(sqrt(z y)/2)   (cosh g = 1 + z y/2, no cancellation)
+//   Z_c = z / sinh g = z / (sqrt(z y) sqrt(1 + z y/4))
+// (the branch of sqrt(z y) cancels in y11 = coth(G)/Z_c, y12 = -csch(G)/Z_c),
+// stamped as the exact Pi equivalent like DistributedPipe.
+class CondensedLumpedPipe final : public PiTwoPort {
+ public:
+  CondensedLumpedPipe(std::string name, double r, double l, double c, int segments)
+      : PiTwoPort("Pipe", std::move(name)), r_(r), l_(l), c_(c), n_(segments) {}
+  void stamp(cplx s, Stamp& out) const override {
+    const double n = n_;
+    const cplx z = (r_ + s * l_) / n, zy = z * (s * c_ / n);
+    const cplx root = std::sqrt(zy);
+    line::Propagation p;
+    p.gamma = n * 2.0 * std::asinh(root / 2.0);
+    p.zc = z / (root * std::sqrt(1.0 + zy / 4.0));
+    cplx y_shunt, y_series;
+    if (std::abs(p.gamma.real()) < 20.0) {
+      // tanh(G/2), csch(G) directly: exact for small |G| (low frequency).
+      y_shunt = std::tanh(p.gamma / 2.0) / p.zc;
+      y_series = 1.0 / (std::sinh(p.gamma) * p.zc);
+    } else {
+      line::pi_admittances(p, y_shunt, y_series);  // e^-G form: no overflow
+    }
+    stamp_pi(out, y_shunt, y_series);
+  }
+
+ private:
+  double r_, l_, c_;
+  int n_;
+};
+
 // The pipe's declaration: the parameter handles its factory reads.
 struct PipeParams {
   Param<double> length, diameter, bulk_modulus, wall_thickness, wall_modulus;
@@ -119,8 +169,9 @@ bool check_pipe(const PipeParams& d, ComponentContext& ctx) {
     ctx.error(d.segments, p.show(d.segments) + " applies only to model \"lumped\"");
     ok = false;
   }
-  if (p[d.model] == "lumped") {
-    // The only limit below the index bound: what this machine can hold.
+  if (p[d.model] == "lumped" && !ctx.options().condense_lumped_lines) {
+    // The only limit below the index bound: what this machine can hold (the
+    // condensed two-port holds no sections).
     const double need = static_cast<double>(p[d.segments]) * kBytesPerLumpedSection;
     const double have = static_cast<double>(physical_memory_bytes());
     if (have > 0 && need > have) {
@@ -182,6 +233,8 @@ std::unique_ptr<Component> make_pipe(const PipeParams& d, ComponentContext& ctx)
     return std::make_unique<DistributedPipe>(
         ctx.name(), line::Geometry{l, dia / 2, fluid.density, fluid.kinematic_viscosity, beta}, f);
   const double r = f == line::Friction::Lossless ? 0.0 : r_total;
+  if (p[d.model] == "lumped" && ctx.options().condense_lumped_lines)
+    return std::make_unique<CondensedLumpedPipe>(ctx.name(), r, inert, area * l / beta, lumped_n);
   return std::make_unique<LumpedPipe>(ctx.name(), r, inert, area * l / beta, lumped_n);
 }
 

@@ -34,6 +34,12 @@ struct BuildOptions {
   // zero; valves and accumulators stay. (The lumped incompressible limit of
   // Ding et al. 2016, eqs. 10-11.)
   bool rigid_fluid = false;
+  // The network serves only frequency-domain analyses of its named nodes
+  // (port impedance, transfer ratios): a lumped Pipe of N sections then
+  // stamps their exact condensed two-port (3 unknowns, a cost per frequency
+  // independent of N) instead of the 2N unknowns of its sections. Modal and
+  // time-domain analyses need the sections' G and C and leave this off.
+  bool condense_lumped_lines = false;
 };
 
 // What a factory gets: the resolved parameters, the fluid, and a way to report

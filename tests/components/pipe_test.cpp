@@ -267,6 +267,40 @@ TEST(Pipe, LumpedErrorFallsAsOneOverNSquared) {
   }
 }
 
+// Oracle: the sections' own network (2N unknowns, the sparse solve). With
+// BuildOptions::condense_lumped_lines the N sections are one exact two-port:
+// its 2 x 2 impedance matrix (both ends free) and the blocked-end impedance
+// agree with the sections' to 1e-12 for N = 1 .. 1000, lossless and linear,
+// over 0.1 .. 900 Hz (a 3 m line: resonances from ~190 Hz on, frequencies
+// chosen off them), and the network holds 3 unknowns whatever N.
+TEST(Pipe, LumpedCondensedTwoPortEqualsTheSections) {
+  const double l = 3.0, d = 0.01;
+  auto build_condensed = [](const std::string& text) {
+    nlohmann::json doc = nlohmann::json::parse(text);
+    doc["fluid"] = {{"density", kRho}, {"kinematic_viscosity", kNu}, {"bulk_modulus", kBeta}};
+    BuildOptions condensed;
+    condensed.condense_lumped_lines = true;
+    return Netlist::parse(doc.dump(), "test.json").build(default_registry(), condensed);
+  };
+  for (const std::string fr : {"lossless", "linear"})
+    for (int n : {1, 2, 3, 7, 10, 64, 100, 333, 1000}) {
+      const std::string params = geometry(l, d, fr) + R"(,"model":"lumped","segments":)" + std::to_string(n);
+      const Network sections = build_text(pipe("b", params));
+      const Network two_port = build_condensed(pipe("b", params));
+      const Network blocked = build_text(pipe("tank", params));
+      const Network blocked_two_port = build_condensed(pipe("tank", params));
+      EXPECT_EQ(two_port.size(), 3) << n;
+      for (double f : {0.1, 3.0, 70.0, 123.0, 900.0}) {
+        const cplx s = s_at(f);
+        const Eigen::MatrixXcd want = port_matrix(sections, {"a", "b"}, s);
+        EXPECT_LE((port_matrix(two_port, {"a", "b"}, s) - want).norm() / want.norm(), 1e-12)
+            << fr << " N = " << n << " f = " << f;
+        EXPECT_LE(rel_err(port_z(blocked_two_port, "a", s), port_z(blocked, "a", s)), 1e-12)
+            << fr << " N = " << n << " f = " << f;
+      }
+    }
+}
+
 // Oracle: for modal analysis (BuildOptions) a dissipative line becomes lumped
 // sections with its low-frequency limit R_p, (4/3) L_p: one section, open end,
 // Z_in = 1/(sC/2 + 1/(R_p + (4/3) s L_p)).
