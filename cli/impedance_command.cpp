@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include <hydronet/analysis/results.hpp>
+#include <hydronet/base/parallel.hpp>
 #include <hydronet/components/register.hpp>
 #include "cli/cli_util.hpp"
 #include "cli/frequency_plot.hpp"
@@ -19,6 +20,7 @@ struct ImpedanceOptions {
   FrequencyOptions freq;
   PlotOptions plot;
   bool quiet = false;
+  int jobs = 1;  // threads over the frequencies; 0: every core
 };
 
 void print_table(const ImpedanceResult& r, const std::string& netlist) {
@@ -72,10 +74,13 @@ int run(const ImpedanceOptions& o) {
                       o.quiet);
   const Netlist nl = load_with_overrides(o.netlist, o.sets);
   const std::vector<double> freqs = frequencies(o.freq);
-  const Network net = nl.build(default_registry());
+  // Only the named nodes are solved for: lumped pipes stamp their exact condensed two-port.
+  BuildOptions build_options;
+  build_options.condense_lumped_lines = true;
+  const Network net = nl.build(default_registry(), build_options);
   // Solve everything first: a failure leaves no output file behind.
   ImpedanceResult r;
-  solve_all(o.netlist, [&] { r = port_impedance(net, split_list(o.ports), freqs); });
+  solve_all(o.netlist, [&] { r = port_impedance(net, split_list(o.ports), freqs, o.jobs); });
   if (table) print_table(r, o.netlist);
   std::string json_text, csv_text;
   if (!o.json_out.empty()) {
@@ -102,6 +107,11 @@ void add_impedance_command(CLI::App& app, CommandSet& commands) {
   add_set_option(cmd, o->sets);
   add_json_option(cmd, o->json_out);
   cmd->add_option("--csv", o->csv_out, "Write results as CSV to FILE");
+  cmd->add_option(
+         "--jobs,-j", o->jobs,
+         "Threads over the frequencies (default 1; 0: every core); the results are identical for any "
+         "count")
+      ->check(CLI::Range(0, kMaxJobs));
   cmd->add_flag("--quiet", o->quiet, "Do not print the table");
   add_plot_options(cmd, o->plot, "Z(f) (Bode: |Z| and phase per port pair)");
   commands.add(cmd, [o] { return run(*o); });

@@ -5,6 +5,7 @@
 
 #include <hydronet/analysis/results.hpp>
 #include <hydronet/base/json_io.hpp>
+#include <hydronet/base/parallel.hpp>
 #include <hydronet/components/register.hpp>
 #include "cli/cli_util.hpp"
 #include "cli/frequency_plot.hpp"
@@ -20,6 +21,7 @@ struct TransferOptions {
   FrequencyOptions freq;
   PlotOptions plot;
   bool quiet = false;
+  int jobs = 1;  // threads over the frequencies; 0: every core
 };
 
 void print_table(const TransferResult& r) {
@@ -70,9 +72,12 @@ int run(const TransferOptions& o) {
                       o.quiet);
   const Netlist nl = load_with_overrides(o.netlist, o.sets);
   const std::vector<double> freqs = frequencies(o.freq);
-  const Network net = nl.build(default_registry());
+  // Only the named nodes are solved for: lumped pipes stamp their exact condensed two-port.
+  BuildOptions build_options;
+  build_options.condense_lumped_lines = true;
+  const Network net = nl.build(default_registry(), build_options);
   TransferResult r;
-  solve_all(o.netlist, [&] { r = transfer_ratios(net, o.from, split_list(o.to), freqs); });
+  solve_all(o.netlist, [&] { r = transfer_ratios(net, o.from, split_list(o.to), freqs, o.jobs); });
   if (table) print_table(r);
   std::string json_text, csv_text;
   if (!o.json_out.empty()) {
@@ -101,6 +106,11 @@ void add_transfer_command(CLI::App& app, CommandSet& commands) {
   add_set_option(cmd, o->sets);
   add_json_option(cmd, o->json_out);
   cmd->add_option("--csv", o->csv_out, "Write results as CSV to FILE");
+  cmd->add_option(
+         "--jobs,-j", o->jobs,
+         "Threads over the frequencies (default 1; 0: every core); the results are identical for any "
+         "count")
+      ->check(CLI::Range(0, kMaxJobs));
   cmd->add_flag("--quiet", o->quiet, "Do not print the table");
   add_plot_options(cmd, o->plot, "H(f) (Bode: |H| and phase per --to node)");
   commands.add(cmd, [o] { return run(*o); });

@@ -416,6 +416,80 @@ TEST(CliTransfer, WorksAndEqualsTheLibrary) {
   }
 }
 
+// Oracle: the serial run. Threads share the frequencies, each with its own
+// factorisation primed at the first frequency (base/parallel.hpp): the files
+// are byte-identical for any --jobs, on a multi-port impedance and a transfer.
+TEST(CliJobs, ImpedanceAndTransferAreIdenticalForAnyThreadCount) {
+  const std::vector<std::vector<std::string>> commands = {
+      {"impedance", example(), "--ports", "chamber,acc", "--sweep-hz", "0.5:500:37:log", "--quiet"},
+      {"transfer", example(), "--from", "chamber", "--to", "B,acc", "--sweep-hz", "0.5:500:37:log",
+       "--quiet"}};
+  for (const auto& command : commands) {
+    std::string serial;
+    for (const std::string jobs : {"1", "2", "3", "0", "40"}) {
+      const std::string out = fresh_output(command[0] + "_jobs" + jobs + ".json");
+      const std::string csv = fresh_output(command[0] + "_jobs" + jobs + ".csv");
+      std::vector<std::string> args = command;
+      args.insert(args.end(), {"--jobs", jobs, "--json", out, "--csv", csv});
+      const CliResult r = run_cli(args);
+      ASSERT_EQ(r.exit_code, 0) << command[0] << " --jobs " << jobs << ": " << r.err;
+      const std::string text = slurp(out) + slurp(csv);
+      ASSERT_GT(text.size(), 1000u) << command[0];
+      if (jobs == "1")
+        serial = text;
+      else
+        EXPECT_EQ(text, serial) << command[0] << " --jobs " << jobs;
+    }
+  }
+}
+
+TEST(CliJobs, ThreadCountOutOfRangeIsRefused) {
+  for (const std::string jobs : {"-1", "257", "two"}) {
+    const CliResult r =
+        run_cli({"impedance", example(), "--ports", "chamber", "--freq-hz", "1", "--jobs", jobs, "--quiet"});
+    EXPECT_EQ(r.exit_code, 2) << jobs << ": " << r.err;
+    EXPECT_TRUE(has(r.err, "--jobs")) << r.err;
+  }
+}
+
+// Oracle: the library on the network of the sections (2N unknowns). The CLI
+// stamps a lumped Pipe as its condensed two-port; impedance and transfer of a
+// 500-section line agree with the sections' solve to 1e-12.
+TEST(CliImpedance, LumpedPipeAsItsTwoPortEqualsTheSections) {
+  const std::string netlist = write_temp("cli_lumped_line.json", R"({
+    "fluid": {"density": 870.0, "kinematic_viscosity": 3.2e-5, "bulk_modulus": 1.1e9},
+    "components": [
+      {"name": "line", "type": "Pipe", "ports": {"a": "in", "b": "out"},
+       "params": {"length": 10, "diameter": 0.012, "model": "lumped", "segments": 500}},
+      {"name": "v", "type": "Volume", "ports": {"a": "out"}, "params": {"volume": 1e-4}}]})");
+  const std::string zout = fresh_output("lumped_z.json"), hout = fresh_output("lumped_h.json");
+  const CliResult rz = run_cli(
+      {"impedance", netlist, "--ports", "in,out", "--freq-hz", "0.1,7,130", "--json", zout, "--quiet"});
+  ASSERT_EQ(rz.exit_code, 0) << rz.err;
+  const CliResult rh =
+      run_cli({"transfer", netlist, "--from", "in", "--to", "out", "--freq-hz", "0.1,7,130", "--json", hout});
+  ASSERT_EQ(rh.exit_code, 0) << rh.err;
+  const json z = read_json(zout), h = read_json(hout);
+  const Network sections = Netlist::load(netlist).build(default_registry());
+  EXPECT_EQ(sections.size(), 2 * 500 + 1);
+  PortImpedance pi(sections, {"in", "out"});
+  TransferRatio tr(sections, "in", {"out"});
+  const std::vector<double> f = {0.1, 7.0, 130.0};
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    Eigen::MatrixXcd want;
+    pi.compute(cplx(0.0, 2.0 * M_PI * f[k]), want);
+    for (int i = 0; i < 2; ++i)
+      for (int jj = 0; jj < 2; ++jj) {
+        const json& v = z["impedance"][k][i][jj];
+        EXPECT_LT(rel_err(cplx(v[0].get<double>(), v[1].get<double>()), want(i, jj)), 1e-12) << k << i << jj;
+      }
+    Eigen::VectorXcd hw;
+    tr.compute(cplx(0.0, 2.0 * M_PI * f[k]), hw);
+    const json& v = h["transfer"][k][0];
+    EXPECT_LT(rel_err(cplx(v[0].get<double>(), v[1].get<double>()), hw[0]), 1e-12) << k;
+  }
+}
+
 TEST(CliTransfer, BadNodesAreRefusedAndLeaveNoOutput) {
   const std::string out = fresh_output("hbad.json");
   expect_input_error(
