@@ -19,8 +19,10 @@ Z = Zc coth(N gamma) with cosh gamma = 1 + ZY/2 and Zc = sqrt(Z / (Y (1 + ZY/4))
 decimal numbers; for the pipe form the same formulas as the component: R = 128 mu l/(pi d^4),
 L = rho l/A, C = A l/beta). The figure is the maximum over frequencies of |Z - Z_exact|/|Z_exact|.
 
-  bench/ladder_vs_ngspice.py [--hydronet build/hydronet] [--sizes 1e3,1e4,1e5] [--repeat 3]
-      [--explicit-max 1e5] [--ngspice-max 1e5] [--timeout 300] [--keep DIR]
+Sizes above 1e5 are run once (not --repeat times), and ngspice only up to --ngspice-max.
+
+  bench/ladder_vs_ngspice.py [--hydronet build/hydronet] [--sizes 1e3,1e4,1e5,1e6] [--repeat 3]
+      [--explicit-max 1e6] [--ngspice-max 1e5] [--timeout 300] [--jobs 1] [--keep DIR]
 """
 import argparse
 import math
@@ -94,22 +96,24 @@ def write_pipe(path, n):
 
 def write_explicit(path, n):
     v = section_values(n)
-    # Volume takes a volume with its own bulk modulus: C = V / beta.
-    vol_end, vol_mid = repr(v["c_end"] * BETA), repr(v["c_mid"] * BETA)
+    # Volume takes a volume with its own bulk modulus: C = V / beta. Past 1e5 sections V and
+    # beta are scaled by 10 (the same C), so the volumes stay inside the range where hydronet
+    # notes a likely unit slip (a note per component would be a million lines).
+    beta = BETA * (10.0 if n > 100000 else 1.0)
+    vol_end, vol_mid = repr(v["c_end"] * beta), repr(v["c_mid"] * beta)
     with open(path, "w") as f:
         f.write('{"fluid": {"density": %r, "kinematic_viscosity": %r, "bulk_modulus": %r},\n "components": [\n' %
                 (DENSITY, NU, BETA))
-        parts = []
+        # Written as generated (a 1e6-section netlist is ~400 MB of text).
         for k in range(n + 1):
             vol = vol_end if k in (0, n) else vol_mid
-            parts.append('{"name": "c%d", "type": "Volume", "ports": {"a": "n%d"}, "params": {"volume": %s, '
-                         '"bulk_modulus": %r}}' % (k, k, vol, BETA))
+            f.write('%s{"name": "c%d", "type": "Volume", "ports": {"a": "n%d"}, "params": {"volume": %s, '
+                    '"bulk_modulus": %r}}' % (",\n" if k else "", k, k, vol, beta))
         for k in range(n):
-            parts.append('{"name": "r%d", "type": "Valve", "ports": {"a": "n%d", "b": "m%d"}, '
-                         '"params": {"loss_coefficient": %r}}' % (k, k, k, v["r"]))
-            parts.append('{"name": "l%d", "type": "Inertance", "ports": {"a": "m%d", "b": "n%d"}, '
-                         '"params": {"inertance": %r}}' % (k, k, k + 1, v["l"]))
-        f.write(",\n".join(parts))
+            f.write(',\n{"name": "r%d", "type": "Valve", "ports": {"a": "n%d", "b": "m%d"}, '
+                    '"params": {"loss_coefficient": %r}}' % (k, k, k, v["r"]))
+            f.write(',\n{"name": "l%d", "type": "Inertance", "ports": {"a": "m%d", "b": "n%d"}, '
+                    '"params": {"inertance": %r}}' % (k, k, k + 1, v["l"]))
         f.write("\n]}\n")
     return vol_end, vol_mid
 
@@ -188,11 +192,12 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     ap.add_argument("--hydronet", default=os.path.join(root, "build", "hydronet"))
-    ap.add_argument("--sizes", default="1e3,1e4,1e5")
+    ap.add_argument("--sizes", default="1e3,1e4,1e5,1e6")
     ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--explicit-max", type=float, default=1e5, help="largest N for the explicit form")
+    ap.add_argument("--explicit-max", type=float, default=1e6, help="largest N for the explicit form")
     ap.add_argument("--ngspice-max", type=float, default=1e5, help="largest N for ngspice")
     ap.add_argument("--timeout", type=float, default=300.0, help="per run [s]")
+    ap.add_argument("--jobs", type=int, default=1, help="hydronet impedance --jobs (threads over frequencies)")
     ap.add_argument("--keep", help="write the netlists and results to this directory (kept)")
     args = ap.parse_args()
     sizes = [int(float(s)) for s in args.sizes.split(",")]
@@ -205,7 +210,7 @@ def main():
     os.makedirs(work, exist_ok=True)
     sweep = "%r:%r:%d:log" % (F_MIN, F_MAX, COUNT)
     r_t, l_t, c_t = totals_exact()
-    print("# %s; load %.2f %.2f %.2f; medians of %d interleaved runs" %
+    print("# %s; load %.2f %.2f %.2f; medians of %d interleaved runs (one run above 1e5)" %
           (os.uname().nodename, *os.getloadavg(), args.repeat))
     print("%-6s %-9s %9s %9s %9s %11s %12s" % ("N", "form", "wall [s]", "CPU [s]", "RSS [MB]", "max rel err",
                                                "ngspice/x CPU"))
@@ -213,18 +218,19 @@ def main():
         forms = {}
         write_pipe(os.path.join(work, "pipe_%d.json" % n), n)
         forms["pipe"] = [args.hydronet, "impedance", os.path.join(work, "pipe_%d.json" % n), "--ports", "n0",
-                         "--sweep-hz", sweep, "--quiet", "--csv", os.path.join(work, "pipe_%d.csv" % n)]
+                         "--sweep-hz", sweep, "--quiet", "--jobs", str(args.jobs), "--csv",
+                         os.path.join(work, "pipe_%d.csv" % n)]
         if n <= args.explicit_max:
             write_explicit(os.path.join(work, "explicit_%d.json" % n), n)
             forms["explicit"] = [args.hydronet, "impedance", os.path.join(work, "explicit_%d.json" % n),
-                                 "--ports", "n0", "--sweep-hz", sweep, "--quiet", "--csv",
-                                 os.path.join(work, "explicit_%d.csv" % n)]
+                                 "--ports", "n0", "--sweep-hz", sweep, "--quiet", "--jobs", str(args.jobs),
+                                 "--csv", os.path.join(work, "explicit_%d.csv" % n)]
         if ngspice and n <= args.ngspice_max:
             write_ngspice(os.path.join(work, "ladder_%d.cir" % n), n, os.path.join(work, "ngspice_%d.txt" % n))
             forms["ngspice"] = [ngspice, "-n", os.path.join(work, "ladder_%d.cir" % n)]
         times = {k: [] for k in forms}
         failed = set()
-        for _ in range(args.repeat):
+        for _ in range(args.repeat if n <= 100000 else 1):
             for k, cmd in forms.items():
                 if k in failed:
                     continue
@@ -255,7 +261,10 @@ def main():
             rss = statistics.median(t[2] for t in runs)
             pattern, reader, exact = result[k]
             err = max_rel_error(reader(os.path.join(work, pattern % n)), exact)
-            ratio = "%.2f" % (ng_cpu / cpu) if ng_cpu and k != "ngspice" else ""
+            # GNU time counts CPU in 10 ms ticks: a run below one tick is shown as "> ratio at 10 ms".
+            ratio = ""
+            if ng_cpu and k != "ngspice":
+                ratio = ("> %.0f" % (ng_cpu / 0.01)) if cpu < 0.01 else "%.2f" % (ng_cpu / cpu)
             print("%-6s %-9s %9.3f %9.3f %9.1f %11.2e %12s" % (fmt_size(n), k, wall, cpu, rss, err, ratio))
         sys.stdout.flush()
     if not args.keep:
