@@ -6,7 +6,7 @@ The network: the 10 m, 12 mm oil line of bench/ladder_vs_ngspice.py as N explici
 far end, driven at the inlet by a FlowSource pulse (0 -> Q in 1 ms from t = 1 ms, held 5 ms,
 back to 0 in 1 ms), integrated to 50 ms (about 2.8 round trips of the pressure wave). Written as
   hydronet  a netlist (the Volumes' bulk modulus is 2^30 Pa, so V / beta is exactly the C
-            written into the deck); `hydronet transient --rtol R`, default BDF order (2);
+            written into the deck); `hydronet transient --rtol R --max-order M` (--max-orders, default 5);
   ngspice   the electrical analogue (pressure = voltage, flow = current): R, L, C to ground and
             I1 0 n0 PULSE(...); `.tran 1e-4 50m 0 1e-4 uic` (the closed ladder has no DC path,
             so no operating point: uic starts it at rest, as hydronet does) with
@@ -32,8 +32,10 @@ Then for each target accuracy the cheapest run (median CPU) that reaches it, per
 ratio ngspice / hydronet.
 
   bench/transient_vs_ngspice.py [--hydronet build/hydronet] [--sizes 100,1000,10000] [--repeat 3]
-      [--rtols 1e-4,...,1e-8] [--reltols 1e-3,...,1e-7] [--targets 1e-4,1e-6] [--timeout 300]
-      [--keep DIR]
+      [--max-orders 5] [--rtols 1e-4,...,1e-10] [--reltols 1e-3,...,1e-7] [--targets 1e-3,1e-4,1e-6]
+      [--timeout 300] [--keep DIR]
+The full default grid takes well over an hour at N = 1000 and more on a shared 2-core machine;
+docs/performance.md gives the reduced grids measured.
 """
 import argparse
 import math
@@ -248,6 +250,7 @@ def main():
                 if k in failed:
                     continue
                 res = run(cmd, args.timeout, work)
+                sys.stderr.write("  %d %s %s: wall %.2f s, CPU %.2f s\n" % (n, k[0], k[1], res[0], res[1]))
                 if res[3] != 0:
                     failed.add(k)
                 times[k].append(res)
@@ -256,7 +259,7 @@ def main():
             tool, tol = k
             if k in failed:
                 rc = times[k][-1][3]
-                print("%-6d %-8s %8s %s" % (n, tool, tol, "timed out after %g s" % args.timeout if rc is None
+                print("%-6d %-9s %8s %s" % (n, tool, tol, "timed out after %g s" % args.timeout if rc is None
                                             else "failed (exit %d)" % rc))
                 continue
             wall = statistics.median(x[0] for x in times[k])
