@@ -136,7 +136,8 @@ int main_entry(int argc, char** argv, Distribution distribution) {
                           {"dt_output", "--dt"},
                           {"rtol", "--rtol"},
                           {"max_order", "--max-order"},
-                          {"max_steps", "--max-steps"}});
+                          {"max_steps", "--max-steps"},
+                          {"jobs", "--jobs"}});
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "hydronet: internal error: " << escape_text(e.what(), /*keep_newlines=*/true) << "\n";

@@ -3,6 +3,7 @@
 // (core/analysis/transient.hpp).
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include <hydronet/analysis/transient.hpp>
@@ -15,7 +16,7 @@ namespace hydronet::cli {
 namespace {
 
 struct TransientCliOptions {
-  std::string file, outputs, json_out, csv_out;
+  std::string file, outputs, json_out, csv_out, plot_dir;
   std::vector<std::string> inputs, sets;
   double t_end = 0, dt = 0, rtol = 1e-6, speed_kmh = 0;
   int segments = 0, max_order = 2;
@@ -103,8 +104,11 @@ int run(const TransientCliOptions& o) {
   opts.max_order = o.max_order;
   opts.max_steps = o.max_steps;
   opts.outputs = split_list(o.outputs);
+  const std::string plot_data =
+      o.plot_dir.empty() ? "" : (std::filesystem::path(o.plot_dir) / "transient.json").string();
   const bool table =
-      !o.list_outputs && prepare_outputs({{"--json", o.json_out}, {"--csv", o.csv_out}}, o.quiet);
+      !o.list_outputs &&
+      prepare_outputs({{"--json", o.json_out}, {"--csv", o.csv_out}, {"--plot", plot_data}}, o.quiet);
   TransientInputs inputs = parse_transient_inputs(o.inputs);
   inputs.speed_kmh = o.speed_kmh;
   if (!o.list_outputs && o.t_end == 0)
@@ -135,9 +139,20 @@ int run(const TransientCliOptions& o) {
     solve_all(o.file, [&] { r = transient(net, inputs, opts); });
   }
   if (table) print_table(r, o.file);
-  const std::string json_text = o.json_out.empty() ? "" : dump_json(to_json(r, o, opts)) + "\n";
+  const std::string json_text = dump_json(to_json(r, o, opts)) + "\n";
   const std::string csv_text = o.csv_out.empty() ? "" : to_csv(r);
-  write_outputs({{o.json_out, json_text}, {o.csv_out, csv_text}});
+  write_outputs({{o.json_out, o.json_out.empty() ? "" : json_text}, {o.csv_out, csv_text}});
+  if (!o.plot_dir.empty()) {
+    // The figures from the JSON document (tools/plot_transient.py), after the
+    // other outputs: a plotting failure leaves them written and says so.
+    make_output_dir(o.plot_dir, "--plot");
+    write_outputs({{plot_data, json_text}});
+    const std::vector<std::string> args{python_interpreter(), tool_path("plot_transient.py"), plot_data,
+                                        o.plot_dir};
+    if (run_program(args, /*quiet=*/true) != 0)
+      throw InputError("--plot " + o.plot_dir + ": the plotting script failed (" + args[1] +
+                       "); is python3-matplotlib installed? (tools/setup.sh)");
+  }
   // The samples up to a failure are written (JSON "complete": false), then the error.
   std::fflush(stdout);
   if (!r.complete) throw InputError(o.file + ": transient: " + r.failure);
@@ -173,6 +188,7 @@ void add_transient_command(CLI::App& app, CommandSet& commands) {
   add_set_option(cmd, o->sets);
   add_json_option(cmd, o->json_out, "Write the time series as JSON to FILE");
   cmd->add_option("--csv", o->csv_out, "Write the time series as CSV to FILE (a row per sample)");
+  cmd->add_option("--plot", o->plot_dir, "Plot the time series (PNG and SVG) into DIR");
   cmd->add_flag("--quiet", o->quiet, "Do not print the table");
   commands.add(cmd, [o] { return run(*o); });
 }

@@ -42,7 +42,7 @@ struct TransientOptions {
   double dt_output = 0.0;  // output interval [s]; 0: t_end / 1000
   double rtol = 1e-6;      // IDA's relative tolerance, 1e-12 <= rtol <= 1e-2
   // Absolute tolerance of each state: rtol * atol_scale * its typical size
-  // (1e-3 m or rad, 1e-2 m s^-1, 1e3 Pa, 1e-6 m^3 s^-1, 10 N).
+  // (1e-2 m or rad, 0.1 m s^-1, 1e5 Pa, 1e-4 m^3 s^-1, 1e3 N).
   double atol_scale = 1.0;
   long max_steps = 10000000;  // IDA steps in all before the run is called failed
   // Highest BDF order, 1..5. BDF1 and BDF2 are A-stable; orders 3-5 are not,

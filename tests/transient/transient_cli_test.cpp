@@ -100,6 +100,29 @@ TEST(TransientCli, BadInputIsRefusedNamingTheFlagAndTheRule) {
   EXPECT_NE(wrong.err.find("no component named 'nosuch'"), std::string::npos) << wrong.err;
 }
 
+TEST(TransientCli, PlotDrawsEveryFamilyWithUnitsOnItsAxes) {
+  const std::string dir = test::fresh_dir("transient_cli_plot");
+  const auto r =
+      run_cli({"transient", his(), "--input", "bump:height=50 mm,track=left", "--t-end", "1", "--rtol",
+               "1e-4", "--outputs", "roll_angle,heave_acceleration,sws.fl,sws.fr,tyre_force.tyre_fl",
+               "--plot", dir + "/plots", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json m = nlohmann::json::parse(test::slurp(dir + "/plots/plots.json"));
+  std::vector<std::string> stems;
+  for (const auto& f : m["figures"]) {
+    stems.push_back(f["stem"]);
+    for (const auto& ax : f["axes"]) {
+      EXPECT_EQ(ax["xlabel"], "t [s]");
+      EXPECT_NE(ax["ylabel"].get<std::string>().find('['), std::string::npos) << f["stem"];
+    }
+    for (const auto& file : f["files"])
+      EXPECT_FALSE(test::slurp(dir + "/plots/" + file.get<std::string>()).empty()) << file;
+  }
+  EXPECT_EQ(stems, (std::vector<std::string>{"transient_body", "transient_sws", "transient_tyre_force"}));
+  // The body figure has two panels: m s^-2 and rad.
+  EXPECT_EQ(m["figures"][0]["axes"].size(), 2u);
+}
+
 TEST(TransientCli, ListOutputsNamesTheNetworkPressures) {
   const auto r = run_cli({"transient", his(), "--list-outputs"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
