@@ -95,6 +95,13 @@ nlohmann::json to_json(const TransientResult& r, const TransientCliOptions& o, c
   return out;
 }
 
+int list_outputs(const std::vector<TransientOutputInfo>& infos) {
+  for (const auto& info : infos)
+    std::printf("%-40s %s%s\n", info.name.c_str(), info.unit.c_str(),
+                info.is_default ? "" : "  (on request)");
+  return 0;
+}
+
 int run(const TransientCliOptions& o) {
   const bool system = is_system_file(o.file);
   TransientOptions opts;
@@ -118,24 +125,14 @@ int run(const TransientCliOptions& o) {
   if (system) {
     const System sys = load_system(o.file, o.sets, o.segments);
     const SystemModel model = sys.build(default_registry());
-    if (o.list_outputs) {
-      for (const auto& info : transient_outputs(model))
-        std::printf("%-40s %s%s\n", info.name.c_str(), info.unit.c_str(),
-                    info.is_default ? "" : "  (on request)");
-      return 0;
-    }
+    if (o.list_outputs) return list_outputs(transient_outputs(model));
     solve_all(o.file, [&] { r = transient(model, inputs, opts); });
   } else {
     const Netlist nl = load_with_overrides(o.file, o.sets);
     BuildOptions b;
     b.distributed_as_lumped_segments = o.segments > 0 ? o.segments : 4;
     const Network net = nl.build(default_registry(), b);
-    if (o.list_outputs) {
-      for (const auto& info : transient_outputs(net))
-        std::printf("%-40s %s%s\n", info.name.c_str(), info.unit.c_str(),
-                    info.is_default ? "" : "  (on request)");
-      return 0;
-    }
+    if (o.list_outputs) return list_outputs(transient_outputs(net));
     solve_all(o.file, [&] { r = transient(net, inputs, opts); });
   }
   if (table) print_table(r, o.file);
