@@ -9,6 +9,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <ostream>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -53,6 +54,11 @@ struct Case {
   const char* track;  // of the bump
   int max_order;
 };
+
+// The case's name in test listings (not its bytes, which hold pointers).
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.system << ", bump on " << c.track << ", BDF" << c.max_order;
+}
 
 class TransientOracle : public ::testing::TestWithParam<Case> {};
 
