@@ -19,19 +19,6 @@ using nlohmann::json;
 
 namespace {
 
-enum class FileKind { Netlist, Vehicle, System };
-
-FileKind file_kind(const std::string& path) {
-  const json doc = read_json_file(path);
-  if (doc.is_object() && doc.contains("bodies")) return FileKind::Vehicle;
-  if (doc.is_object() && doc.contains("vehicle")) return FileKind::System;
-  return FileKind::Netlist;
-}
-
-const char* kind_name(FileKind k) {
-  return k == FileKind::Vehicle ? "vehicle" : k == FileKind::System ? "system" : "netlist";
-}
-
 struct CheckOptions {
   std::string file, json_out;
   std::vector<std::string> sets;

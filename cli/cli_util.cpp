@@ -188,4 +188,15 @@ int run_program(const std::vector<std::string>& args, bool quiet) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+FileKind file_kind(const std::string& path) {
+  const nlohmann::json doc = read_json_file(path);
+  if (doc.is_object() && doc.contains("bodies")) return FileKind::Vehicle;
+  if (doc.is_object() && doc.contains("vehicle")) return FileKind::System;
+  return FileKind::Netlist;
+}
+
+const char* kind_name(FileKind k) {
+  return k == FileKind::Vehicle ? "vehicle" : k == FileKind::System ? "system" : "netlist";
+}
+
 }  // namespace hydronet::cli

@@ -74,6 +74,11 @@ std::string python_interpreter();
 // Returns its exit status (-1 when it could not be started or was killed).
 int run_program(const std::vector<std::string>& args, bool quiet);
 double phase_deg(std::complex<double> z);
+// What a file holds, told by its keys (docs/cli.md, `check`): "bodies" is a
+// vehicle, "vehicle" a system, anything else a netlist. Reads the file.
+enum class FileKind { Netlist, Vehicle, System };
+FileKind file_kind(const std::string& path);
+const char* kind_name(FileKind k);
 // v for printf: a NaN without its sign bit, so tables print "nan", never "-nan".
 inline double table_value(double v) { return std::isnan(v) ? std::fabs(v) : v; }
 

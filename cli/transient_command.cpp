@@ -24,12 +24,6 @@ struct TransientCliOptions {
   bool quiet = false, list_outputs = false;
 };
 
-// A system (or vehicle) file has "vehicle" (or "bodies"); anything else is a netlist.
-bool is_system_file(const std::string& path) {
-  const nlohmann::json doc = read_json_file(path);
-  return doc.is_object() && (doc.contains("vehicle") || doc.contains("bodies"));
-}
-
 struct Summary {
   double min, max, t_min, t_max, rms, last;
 };
@@ -103,7 +97,7 @@ int list_outputs(const std::vector<TransientOutputInfo>& infos) {
 }
 
 int run(const TransientCliOptions& o) {
-  const bool system = is_system_file(o.file);
+  const bool system = file_kind(o.file) != FileKind::Netlist;  // a system or a vehicle
   TransientOptions opts;
   opts.t_end = o.t_end;
   opts.dt_output = o.dt;

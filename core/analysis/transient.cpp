@@ -169,9 +169,9 @@ void check_ida(int flag, const char* call, const Run& run) {
 }
 
 // Integrates `dae` and samples `outputs` every dt_output.
+// `o` is checked by the caller (transient()).
 TransientResult integrate(const LinearDae& dae, const std::vector<OutputRow>& outputs,
                           const TransientOptions& o) {
-  check_transient_options(o);
   const double dt = o.dt_output > 0 ? o.dt_output : o.t_end / 1000.0;
   const long samples = static_cast<long>(std::floor(o.t_end / dt * (1 + 1e-12))) + 1;
   if (samples > 100000000L)
