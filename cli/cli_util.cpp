@@ -11,8 +11,10 @@
 #include <filesystem>
 #include <system_error>
 
+#include <hydronet/analysis/equilibrium.hpp>
 #include <hydronet/base/frequency_grid.hpp>
 #include <hydronet/base/json_io.hpp>
+#include <hydronet/components/register.hpp>
 
 namespace hydronet::cli {
 
@@ -54,6 +56,21 @@ System load_system(const std::string& path, const std::vector<std::string>& sets
   for (const auto& a : sets) s.set_from_string(a);
   if (segments > 0) s.set_lumped_segments(segments);
   return s;
+}
+
+void add_operating_point_option(CLI::App* cmd, std::string& operating_point) {
+  cmd->add_option("--operating-point", operating_point,
+                  "Linearise about the accumulators' declared working pressures (given, the default) or "
+                  "about the static equilibrium under gravity (equilibrium: each working pressure from the "
+                  "load its circuit carries)")
+      ->check(CLI::IsMember({"given", "equilibrium"}));
+}
+
+System at_operating_point(const System& system, const std::string& operating_point) {
+  if (operating_point != "equilibrium") return system;
+  Equilibrium eq;
+  solve_all(system.file(), [&] { eq = static_equilibrium(system, default_registry()); });
+  return at_equilibrium(system, eq);
 }
 
 Netlist load_with_overrides(const std::string& path, const std::vector<std::string>& sets) {

@@ -42,6 +42,12 @@ Netlist load_with_overrides(const std::string& path, const std::vector<std::stri
 // segments > 0 overrides the lumped segments per distributed line.
 System load_system(const std::string& path, const std::vector<std::string>& sets, int segments = 0);
 nlohmann::json parameters_json(const Netlist& nl);
+// --operating-point given|equilibrium: what the frequency-domain analyses
+// linearise about (the accumulators' declared working pressures, or their
+// pressures at the static equilibrium; analysis/equilibrium.hpp).
+void add_operating_point_option(CLI::App* cmd, std::string& operating_point);
+// `system` itself for "given" (or ""), linearised about its equilibrium for "equilibrium".
+System at_operating_point(const System& system, const std::string& operating_point);
 // An output file and the option that names it ("--csv", "out.csv").
 struct OutputFile {
   std::string option;

@@ -84,6 +84,7 @@ int main_entry(int argc, char** argv, Distribution distribution) {
   add_modes_command(app, commands);
   add_frf_command(app, commands);
   add_stiffness_command(app, commands);
+  add_equilibrium_command(app, commands);
   add_design_command(app, commands);
   add_response_command(app, commands);
   add_regress_command(app, commands);

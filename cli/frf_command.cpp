@@ -15,6 +15,7 @@ namespace {
 struct FrfOptions {
   std::string system, outputs, road, json_out, csv_out;
   std::vector<std::string> sets;
+  std::string operating_point = "given";
   FrequencyOptions freq;
   PlotOptions plot;
   bool quiet = false;
@@ -61,7 +62,7 @@ int run(const FrfOptions& o) {
                        {"--csv", o.csv_out},
                        {"--plot", o.plot.dir.empty() ? "" : FrequencyPlot::data_path(o.plot.dir)}},
                       o.quiet);
-  const System sys = load_system(o.system, o.sets);
+  const System sys = at_operating_point(load_system(o.system, o.sets), o.operating_point);
   const std::vector<double> freqs = frequencies(o.freq);
   const SystemModel model = sys.build(default_registry(), SystemBuildOptions::frequency_domain());
   FrfResult r;
@@ -89,6 +90,7 @@ void add_frf_command(CLI::App& app, CommandSet& commands) {
   cmd->add_option("--road", o->road, "Road input to print (default: all)");
   add_frequency_options(cmd, o->freq);
   add_set_option(cmd, o->sets);
+  add_operating_point_option(cmd, o->operating_point);
   add_json_option(cmd, o->json_out);
   cmd->add_option("--csv", o->csv_out, "Write results as CSV to FILE");
   cmd->add_flag("--quiet", o->quiet, "Do not print the table");

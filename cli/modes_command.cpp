@@ -15,6 +15,7 @@ namespace {
 struct ModesOptions {
   std::string system, json_out, csv_out;
   std::vector<std::string> sets;
+  std::string operating_point = "given";
   bool undamped = false, quiet = false;
   int segments = 0;
 };
@@ -68,7 +69,7 @@ std::string modes_csv(const std::vector<Mode>& modes, const std::vector<std::str
 
 int run(const ModesOptions& o) {
   const bool table = prepare_outputs({{"--json", o.json_out}, {"--csv", o.csv_out}}, o.quiet);
-  const System sys = load_system(o.system, o.sets, o.segments);
+  const System sys = at_operating_point(load_system(o.system, o.sets, o.segments), o.operating_point);
   BuildOptions build_opts;
   build_opts.lossless = o.undamped;
   const SystemModel model = sys.build(default_registry(), build_opts);
@@ -104,6 +105,7 @@ void add_modes_command(CLI::App& app, CommandSet& commands) {
   cmd->add_option("--segments", o->segments, "Lumped segments per distributed line (default: the system's)")
       ->check(CLI::Range(1, 1000));
   add_set_option(cmd, o->sets);
+  add_operating_point_option(cmd, o->operating_point);
   add_json_option(cmd, o->json_out, "Write the modes as JSON to FILE");
   cmd->add_option("--csv", o->csv_out, "Write the modes as CSV to FILE (one row per mode)");
   cmd->add_flag("--quiet", o->quiet, "Do not print the table");

@@ -26,6 +26,7 @@ namespace {
 struct ResponseOptions {
   std::string system, compare, json_out, csv_out, csv_psd, plot_dir;
   std::vector<std::string> sets;
+  std::string operating_point = "given";
   double speed_kmh = 0;  // 0: the system's operating point
   bool speed_given = false;
   std::string road = "gravel";
@@ -51,6 +52,7 @@ Run run_one(const std::string& path, const std::vector<std::string>& sets, const
       // With --compare an override may belong to one system only.
     }
   }
+  sys = at_operating_point(sys, o.operating_point);
   const SystemModel m = sys.build(default_registry(), SystemBuildOptions::frequency_domain());
   Run run;
   run.file = path;
@@ -290,6 +292,7 @@ void add_response_command(CLI::App& app, CommandSet& commands) {
   cmd->add_option("--band-hz", o->f_min_hz, "Lower end of the RMS band [Hz] (default 0.5)");
   cmd->add_option("--band-max-hz", o->f_max_hz, "Upper end of the RMS band [Hz] (default 80)");
   add_set_option(cmd, o->sets, "Override a named parameter NAME=VALUE in the system(s) (repeatable)");
+  add_operating_point_option(cmd, o->operating_point);
   add_json_option(cmd, o->json_out);
   cmd->add_option("--csv", o->csv_out, "Write the RMS indexes as CSV to FILE (system, metric, rms, unit)");
   cmd->add_flag("--quiet", o->quiet, "Do not print the tables");

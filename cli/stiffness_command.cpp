@@ -20,6 +20,7 @@ namespace {
 struct StiffnessOptions {
   std::string system, json_out, csv_out;
   std::vector<std::string> sets;
+  std::string operating_point = "given";
   FrequencyOptions freq;
   PlotOptions plot;
   bool quiet = false;
@@ -187,7 +188,7 @@ int run(const StiffnessOptions& o) {
                        {"--csv", o.csv_out},
                        {"--plot", o.plot.dir.empty() ? "" : FrequencyPlot::data_path(o.plot.dir)}},
                       o.quiet);
-  const System sys = load_system(o.system, o.sets);
+  const System sys = at_operating_point(load_system(o.system, o.sets), o.operating_point);
   const std::vector<double> freqs =
       o.freq.list.empty() && o.freq.sweep.empty() ? std::vector<double>{1.0} : frequencies(o.freq);
   const SystemModel model = sys.build(default_registry(), SystemBuildOptions::frequency_domain());
@@ -236,6 +237,7 @@ void add_stiffness_command(CLI::App& app, CommandSet& commands) {
   cmd->add_option("SYSTEM", o->system, "System JSON file with a netlist")->required();
   add_frequency_options(cmd, o->freq);  // neither given: 1 Hz
   add_set_option(cmd, o->sets);
+  add_operating_point_option(cmd, o->operating_point);
   add_json_option(cmd, o->json_out);
   cmd->add_option("--csv", o->csv_out, "Write every matrix entry as CSV to FILE");
   cmd->add_flag("--quiet", o->quiet, "Do not print the tables");

@@ -16,6 +16,7 @@ void add_draw_command(CLI::App& app, CommandSet& commands);
 void add_modes_command(CLI::App& app, CommandSet& commands);
 void add_frf_command(CLI::App& app, CommandSet& commands);
 void add_stiffness_command(CLI::App& app, CommandSet& commands);
+void add_equilibrium_command(CLI::App& app, CommandSet& commands);
 void add_design_command(CLI::App& app, CommandSet& commands);
 void add_response_command(CLI::App& app, CommandSet& commands);
 void add_regress_command(CLI::App& app, CommandSet& commands);

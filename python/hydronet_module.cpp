@@ -313,6 +313,47 @@ py::dict transient_netlist(const Netlist& nl, const std::vector<std::string>& in
   return transient_dict(r);
 }
 
+// The keys of `hydronet equilibrium --json`.
+py::dict equilibrium_dict(const System& sys) {
+  Equilibrium eq;
+  {
+    py::gil_scoped_release release;
+    solve_all(sys.file(), [&] { eq = static_equilibrium(sys, default_registry()); });
+  }
+  py::dict out, dofs, tyres;
+  out["system"] = sys.file();
+  out["iterations"] = eq.iterations;
+  out["converged"] = eq.converged;
+  for (const auto& d : eq.dofs) dofs[py::str(d.name)] = d.value;
+  out["dofs"] = dofs;
+  py::list struts, accs, nodes;
+  for (const auto& st : eq.struts)
+    struts.append(py::dict(py::arg("name") = st.name, py::arg("node") = st.node,
+                           py::arg("compression") = st.compression, py::arg("force") = st.force,
+                           py::arg("preload") = st.preload));
+  out["struts"] = struts;
+  for (const auto& t : eq.tyres) tyres[py::str(t.name)] = t.load;
+  out["tyre_loads"] = tyres;
+  for (const auto& a : eq.accumulators)
+    accs.append(py::dict(py::arg("name") = a.name, py::arg("node") = a.node, py::arg("island") = a.island,
+                         py::arg("charge_pressure") = a.charge_pressure, py::arg("pressure") = a.pressure,
+                         py::arg("gas_volume") = a.gas_volume,
+                         py::arg("charge_gas_volume") = a.charge_gas_volume));
+  out["accumulators"] = accs;
+  for (const auto& n : eq.nodes)
+    nodes.append(py::dict(py::arg("name") = n.name, py::arg("island") = n.island,
+                          py::arg("charge") = n.charge, py::arg("pressure") = n.pressure));
+  out["nodes"] = nodes;
+  return out;
+}
+
+System at_equilibrium_py(const System& sys) {
+  py::gil_scoped_release release;
+  Equilibrium eq;
+  solve_all(sys.file(), [&] { eq = static_equilibrium(sys, default_registry()); });
+  return at_equilibrium(sys, eq);
+}
+
 // ---------------------------------------------------------------------------
 // Sweeps
 
@@ -540,6 +581,13 @@ PYBIND11_MODULE(_hydronet, m) {
         py::arg("dt") = 0.0, py::arg("rtol") = 1e-6, py::arg("outputs") = py::none(),
         py::arg("max_order") = 2, py::arg("max_steps") = 10000000L, py::arg("segments") = 0,
         "Time-domain response of a netlist to its sources' waveforms, e.g. inputs=['src=step:t0=1 ms'].");
+  m.def("static_equilibrium", &equilibrium_dict, py::arg("system"),
+        "Static equilibrium under gravity with the circuit (the gas law exact), as `hydronet equilibrium "
+        "--json`: a dict with 'dofs' [m, rad], 'struts' (compression [m], force and preload [N]), "
+        "'tyre_loads' [N], 'accumulators' and 'nodes' (absolute pressures [Pa]). docs/equilibrium.md.");
+  m.def("at_equilibrium", &at_equilibrium_py, py::arg("system"),
+        "A copy of the system linearised about its static equilibrium: each accumulator's working_pressure "
+        "set to its pressure there (what --operating-point equilibrium does on the command line).");
   m.def("_sweep", &sweep, py::arg("system"), py::arg("vary"), py::arg("metrics"), py::arg("jobs"),
         py::arg("sets"), py::arg("speed_kmh"), py::arg("road"), py::arg("coherence"), py::arg("checkpoint"),
         py::arg("resume"));

@@ -25,8 +25,12 @@ Optional neck: loss R_n [kg s^-1 m^-4] and inertance L_n [kg m^-4] in series.
 
 class Accumulator final : public LumpedComponent {
  public:
-  Accumulator(std::string name, double capacity, double neck_r, double neck_l)
-      : LumpedComponent("Accumulator", std::move(name)), c_(capacity), r_(neck_r), l_(neck_l) {}
+  Accumulator(std::string name, double capacity, double neck_r, double neck_l, const GasCharge& charge)
+      : LumpedComponent("Accumulator", std::move(name)),
+        c_(capacity),
+        r_(neck_r),
+        l_(neck_l),
+        charge_(charge) {}
   bool has_neck() const { return r_ > 0.0 || l_ > 0.0; }
   void setup(SetupContext& ctx) override {
     const int a = ctx.port(0);
@@ -49,10 +53,12 @@ class Accumulator final : public LumpedComponent {
     return true;
   }
   Topology topology() const override { return {true, true}; }
+  std::optional<GasCharge> gas_charge() const override { return charge_; }
 
  private:
   enum : std::size_t { kA, kG, kQ };  // local unknowns: port a, gas node, neck flow
   double c_, r_, l_;
+  GasCharge charge_;
   std::size_t gas_ = kA;  // the node the gas compliance sits on (a without a neck)
   LocalEntries<3> e_;
 };
@@ -89,7 +95,9 @@ ComponentType accumulator_type() {
     }
     const double c = accumulator_capacity(p[pp], p[vp], p[pw], p[gamma], p[gas_law] == "polytropic");
     if (!ctx.check_derived("capacity C", c, {vp.name(), pp.name(), pw.name(), gamma.name()})) return nullptr;
-    return std::make_unique<Accumulator>(ctx.name(), c, ctx.options().lossless ? 0.0 : p[neck_r], p[neck_l]);
+    const GasCharge charge{0, p[pp], p[vp], p[pw], p[gamma], p[gas_law] == "polytropic"};
+    return std::make_unique<Accumulator>(ctx.name(), c, ctx.options().lossless ? 0.0 : p[neck_r], p[neck_l],
+                                         charge);
   });
 }
 

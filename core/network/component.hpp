@@ -19,6 +19,7 @@
 #include <complex>
 #include <initializer_list>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -149,6 +150,17 @@ struct PistonArea {
   double area = 0.0;
 };
 
+// The gas charge of an accumulator at its fluid port `port`, for the static
+// equilibrium (analysis/equilibrium.hpp). Pressures absolute [Pa], volumes
+// [m^3]. The gas follows p V^gamma = P_W V_W^gamma through its working point,
+// V_W the mean gas volume of its gas law (accumulator_mean_gas_volume).
+struct GasCharge {
+  std::size_t port = 0;
+  double precharge_pressure = 0.0, precharge_volume = 0.0, working_pressure = 0.0;
+  double polytropic_index = 1.4;
+  bool polytropic_law = false;
+};
+
 class Component {
  public:
   Component(std::string type, std::string name) : type_(std::move(type)), name_(std::move(name)) {}
@@ -182,6 +194,8 @@ class Component {
     (void)port;
     return {};
   }
+  // Gas-charged accumulators give their charge; every other component none.
+  virtual std::optional<GasCharge> gas_charge() const { return std::nullopt; }
 
  private:
   std::string type_;

@@ -78,4 +78,21 @@ double accumulator_capacity(double precharge_pressure, double precharge_volume, 
   return precharge_pressure * precharge_volume / (polytropic_index * working_pressure * working_pressure);
 }
 
+double accumulator_mean_gas_volume(double precharge_pressure, double precharge_volume,
+                                   double working_pressure, double polytropic_index, bool polytropic_law) {
+  return polytropic_index * working_pressure *
+         accumulator_capacity(precharge_pressure, precharge_volume, working_pressure, polytropic_index,
+                              polytropic_law);
+}
+
+double accumulator_pressure_for_capacity(double precharge_pressure, double precharge_volume, double capacity,
+                                         double polytropic_index, bool polytropic_law) {
+  // paper: C = P_P V_P / (gamma P^2); polytropic: C = V_P P_P^(1/gamma) / (gamma P^(1 + 1/gamma)).
+  if (polytropic_law)
+    return std::pow(precharge_volume * std::pow(precharge_pressure, 1.0 / polytropic_index) /
+                        (polytropic_index * capacity),
+                    polytropic_index / (polytropic_index + 1.0));
+  return std::sqrt(precharge_pressure * precharge_volume / (polytropic_index * capacity));
+}
+
 }  // namespace hydronet

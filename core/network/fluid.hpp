@@ -38,4 +38,15 @@ struct Fluid {
 double accumulator_capacity(double precharge_pressure, double precharge_volume, double working_pressure,
                             double polytropic_index, bool polytropic_law = false);
 
+// The mean gas volume V_W [m^3] behind that capacity (C = V_W / (gamma P_W)):
+// P_P V_P / P_W (the paper), or V_P (P_P/P_W)^(1/gamma) (polytropic_law).
+double accumulator_mean_gas_volume(double precharge_pressure, double precharge_volume,
+                                   double working_pressure, double polytropic_index,
+                                   bool polytropic_law = false);
+
+// The inverse of accumulator_capacity in the working pressure: the P_W [Pa]
+// at which the capacity is `capacity` [m^3 Pa^-1] (> 0).
+double accumulator_pressure_for_capacity(double precharge_pressure, double precharge_volume, double capacity,
+                                         double polytropic_index, bool polytropic_law = false);
+
 }  // namespace hydronet

@@ -179,6 +179,20 @@ def test_response_matches_cli(tmp_path):
     assert psd.shape == r["psd_frequencies_hz"].shape and np.all(psd >= 0)
 
 
+def test_equilibrium_bit_for_bit_with_cli(tmp_path):
+    sys_ = hydronet.System.load(TRUCK_HIS)
+    eq = hydronet.static_equilibrium(sys_)
+    ref = cli_json(tmp_path, "equilibrium", TRUCK_HIS)
+    assert eq["converged"] and eq["iterations"] == ref["iterations"]
+    assert eq["dofs"] == ref["dofs"] and eq["tyre_loads"] == ref["tyre_loads"]
+    assert eq["struts"] == ref["struts"] and eq["accumulators"] == ref["accumulators"]
+    assert eq["nodes"] == ref["nodes"]
+    # Linearised about it: the modes equal the CLI's --operating-point equilibrium.
+    ms = hydronet.modes(hydronet.at_equilibrium(sys_))
+    ref_modes = cli_json(tmp_path, "modes", TRUCK_HIS, "--operating-point", "equilibrium")["modes"]
+    assert [m["frequency_hz"] for m in ms] == [r["frequency_hz"] for r in ref_modes]
+
+
 def test_transient_bit_for_bit_with_cli(tmp_path):
     sys_ = hydronet.System.load(HALF_CAR_HIS)
     inputs = ["bump:height=30 mm,length=0.4,start=1,track=left"]
