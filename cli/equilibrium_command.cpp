@@ -18,8 +18,12 @@ struct EquilibriumCliOptions {
 };
 
 void print_table(const std::string& file, const Equilibrium& eq) {
-  std::printf("# static equilibrium of %s under gravity (%d secant pass%s on the gas law)\n", file.c_str(),
-              eq.iterations, eq.iterations == 1 ? "" : "es");
+  if (eq.accumulators.empty())
+    std::printf("# static equilibrium of %s under gravity (no accumulator: one linear solve)\n",
+                file.c_str());
+  else
+    std::printf("# static equilibrium of %s under gravity (%d secant pass%s on the gas law)\n", file.c_str(),
+                eq.iterations, eq.iterations == 1 ? "" : "es");
   std::printf(
       "# from the reference state: springs and tyres unloaded, the circuit charged to its accumulators' "
       "working_pressure\n");
