@@ -136,6 +136,8 @@ int main_entry(int argc, char** argv, Distribution distribution) {
                           {"dt_output", "--dt"},
                           {"rtol", "--rtol"},
                           {"max_order", "--max-order"},
+                          {"model", "--model"},
+                          {"initial", "--initial"},
                           {"max_steps", "--max-steps"},
                           {"jobs", "--jobs"}});
     return 2;

@@ -16,8 +16,8 @@ namespace hydronet::cli {
 namespace {
 
 struct TransientCliOptions {
-  std::string file, outputs, json_out, csv_out, plot_dir;
-  std::vector<std::string> inputs, sets;
+  std::string file, outputs, json_out, csv_out, plot_dir, model = "nonlinear";
+  std::vector<std::string> inputs, sets, initial;
   double t_end = 0, dt = 0, rtol = 1e-6, speed_kmh = 0;
   int segments = 0, max_order = 2;
   long max_steps = 10000000;
@@ -75,6 +75,8 @@ nlohmann::json to_json(const TransientResult& r, const TransientCliOptions& o, c
   out["inputs"] = o.inputs;
   out["t_end"] = opts.t_end;
   out["rtol"] = opts.rtol;
+  out["model"] = opts.model;
+  if (!opts.initial.empty()) out["initial"] = opts.initial;
   out["complete"] = r.complete;
   if (!r.complete) out["failure"] = r.failure;
   out["steps"] = r.steps;
@@ -105,6 +107,8 @@ int run(const TransientCliOptions& o) {
   opts.max_order = o.max_order;
   opts.max_steps = o.max_steps;
   opts.outputs = split_list(o.outputs);
+  opts.model = o.model;
+  opts.initial = o.initial;
   const std::string plot_data =
       o.plot_dir.empty() ? "" : (std::filesystem::path(o.plot_dir) / "transient.json").string();
   const bool table =
@@ -166,6 +170,12 @@ void add_transient_command(CLI::App& app, CommandSet& commands) {
   cmd->add_option("--rtol", o->rtol, "Relative tolerance of the integration (default 1e-6)");
   cmd->add_option("--max-order", o->max_order,
                   "Highest BDF order 1..5 (default 2, A-stable: steps over the lines' kHz modes)");
+  cmd->add_option("--model", o->model,
+                  "nonlinear (default: the components' time-domain laws, e.g. the turbulent Orifice, the "
+                  "Accumulator's gas) or linear (every component linearised, as in the frequency domain)");
+  cmd->add_option("--initial", o->initial,
+                  "Initial deviation NAME=VALUE (SI) of a state: pressure.NODE, flow.UNKNOWN or a DOF "
+                  "(repeatable)");
   cmd->add_option("--max-steps", o->max_steps,
                   "Integration steps before the run is called failed (default 1e7)");
   cmd->add_option("--outputs", o->outputs,

@@ -248,8 +248,11 @@ py::dict response(const System& sys, std::optional<double> speed_kmh, const std:
 // Transient
 
 TransientOptions transient_options(double t_end, double dt, double rtol,
-                                   const std::vector<std::string>& outputs, int max_order, long max_steps) {
+                                   const std::vector<std::string>& outputs, int max_order, long max_steps,
+                                   const std::string& model, const std::vector<std::string>& initial) {
   TransientOptions o;
+  o.model = model;
+  o.initial = initial;
   o.t_end = t_end;
   o.dt_output = dt;
   o.rtol = rtol;
@@ -280,13 +283,14 @@ py::dict transient_dict(const TransientResult& r) {
 
 py::dict transient_system(const System& sys_in, const std::vector<std::string>& inputs, double t_end,
                           double dt, double rtol, const std::optional<std::vector<std::string>>& outputs,
-                          int max_order, long max_steps, std::optional<double> speed_kmh, int segments) {
+                          int max_order, long max_steps, std::optional<double> speed_kmh, int segments,
+                          const std::string& model_kind, const std::vector<std::string>& initial) {
   System sys = sys_in;
   if (segments > 0) sys.set_lumped_segments(segments);
   TransientInputs in = parse_transient_inputs(inputs);
   in.speed_kmh = speed_kmh.value_or(0.0);
-  const TransientOptions o =
-      transient_options(t_end, dt, rtol, outputs.value_or(std::vector<std::string>{}), max_order, max_steps);
+  const TransientOptions o = transient_options(t_end, dt, rtol, outputs.value_or(std::vector<std::string>{}),
+                                               max_order, max_steps, model_kind, initial);
   TransientResult r;
   {
     py::gil_scoped_release release;
@@ -298,10 +302,11 @@ py::dict transient_system(const System& sys_in, const std::vector<std::string>& 
 
 py::dict transient_netlist(const Netlist& nl, const std::vector<std::string>& inputs, double t_end, double dt,
                            double rtol, const std::optional<std::vector<std::string>>& outputs, int max_order,
-                           long max_steps, int segments) {
+                           long max_steps, int segments, const std::string& model,
+                           const std::vector<std::string>& initial) {
   const TransientInputs in = parse_transient_inputs(inputs);
-  const TransientOptions o =
-      transient_options(t_end, dt, rtol, outputs.value_or(std::vector<std::string>{}), max_order, max_steps);
+  const TransientOptions o = transient_options(t_end, dt, rtol, outputs.value_or(std::vector<std::string>{}),
+                                               max_order, max_steps, model, initial);
   TransientResult r;
   {
     py::gil_scoped_release release;
@@ -533,13 +538,17 @@ PYBIND11_MODULE(_hydronet, m) {
       "transient", &transient_system, py::arg("system"), py::arg("inputs"), py::arg("t_end"),
       py::arg("dt") = 0.0, py::arg("rtol") = 1e-6, py::arg("outputs") = py::none(), py::arg("max_order") = 2,
       py::arg("max_steps") = 10000000L, py::arg("speed_kmh") = py::none(), py::arg("segments") = 0,
+      py::arg("model") = "nonlinear", py::arg("initial") = std::vector<std::string>{},
       "Time-domain response (IDA) to road events, e.g. inputs=['bump:height=50 mm,track=left']: a dict with "
       "'time' [s], 'outputs' (NumPy arrays), 'units', 'complete', 'steps' and, when the integration failed, "
-      "'failure' (the samples up to it are kept). docs/transient.md.");
+      "'failure' (the samples up to it are kept). model='linear' linearises every component (as the "
+      "frequency domain); initial=['pressure.NODE=VALUE', ...] sets initial deviations. docs/transient.md.");
   m.def("transient", &transient_netlist, py::arg("netlist"), py::arg("inputs"), py::arg("t_end"),
         py::arg("dt") = 0.0, py::arg("rtol") = 1e-6, py::arg("outputs") = py::none(),
         py::arg("max_order") = 2, py::arg("max_steps") = 10000000L, py::arg("segments") = 0,
-        "Time-domain response of a netlist to its sources' waveforms, e.g. inputs=['src=step:t0=1 ms'].");
+        py::arg("model") = "nonlinear", py::arg("initial") = std::vector<std::string>{},
+        "Time-domain response of a netlist to its sources' waveforms, e.g. inputs=['src=step:t0=1 ms'], "
+        "or from initial deviations, e.g. initial=['pressure.n=1e6'].");
   m.def("_sweep", &sweep, py::arg("system"), py::arg("vary"), py::arg("metrics"), py::arg("jobs"),
         py::arg("sets"), py::arg("speed_kmh"), py::arg("road"), py::arg("coherence"), py::arg("checkpoint"),
         py::arg("resume"));

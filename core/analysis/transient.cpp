@@ -53,6 +53,26 @@ struct OutputRow {
   std::vector<std::pair<int, double>> u0, u1;  // input column, coefficient
 };
 
+// The nonlinear laws of a network's components (TransientOptions::model
+// "nonlinear"), evaluated on the network's unknowns and scattered to the DAE.
+// Per law position k (a pattern position of the network that a law component
+// reserved): its network row and column, the component's linear g and c there
+// (subtracted: the linear DAE already holds them) and the DAE entries it lands
+// on with their coefficients (one for a plain column; G_a for a strut node,
+// whose deviation is sum G_a x).
+struct NetworkLaws {
+  const Network* net = nullptr;
+  std::vector<const Component*> comps;
+  std::vector<int> col;                                    // network unknown -> DAE state, -1 for strut nodes
+  std::vector<std::vector<std::pair<int, double>>> strut;  // strut node -> (x state, coefficient)
+  std::vector<int> row_of;                                 // network row -> DAE row
+  std::vector<int> pos, pos_row, pos_col;
+  std::vector<double> g_lin, c_lin;
+  std::vector<std::vector<std::pair<int, double>>> target;  // law position -> (DAE (row, col) index, coef)
+  std::vector<std::vector<std::pair<std::size_t, double>>> nnz;  // law position -> (DAE value index, coef)
+  bool active() const { return !comps.empty(); }
+};
+
 // The linear DAE E y' + A y = r(t) on one compressed-column pattern.
 struct LinearDae {
   int n = 0;
@@ -62,6 +82,8 @@ struct LinearDae {
   std::vector<std::string> state_name;
   std::vector<InputColumn> inputs;
   std::vector<double> breakpoints;  // [s]
+  NetworkLaws laws;
+  std::map<std::string, int> settable;  // initial-condition names -> state
 
   // Entries gathered before the pattern is fixed.
   std::map<std::pair<int, int>, std::pair<double, double>> pending;  // (col, row) -> (e, a)
@@ -76,6 +98,11 @@ struct LinearDae {
   void add_a(int row, int col, double v) {
     if (row >= 0 && col >= 0 && v != 0.0) pending[{col, row}].second += v;
   }
+  // An entry in the pattern even when its linear value is 0 (a law writes it).
+  void reserve(int row, int col) {
+    if (row >= 0 && col >= 0) pending[{col, row}];
+  }
+  std::vector<std::pair<int, int>> law_entries;  // (row, col) of NetworkLaws::target
   void finish() {
     col_ptr.assign(static_cast<std::size_t>(n) + 1, 0);
     for (const auto& [rc, v] : pending) {
@@ -86,6 +113,14 @@ struct LinearDae {
     }
     for (int j = 0; j < n; ++j) col_ptr[j + 1] += col_ptr[j];
     pending.clear();
+    laws.nnz.assign(laws.target.size(), {});
+    for (std::size_t k = 0; k < laws.target.size(); ++k)
+      for (const auto& [e_idx, coef] : laws.target[k]) {
+        const auto [row, col] = law_entries[static_cast<std::size_t>(e_idx)];
+        const auto first = row_idx.begin() + col_ptr[col], last = row_idx.begin() + col_ptr[col + 1];
+        laws.nnz[k].emplace_back(
+            static_cast<std::size_t>(std::lower_bound(first, last, row) - row_idx.begin()), coef);
+      }
   }
   bool differential(int j) const {
     for (auto p = col_ptr[j]; p < col_ptr[j + 1]; ++p)
@@ -99,8 +134,60 @@ struct Run {
   const LinearDae* dae;
   std::vector<double> u, du;  // input values and rates at the last evaluation
   std::string last_error;
+  // The laws' workspace on the network's unknowns (sized once: no allocation per call).
+  std::vector<double> net_u, net_du, net_r, net_g, net_c;
+  std::string law_failure;  // the last law that refused its state (empty after a good evaluation)
   void inputs_at(double t) {
     for (std::size_t k = 0; k < dae->inputs.size(); ++k) u[k] = dae->inputs[k].signal(t, &du[k]);
+  }
+  // The network's deviations and rates from the DAE state (strut nodes: sum G_a x).
+  void gather(const double* y, const double* dy) {
+    const NetworkLaws& L = dae->laws;
+    for (std::size_t i = 0; i < L.col.size(); ++i) {
+      if (L.col[i] >= 0) {
+        net_u[i] = y[L.col[i]];
+        net_du[i] = dy[L.col[i]];
+        continue;
+      }
+      double v = 0, dv = 0;
+      for (const auto& [xc, coef] : L.strut[i]) v += coef * y[xc], dv += coef * dy[xc];
+      net_u[i] = v;
+      net_du[i] = dv;
+    }
+  }
+  // r += F(u_op + u, u') - F(u_op, 0) - (G u + C u') of every law; false when
+  // a law refuses its state (law_failure says why).
+  bool add_laws(double t, const double* y, const double* dy, double* r) {
+    const NetworkLaws& L = dae->laws;
+    gather(y, dy);
+    std::fill(net_r.begin(), net_r.end(), 0.0);
+    const LawState state(t, net_u.data(), net_du.data());
+    LawResidual out(net_r.data());
+    for (const Component* c : L.comps)
+      if (!c->law_residual(state, out, &law_failure)) return false;
+    for (std::size_t k = 0; k < L.pos.size(); ++k) {
+      const auto col = static_cast<std::size_t>(L.pos_col[k]);
+      net_r[static_cast<std::size_t>(L.pos_row[k])] -= L.g_lin[k] * net_u[col] + L.c_lin[k] * net_du[col];
+    }
+    for (std::size_t i = 0; i < net_r.size(); ++i)
+      if (L.row_of[i] >= 0) r[L.row_of[i]] += net_r[i];
+    law_failure.clear();
+    return true;
+  }
+  // jac += (dF/du - G) + cj (dF/du' - C) of every law, on the DAE's columns.
+  void add_law_jacobian(double t, double cj, const double* y, const double* dy, double* v) {
+    const NetworkLaws& L = dae->laws;
+    gather(y, dy);
+    std::fill(net_g.begin(), net_g.end(), 0.0);
+    std::fill(net_c.begin(), net_c.end(), 0.0);
+    const LawState state(t, net_u.data(), net_du.data());
+    GCStamp out = L.net->real_stamp(net_g.data(), net_c.data());
+    for (const Component* c : L.comps) c->law_jacobian(state, out);
+    for (std::size_t k = 0; k < L.pos.size(); ++k) {
+      const auto p = static_cast<std::size_t>(L.pos[k]);
+      const double val = (net_g[p] - L.g_lin[k]) + cj * (net_c[p] - L.c_lin[k]);
+      for (const auto& [q, coef] : L.nnz[k]) v[q] += coef * val;
+    }
   }
 };
 
@@ -121,18 +208,23 @@ int residual(sunrealtype t, N_Vector yy, N_Vector yp, N_Vector rr, void* data) {
     for (const auto& [row, b] : d.inputs[k].b0) r[row] -= b * run.u[k];
     for (const auto& [row, b] : d.inputs[k].b1) r[row] -= b * run.du[k];
   }
+  // A law outside its domain ends the run (an unrecoverable error). As a
+  // recoverable one, IDA would creep up to the limit in ever smaller steps.
+  if (d.laws.active() && !run.add_laws(t, y, dy, r)) return -1;
   return 0;
 }
 
-int jacobian(sunrealtype, sunrealtype cj, N_Vector, N_Vector, N_Vector, SUNMatrix jac, void* data, N_Vector,
-             N_Vector, N_Vector) {
-  const LinearDae& d = *static_cast<Run*>(data)->dae;
+int jacobian(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector yp, N_Vector, SUNMatrix jac, void* data,
+             N_Vector, N_Vector, N_Vector) {
+  Run& run = *static_cast<Run*>(data);
+  const LinearDae& d = *run.dae;
   sunindextype* cp = SUNSparseMatrix_IndexPointers(jac);
   sunindextype* ri = SUNSparseMatrix_IndexValues(jac);
   double* v = SUNSparseMatrix_Data(jac);
   std::copy(d.col_ptr.begin(), d.col_ptr.end(), cp);
   std::copy(d.row_idx.begin(), d.row_idx.end(), ri);
   for (std::size_t q = 0; q < d.e.size(); ++q) v[q] = d.a[q] + cj * d.e[q];
+  if (d.laws.active()) run.add_law_jacobian(t, cj, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp), v);
   return 0;
 }
 
@@ -168,6 +260,42 @@ void check_ida(int flag, const char* call, const Run& run) {
                              (run.last_error.empty() ? "" : ": " + run.last_error));
 }
 
+// The states set by TransientOptions::initial ("NAME=VALUE": a deviation from
+// the operating point in SI units), as (state, value).
+std::vector<std::pair<int, double>> initial_states(const LinearDae& dae,
+                                                   const std::vector<std::string>& specs) {
+  std::vector<std::pair<int, double>> out;
+  std::set<int> seen;
+  for (const auto& spec : specs) {
+    const auto eq = spec.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError::for_field("initial",
+                                  "'" + spec +
+                                      "': expected NAME=VALUE (NAME a state such as pressure.NODE, "
+                                      "flow.UNKNOWN or a DOF; VALUE in SI units)");
+    const std::string name = spec.substr(0, eq), text = spec.substr(eq + 1);
+    const auto it = dae.settable.find(name);
+    if (it == dae.settable.end()) {
+      std::string list;
+      std::size_t k = 0;
+      for (auto n = dae.settable.begin(); n != dae.settable.end() && k < 12; ++n, ++k)
+        list += (k ? ", " : "") + n->first;
+      throw InputError::for_field("initial",
+                                  "'" + spec + "': no state named '" + name + "' (states: " + list +
+                                      (dae.settable.size() > 12 ? ", ..." : "") +
+                                      "; a strut node's pressure is not one: it follows the DOFs)");
+    }
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value))
+      throw InputError::for_field("initial", "'" + spec + "': value '" + text + "' is not a finite number");
+    if (!seen.insert(it->second).second)
+      throw InputError::for_field("initial", "'" + spec + "': state '" + name + "' set twice");
+    out.emplace_back(it->second, value);
+  }
+  return out;
+}
+
 // Integrates `dae` and samples `outputs` every dt_output.
 // `o` is checked by the caller (transient()).
 TransientResult integrate(const LinearDae& dae, const std::vector<OutputRow>& outputs,
@@ -186,7 +314,26 @@ TransientResult integrate(const LinearDae& dae, const std::vector<OutputRow>& ou
   for (auto& v : res.values) v.reserve(static_cast<std::size_t>(samples));
   res.time.reserve(static_cast<std::size_t>(samples));
 
-  Run run{&dae, std::vector<double>(dae.inputs.size()), std::vector<double>(dae.inputs.size()), {}};
+  Run run{&dae,
+          std::vector<double>(dae.inputs.size()),
+          std::vector<double>(dae.inputs.size()),
+          {},
+          {},
+          {},
+          {},
+          {},
+          {},
+          {}};
+  if (dae.laws.active()) {
+    const auto nu = static_cast<std::size_t>(dae.laws.net->size());
+    const auto nnz = static_cast<std::size_t>(dae.laws.net->pattern().nnz());
+    run.net_u.assign(nu, 0.0);
+    run.net_du.assign(nu, 0.0);
+    run.net_r.assign(nu, 0.0);
+    run.net_g.assign(nnz, 0.0);
+    run.net_c.assign(nnz, 0.0);
+    run.law_failure.reserve(256);
+  }
   Sundials s;
   const auto n = static_cast<sunindextype>(dae.n);
   s.y = N_VNew_Serial(n, s.ctx);
@@ -195,6 +342,8 @@ TransientResult integrate(const LinearDae& dae, const std::vector<OutputRow>& ou
   s.atol = N_VNew_Serial(n, s.ctx);
   N_VConst(0.0, s.y);
   N_VConst(0.0, s.yp);
+  // Initial deviations NAME=VALUE (checked by the caller: initial_states).
+  for (const auto& [j, value] : initial_states(dae, o.initial)) N_VGetArrayPointer(s.y)[j] = value;
   bool any_algebraic = false;
   for (int j = 0; j < dae.n; ++j) {
     const bool diff = dae.differential(j);
@@ -224,7 +373,7 @@ TransientResult integrate(const LinearDae& dae, const std::vector<OutputRow>& ou
   // every rate from the equations (IDACalcIC), needed when an input is not
   // zero at t = 0 or at a breakpoint.
   auto consistent = [&](double t0, double t1) {
-    if (!any_algebraic) return IDA_SUCCESS;
+    if (!any_algebraic && o.initial.empty()) return IDA_SUCCESS;
     return IDACalcIC(s.mem, IDA_YA_YDP_INIT, t1 > t0 ? t1 : t0 + 1e-9);
   };
   auto sample = [&](double t) {
@@ -260,7 +409,8 @@ TransientResult integrate(const LinearDae& dae, const std::vector<OutputRow>& ou
     N_VDestroy(ele);
     N_VDestroy(ewt);
     res.failure = "the integration failed at t = " + format_number(t) + " s (IDA flag " +
-                  std::to_string(flag) + (run.last_error.empty() ? "" : ": " + run.last_error) + ")" + where;
+                  std::to_string(flag) + (run.last_error.empty() ? "" : ": " + run.last_error) + ")" +
+                  (run.law_failure.empty() ? where : "; " + run.law_failure);
   };
 
   std::vector<double> bps;
@@ -279,6 +429,7 @@ TransientResult integrate(const LinearDae& dae, const std::vector<OutputRow>& ou
     fail(0.0, flag);
     return res;
   }
+  if (any_algebraic || !o.initial.empty()) IDAGetConsistentIC(s.mem, s.y, s.yp);  // the first sample's state
   sample(0.0);
   double t = 0;
   long total_steps = 0;
@@ -343,8 +494,10 @@ struct NetworkPart {
   std::vector<std::vector<std::pair<int, double>>> strut;  // network unknown -> (x column, G_a coefficient)
 };
 
+void add_laws(const Network& net, const NetworkPart& part, const std::vector<int>& row_of, LinearDae& dae);
+
 void stamp_network(const Network& net, const NetworkPart& part, const std::vector<int>& row_of,
-                   LinearDae& dae) {
+                   LinearDae& dae, bool nonlinear) {
   const SparsePattern& pat = net.pattern();
   std::vector<double> g(static_cast<std::size_t>(pat.nnz())), c(g.size());
   std::string culprit;
@@ -368,6 +521,62 @@ void stamp_network(const Network& net, const NetworkPart& part, const std::vecto
         }
       }
     }
+  if (nonlinear) add_laws(net, part, row_of, dae);
+}
+
+// The components with a time-domain law: their reserved positions, their
+// linear stamp there (what the linear DAE already holds) and the DAE entries
+// each position lands on, reserved even where the linear value is 0.
+void add_laws(const Network& net, const NetworkPart& part, const std::vector<int>& row_of, LinearDae& dae) {
+  const SparsePattern& pat = net.pattern();
+  std::vector<int> col_of(static_cast<std::size_t>(pat.nnz()));
+  for (int j = 0; j < pat.n; ++j)
+    for (int p = pat.col_ptr[j]; p < pat.col_ptr[j + 1]; ++p) col_of[static_cast<std::size_t>(p)] = j;
+  std::vector<double> g(col_of.size()), c(col_of.size());
+  NetworkLaws& L = dae.laws;
+  std::map<int, std::size_t> index;  // position -> law position k (two laws may share one)
+  for (std::size_t i = 0; i < net.components().size(); ++i) {
+    const Component& comp = *net.components()[i];
+    if (!comp.has_law()) continue;
+    L.comps.push_back(&comp);
+    std::fill(g.begin(), g.end(), 0.0);
+    std::fill(c.begin(), c.end(), 0.0);
+    GCStamp st = net.real_stamp(g.data(), c.data());
+    comp.stamp_gc(st);
+    for (int p : net.component_positions(i)) {
+      const auto P = static_cast<std::size_t>(p);
+      auto [it, fresh] = index.emplace(p, L.pos.size());
+      if (!fresh) {
+        L.g_lin[it->second] += g[P];
+        L.c_lin[it->second] += c[P];
+        continue;
+      }
+      const int row = pat.row_idx[P], col = col_of[P];
+      L.pos.push_back(p);
+      L.pos_row.push_back(row);
+      L.pos_col.push_back(col);
+      L.g_lin.push_back(g[P]);
+      L.c_lin.push_back(c[P]);
+      std::vector<std::pair<int, double>> to;
+      const int r = row_of[static_cast<std::size_t>(row)];
+      auto reserve = [&](int dcol, double coef) {
+        if (r < 0) return;
+        dae.reserve(r, dcol);
+        to.emplace_back(static_cast<int>(dae.law_entries.size()), coef);
+        dae.law_entries.emplace_back(r, dcol);
+      };
+      if (part.col[static_cast<std::size_t>(col)] >= 0)
+        reserve(part.col[static_cast<std::size_t>(col)], 1.0);
+      else
+        for (const auto& [xc, coef] : part.strut[static_cast<std::size_t>(col)]) reserve(xc, coef);
+      L.target.push_back(std::move(to));
+    }
+  }
+  if (!L.active()) return;
+  L.net = &net;
+  L.col = part.col;
+  L.strut = part.strut;
+  L.row_of = row_of;
 }
 
 // Sources: one input column each, scaled by the source's phasor (phase 0).
@@ -427,7 +636,8 @@ std::string unknown_label(const UnknownInfo& u) {
 
 // Network outputs: pressure.<node>, flow.<unknown>.
 void network_outputs(const Network& net, const NetworkPart& part, std::vector<OutputRow>* rows,
-                     std::vector<TransientOutputInfo>* infos) {
+                     std::vector<TransientOutputInfo>* infos,
+                     std::map<std::string, int>* settable = nullptr) {
   const auto& us = net.unknowns();
   for (std::size_t i = 0; i < us.size(); ++i) {
     const UnknownInfo& u = us[i];
@@ -440,6 +650,7 @@ void network_outputs(const Network& net, const NetworkPart& part, std::vector<Ou
       continue;
     if (infos) infos->push_back({name, unit, u.is_node});
     if (rows && part.col[i] >= 0) rows->push_back({name, unit, {{part.col[i], 1.0}}, {}, {}, {}});
+    if (settable && part.col[i] >= 0) (*settable)[name] = part.col[i];
   }
 }
 
@@ -468,7 +679,7 @@ std::vector<OutputRow> select(std::vector<OutputRow> all, const std::vector<Tran
 
 // Builds the DAE of a system; `rows` gets every output.
 LinearDae system_dae(const SystemModel& sys, const TransientInputs& in, std::vector<OutputRow>* rows,
-                     std::vector<TransientOutputInfo>* infos) {
+                     std::vector<TransientOutputInfo>* infos, bool nonlinear = false) {
   const VehicleModel& v = sys.vehicle;
   const int nd = v.num_dofs();
   LinearDae dae;
@@ -478,6 +689,8 @@ LinearDae system_dae(const SystemModel& sys, const TransientInputs& in, std::vec
   for (int j = 0; j < nd; ++j)
     x[static_cast<std::size_t>(j)] =
         dae.add_state(StateKind::Displacement, "DOF '" + v.dofs[static_cast<std::size_t>(j)] + "'");
+  for (int j = 0; j < nd; ++j)
+    dae.settable[v.dofs[static_cast<std::size_t>(j)]] = x[static_cast<std::size_t>(j)];
   for (int j = 0; j < nd; ++j)
     if (!massless[static_cast<std::size_t>(j)])
       vel[static_cast<std::size_t>(j)] =
@@ -541,7 +754,7 @@ LinearDae system_dae(const SystemModel& sys, const TransientInputs& in, std::vec
       dae.add_a(f, f, -1.0);
       for (int j = 0; j < nd; ++j) dae.add_a(x[static_cast<std::size_t>(j)], f, st.g[j]);  // G_a^T f
     }
-    stamp_network(*net, part, row_of, dae);
+    stamp_network(*net, part, row_of, dae, nonlinear);
     add_sources(*net, row_of, in, dae);
   } else if (!in.sources.empty()) {
     throw InputError::for_field("input",
@@ -628,7 +841,7 @@ LinearDae system_dae(const SystemModel& sys, const TransientInputs& in, std::vec
   }
   if (net) {
     const std::size_t before = info.size();
-    network_outputs(*net, part, &all, &info);
+    network_outputs(*net, part, &all, &info, &dae.settable);
     for (std::size_t i = before; i < info.size(); ++i) info[i].is_default = false;
   }
   if (rows) *rows = std::move(all);
@@ -637,7 +850,7 @@ LinearDae system_dae(const SystemModel& sys, const TransientInputs& in, std::vec
 }
 
 LinearDae network_dae(const Network& net, const TransientInputs& in, std::vector<OutputRow>* rows,
-                      std::vector<TransientOutputInfo>* infos) {
+                      std::vector<TransientOutputInfo>* infos, bool nonlinear = false) {
   LinearDae dae;
   NetworkPart part;
   const auto nu = static_cast<std::size_t>(net.size());
@@ -653,12 +866,12 @@ LinearDae network_dae(const Network& net, const TransientInputs& in, std::vector
   }
   if (!in.road.empty())
     throw InputError::for_field("input", "'" + in.road[0].spec() + "': a netlist has no road");
-  stamp_network(net, part, part.col, dae);
+  stamp_network(net, part, part.col, dae, nonlinear);
   add_sources(net, part.col, in, dae);
   dae.finish();
   std::vector<OutputRow> all;
   std::vector<TransientOutputInfo> info;
-  network_outputs(net, part, &all, &info);
+  network_outputs(net, part, &all, &info, &dae.settable);
   if (rows) *rows = std::move(all);
   if (infos) *infos = std::move(info);
   return dae;
@@ -711,6 +924,8 @@ void check_transient_options(const TransientOptions& o) {
   if (!(o.max_order >= 1 && o.max_order <= 5))
     throw InputError::for_field(
         "max_order", "max_order = " + std::to_string(o.max_order) + " violates 1 <= max_order <= 5");
+  if (o.model != "nonlinear" && o.model != "linear")
+    throw InputError::for_field("model", "model = '" + o.model + "' is not one of nonlinear, linear");
   if (!(o.atol_scale > 0 && o.atol_scale <= 1e6))
     throw InputError::for_field(
         "atol_scale", "atol_scale = " + format_number(o.atol_scale) + " violates 0 < atol_scale <= 1e6");
@@ -738,7 +953,7 @@ TransientResult transient(const SystemModel& system, const TransientInputs& inpu
                                     " <= speed_kmh <= " + format_number(OperatingPoint::max_speed_kmh));
   std::vector<OutputRow> rows;
   std::vector<TransientOutputInfo> info;
-  const LinearDae dae = system_dae(system, inputs, &rows, &info);
+  const LinearDae dae = system_dae(system, inputs, &rows, &info, options.model == "nonlinear");
   return integrate(dae, select(std::move(rows), info, options.outputs), options);
 }
 
@@ -747,10 +962,11 @@ TransientResult transient(const Network& network, const TransientInputs& inputs,
   check_transient_options(options);
   std::vector<OutputRow> rows;
   std::vector<TransientOutputInfo> info;
-  const LinearDae dae = network_dae(network, inputs, &rows, &info);
-  if (dae.inputs.empty())
-    throw InputError::for_field(
-        "input", "nothing drives the transient: give a waveform to a source (SOURCE=step:...)");
+  const LinearDae dae = network_dae(network, inputs, &rows, &info, options.model == "nonlinear");
+  if (dae.inputs.empty() && options.initial.empty())
+    throw InputError::for_field("input",
+                                "nothing drives the transient: give a waveform to a source (SOURCE=step:...) "
+                                "or an initial state (initial NAME=VALUE)");
   return integrate(dae, select(std::move(rows), info, options.outputs), options);
 }
 

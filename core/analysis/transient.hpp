@@ -51,6 +51,15 @@ struct TransientOptions {
   // over them (damping them numerically, like ngspice's gear 2).
   int max_order = 2;
   std::vector<std::string> outputs;  // names; empty: the default set (transient_outputs)
+  // "nonlinear": components with a time-domain law (Component::has_law: the
+  // turbulent Orifice, the Accumulator's gas) follow it; "linear": every
+  // component is its linearisation G + sC, the model the frequency domain solves.
+  std::string model = "nonlinear";
+  // Initial deviations from the operating point, "NAME=VALUE" in SI units:
+  // NAME a state's output name (pressure.NODE, flow.UNKNOWN) or a DOF's name.
+  // The other differential states start at 0; the algebraic ones and every
+  // rate are made consistent (IDACalcIC).
+  std::vector<std::string> initial;
 };
 
 struct TransientInputs {
@@ -83,7 +92,8 @@ std::vector<TransientOutputInfo> transient_outputs(const SystemModel& system);
 std::vector<TransientOutputInfo> transient_outputs(const Network& network);
 
 // The options a caller chose, checked before any work: InputError::for_field
-// "t_end", "dt_output", "rtol", "atol_scale".
+// "t_end", "dt_output", "rtol", "atol_scale", "model" ("initial" is checked
+// against the states when the DAE is built).
 void check_transient_options(const TransientOptions& options);
 
 // A system built with its lumped network (not SystemBuildOptions::frequency_domain()).

@@ -60,17 +60,23 @@ class LocalEntries {
   using Stencil = std::initializer_list<std::pair<std::size_t, std::size_t>>;
   LocalEntries() { slot_.fill(-1); }
   void reserve(SetupContext& ctx, const std::array<int, N>& u, Stencil stencil) {
+    unknown_ = u;
     for (const auto& [i, j] : stencil) slot_[i * N + j] = ctx.entry(u[i], u[j]);
   }
   // Every entry of the N x N block (row by row).
   void reserve_all(SetupContext& ctx, const std::array<int, N>& u) {
+    unknown_ = u;
     for (std::size_t i = 0; i < N; ++i)
       for (std::size_t j = 0; j < N; ++j) slot_[i * N + j] = ctx.entry(u[i], u[j]);
   }
   int operator()(std::size_t i, std::size_t j) const { return slot_[i * N + j]; }
+  // The network unknown of local index i (kGround for the reference): the row
+  // a time-domain law adds to and the state it reads (LawState).
+  int unknown(std::size_t i) const { return unknown_[i]; }
 
  private:
   std::array<int, N * N> slot_;
+  std::array<int, N> unknown_{};
 };
 
 // Adds complex values into reserved slots (one frequency).
@@ -132,6 +138,34 @@ class SourceStamp {
   cplx* rhs_;
 };
 
+// A time-domain law's view of the network at time t [s]: the deviations u from
+// the operating point of every network unknown and their rates u' (indexed by
+// unknown; the reference reads 0).
+class LawState {
+ public:
+  LawState(double t, const double* u, const double* du) : t_(t), u_(u), du_(du) {}
+  double time() const { return t_; }
+  double u(int unknown) const { return unknown >= 0 ? u_[unknown] : 0.0; }
+  double du(int unknown) const { return unknown >= 0 ? du_[unknown] : 0.0; }
+
+ private:
+  double t_;
+  const double* u_;
+  const double* du_;
+};
+
+// Residual rows of a time-domain law: r[row] += v (the reference is dropped).
+class LawResidual {
+ public:
+  explicit LawResidual(double* r) : r_(r) {}
+  void add(int row, double v) {
+    if (row >= 0) r_[row] += v;
+  }
+
+ private:
+  double* r_;
+};
+
 // How a component connects its ports, for the structural check that every
 // node has a path to the reference (a floating sub-network is singular).
 struct Topology {
@@ -182,6 +216,27 @@ class Component {
     (void)port;
     return {};
   }
+
+  // Nonlinear components (issue 16): the time-domain law F(u_op + u, u') of
+  // their rows, whose derivatives at the operating point are their own
+  // stamp_gc (G = dF/du, C = dF/du'), so the frequency domain is its
+  // linearisation. A transient with TransientOptions::model "nonlinear" adds
+  //   F(u_op + u, u') - F(u_op, 0) - (G u + C u')
+  // to the linear DAE: linear and nonlinear components mix, and the
+  // zero-amplitude limit is the linear model exactly. Only components with a
+  // law override these (has_law() true); the slots they write are the ones
+  // they reserved at setup, each kept in the DAE's pattern.
+  virtual bool has_law() const { return false; }
+  // Adds F(u_op + u, u') - F(u_op, 0) on the component's rows. Outside the
+  // law's domain (a gas volume <= 0, ...) returns false and says, in
+  // `failure`, which component and state (allocates only then). Must not
+  // allocate otherwise.
+  virtual bool law_residual(const LawState& state, LawResidual& out, std::string* failure) const {
+    (void)state, (void)out, (void)failure;
+    return true;
+  }
+  // Adds dF/du (g) and dF/du' (c) at `state` into the reserved slots.
+  virtual void law_jacobian(const LawState& state, GCStamp& out) const { (void)state, (void)out; }
 
  private:
   std::string type_;

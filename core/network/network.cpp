@@ -57,6 +57,15 @@ bool Network::assemble_gc(double* g, double* c, std::string* culprit) const {
   return true;
 }
 
+std::vector<int> Network::component_positions(std::size_t i) const {
+  std::vector<int> pos;
+  for (int k = component_slots_.at(i).first; k < component_slots_.at(i).second; ++k)
+    pos.push_back(slot_to_value_[static_cast<std::size_t>(k)]);
+  std::sort(pos.begin(), pos.end());
+  pos.erase(std::unique(pos.begin(), pos.end()), pos.end());
+  return pos;
+}
+
 void NetworkBuilder::add(std::unique_ptr<Component> component, std::vector<std::string> port_nodes,
                          std::vector<Domain> port_domains) {
   if (port_nodes.size() != port_domains.size())
@@ -171,7 +180,9 @@ Network NetworkBuilder::finish(const std::string& file) {
     std::vector<int> ports;
     for (const auto& node : p.port_nodes) ports.push_back(net.node_index(node));
     ctx.bind(p.component.get(), &ports);
+    const auto first_slot = static_cast<int>(entries.size());
     p.component->setup(ctx);
+    net.component_slots_.emplace_back(first_slot, static_cast<int>(entries.size()));
     net.components_.push_back(std::move(p.component));
     net.component_ports_.push_back(ports);
   }

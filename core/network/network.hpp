@@ -58,6 +58,12 @@ class Network {
   // Real G and C (size nnz each) of a lumped realisation Y(s) = G + sC.
   // Returns false and names the first non-lumped component in `culprit`.
   bool assemble_gc(double* g, double* c, std::string* culprit) const;
+  // Pattern positions of the entries component i reserved at setup (the ones
+  // its stamp and its time-domain law may write).
+  std::vector<int> component_positions(std::size_t i) const;
+  // A real stamp into pattern-sized g and c (one component's stamp_gc or
+  // law_jacobian); does not zero them.
+  GCStamp real_stamp(double* g, double* c) const { return GCStamp(g, c, slot_to_value_.data()); }
 
  private:
   friend class NetworkBuilder;
@@ -67,7 +73,8 @@ class Network {
   std::vector<UnknownInfo> unknowns_;
   std::map<std::string, int> node_index_;
   SparsePattern pattern_;
-  std::vector<int> slot_to_value_;  // reserved slot -> position in pattern values
+  std::vector<int> slot_to_value_;                    // reserved slot -> position in pattern values
+  std::vector<std::pair<int, int>> component_slots_;  // component -> [first, last) of its slots
 };
 
 // Assembles a Network. Nodes are named by the ports that meet there; "tank" is

@@ -380,15 +380,15 @@ TEST(CliCheck, SetIsShownInTheSummary) {
 TEST(CliComponents, ListsAllTypes) {
   const CliResult r = run_cli({"components"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* t :
-       {"Accumulator", "FlowSource", "Inertance", "Orifice", "Pipe", "PressureSource", "Valve", "Volume"})
+  for (const char* t : {"Accumulator", "CheckValve", "FlowSource", "Inertance", "Orifice", "Pipe",
+                        "PressureSource", "ReliefValve", "Valve", "Volume"})
     EXPECT_TRUE(has(r.out, t)) << t << "\n" << r.out;
   std::istringstream lines(r.out);
   std::string line;
   int n = 0;
   while (std::getline(lines, line))
     if (!line.empty()) ++n;
-  // One line per registered type (the eight above and any added since).
+  // One line per registered type (the ten above and any added since).
   EXPECT_EQ(static_cast<std::size_t>(n), default_registry().names().size()) << r.out;
   EXPECT_GE(n, 8) << r.out;
 }

@@ -134,4 +134,24 @@ TEST(Accumulator, ParameterErrors) {
                  "'working_pressure' [Pa]: Working (mean) pressure P_W"));
 }
 
+// Oracle: the time-domain gas law p V^gamma = P_W V_W^gamma, differentiated
+// numerically at P_W: C = -dV/dp (central difference), for both gas laws'
+// mean volume V_W (paper: P_P V_P / P_W; polytropic: V_P (P_P/P_W)^(1/gamma)).
+// The frequency-domain capacity is this derivative of the law the transient follows.
+TEST(Accumulator, CapacityIsTheDerivativeOfTheGasLaw) {
+  const double pp = 1e6, vp = 3e-3, pw = 2.5e6, gamma = 1.4;
+  for (const bool polytropic : {false, true}) {
+    const double vw = polytropic ? vp * std::pow(pp / pw, 1.0 / gamma) : pp * vp / pw;
+    auto volume = [&](double p) { return vw * std::pow(pw / p, 1.0 / gamma); };
+    const double h = 1.0;  // Pa
+    const double c_fd = -(volume(pw + h) - volume(pw - h)) / (2.0 * h);
+    const Network net = build_text(accumulator(R"("working_pressure":2.5e6,"gas_law":")" +
+                                               std::string(polytropic ? "polytropic" : "paper") + "\""));
+    for (double f : kFreqsHz) {
+      const cplx s = s_at(f);
+      EXPECT_LE(rel_err(port_z(net, "n", s), 1.0 / (s * c_fd)), 1e-8) << polytropic << " " << f;
+    }
+  }
+}
+
 }  // namespace hydronet

@@ -80,4 +80,37 @@ TEST(Orifice, ParameterErrors) {
                          "operating_pressure_drop = -100 violates operating_pressure_drop >= 0"));
 }
 
+// Oracle: with a laminar region (transition_pressure_drop dp_t), the
+// resistance is the derivative of the branch law dp = h(q) at q0, by central
+// differences of the law written here: h = k q |q| above q_t = C_d A
+// sqrt(2 dp_t/rho), k (q_t q/2 + q^3/(2 q_t)) below, k = rho/(2 (C_d A)^2).
+// Operating points in the laminar region (by flow and by pressure drop, the
+// latter solved here by bisection) and in the turbulent one.
+TEST(Orifice, ResistanceIsTheDerivativeOfTheLawWithItsLaminarRegion) {
+  const double rho = 900.0, cda = 0.61 * 1e-5, dp_t = 2e5;
+  const double k = rho / (2 * cda * cda), q_t = cda * std::sqrt(2 * dp_t / rho);
+  auto h = [&](double q) {
+    return std::fabs(q) >= q_t ? k * q * std::fabs(q) : k * (q_t * q / 2 + q * q * q / (2 * q_t));
+  };
+  auto slope = [&](double q) {
+    const double d = 1e-9 * q_t;
+    return (h(q + d) - h(q - d)) / (2 * d);
+  };
+  for (double q0 : {0.0, 0.3 * q_t, 0.9 * q_t, 1.7 * q_t}) {
+    const Network net = build_text(
+        orifice(R"("area":1e-5,"operating_flow":)" + num(q0) + R"(,"transition_pressure_drop":2e5)"));
+    for (double f : kFreqsHz) EXPECT_LE(rel_err(port_z(net, "n", s_at(f)), slope(q0)), 1e-6) << q0;
+  }
+  for (double dp0 : {1e4, 1.5e5, 6e5}) {
+    double lo = 0, hi = 10 * q_t;
+    for (int i = 0; i < 200; ++i) (h(0.5 * (lo + hi)) < dp0 ? lo : hi) = 0.5 * (lo + hi);
+    const Network net = build_text(orifice(R"("area":1e-5,"operating_pressure_drop":)" + num(dp0) +
+                                           R"(,"transition_pressure_drop":2e5)"));
+    for (double f : kFreqsHz) EXPECT_LE(rel_err(port_z(net, "n", s_at(f)), slope(lo)), 1e-6) << dp0;
+  }
+  EXPECT_TRUE(fails_with(orifice(R"("area":1e-5,"operating_flow":0,"transition_pressure_drop":-1)"),
+                         "test.json: /components/0/params/transition_pressure_drop: Orifice 'o': "
+                         "transition_pressure_drop = -1 violates transition_pressure_drop >= 0"));
+}
+
 }  // namespace hydronet

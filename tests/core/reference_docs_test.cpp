@@ -55,12 +55,12 @@ TEST(ReferenceDocs, VehicleSchemaHasEveryBodyKindAndItsKeys) {
 TEST(ReferenceDocs, EveryExpectedTypeIsRegistered) {
   // The generated registration list must hold every shipped type, each in its group.
   for (const char* t : {"Valve", "Orifice", "Inertance", "Volume", "Accumulator", "Pipe", "FlowSource",
-                        "PressureSource", "Cylinder"})
+                        "PressureSource", "Cylinder", "CheckValve", "ReliefValve"})
     EXPECT_NE(default_registry().find(t), nullptr) << t;
   Registry hydraulic, transducers;
   register_hydraulic_components(hydraulic);
   register_transducer_components(transducers);
-  EXPECT_EQ(hydraulic.names().size(), 8u);
+  EXPECT_EQ(hydraulic.names().size(), 10u);
   EXPECT_EQ(transducers.names(), std::vector<std::string>{"Cylinder"});
 }
 

@@ -207,6 +207,32 @@ def test_transient_failure_keeps_samples_and_bad_input_raises():
         hydronet.transient(nl, [], 1.0)
 
 
+def test_transient_model_and_initial(tmp_path):
+    # A charged Volume drains through the turbulent Orifice (model "nonlinear",
+    # the default) or its laminar linearisation (model "linear", R C = 0.55 ms).
+    path = tmp_path / "tank.json"
+    path.write_text(json.dumps({
+        "fluid": {"density": 900, "kinematic_viscosity": 3.2e-5, "bulk_modulus": 1e9},
+        "components": [
+            {"name": "v", "type": "Volume", "ports": {"a": "n"}, "params": {"volume": 1e-3}},
+            {"name": "o", "type": "Orifice", "ports": {"a": "n", "b": "tank"},
+             "params": {"area": 1e-6, "operating_flow": 0, "transition_pressure_drop": 1e3}}]}))
+    nl = hydronet.Netlist.load(str(path))
+    p0, k = 1e7, 0.61e-6 * np.sqrt(2 / 900) / (2 * 1e-12)
+    r = hydronet.transient(nl, [], 0.1, dt=0.01, rtol=1e-9, outputs=["pressure.n"],
+                           initial=["pressure.n=1e7", "flow.o.q=" + repr(0.61e-6 * np.sqrt(2 * p0 / 900))])
+    assert r["complete"], r.get("failure")
+    exact = (np.sqrt(p0) - k * r["time"]) ** 2
+    assert np.max(np.abs(r["outputs"]["pressure.n"] - exact) / exact) < 1e-5
+    lin = hydronet.transient(nl, [], 0.1, dt=0.01, outputs=["pressure.n"], initial=["pressure.n=1e7"],
+                             model="linear")
+    assert abs(lin["outputs"]["pressure.n"][-1]) < 1e2
+    with pytest.raises(hydronet.InputError, match="model = 'cubic' is not one of nonlinear, linear"):
+        hydronet.transient(nl, [], 0.1, initial=["pressure.n=1e7"], model="cubic")
+    with pytest.raises(hydronet.InputError, match="no state named 'pressure.x'"):
+        hydronet.transient(nl, [], 0.1, initial=["pressure.x=1"])
+
+
 def test_system_set_moves_results():
     a = hydronet.System.load(TRUCK_HIS)
     b = hydronet.System.load(TRUCK_HIS)

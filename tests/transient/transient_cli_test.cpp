@@ -78,6 +78,10 @@ TEST(TransientCli, BadInputIsRefusedNamingTheFlagAndTheRule) {
       {{"--input", "src=step", "--t-end", "1"}, "the system has no netlist, so no sources"},
       {{"--input", "bump", "--t-end", "1", "--outputs", "sws.s,nope"}, "--outputs: no output named 'nope'"},
       {{"--input", "bump", "--t-end", "1", "--speed-kmh", "1e9"}, "--speed-kmh: speed_kmh = 1e+09 violates"},
+      {{"--input", "bump", "--t-end", "1", "--model", "quadratic"},
+       "--model: model = 'quadratic' is not one of nonlinear, linear"},
+      {{"--input", "bump", "--t-end", "1", "--initial", "nosuch=1"}, "--initial: 'nosuch=1': no state named"},
+      {{"--input", "bump", "--t-end", "1", "--initial", "body_bounce"}, "--initial: 'body_bounce': expected"},
   };
   const std::string q = source_path("netlists/systems/half_car.json");
   for (const Case& c : cases) {
@@ -129,6 +133,43 @@ TEST(TransientCli, ListOutputsNamesTheNetworkPressures) {
   EXPECT_NE(r.out.find("roll_angle"), std::string::npos);
   EXPECT_NE(r.out.find("pressure."), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(on request)"), std::string::npos);
+}
+
+// A law's failure (the accumulator's gas fully compressed by a constant flow
+// near t = 0.56 s) ends the run like any other: exit 2, the samples kept, the
+// message naming the time, the component and its state. The linear model has
+// no such limit; an initial state drains a charged volume with no source.
+TEST(TransientCli, LawFailureEndsTheRunNamingTheComponent) {
+  const std::string nl = test::write_temp(
+      "acc_full.json",
+      R"({"fluid":{"density":900,"kinematic_viscosity":3.2e-5,"bulk_modulus":1e9},"components":[)"
+      R"({"name":"src","type":"FlowSource","ports":{"a":"tank","b":"n"},"params":{"flow":1e-3}},)"
+      R"({"name":"acc","type":"Accumulator","ports":{"a":"n"},"params":{"precharge_pressure":1e6,)"
+      R"("precharge_volume":1e-3,"working_pressure":2e6,"gas_law":"polytropic"}},)"
+      R"({"name":"o","type":"Orifice","ports":{"a":"n","b":"tank"},"params":{"area":1e-7,"operating_flow":0,)"
+      R"("transition_pressure_drop":1e3}}]})");
+  const std::string dir = test::fresh_dir("transient_cli_law");
+  const auto r = run_cli({"transient", nl, "--input", "src=step:rise=1e-3", "--t-end", "1", "--json",
+                          dir + "/t.json", "--quiet"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("the integration failed at t = 0.5"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Accumulator 'acc' at t = 0.5"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("gas volume"), std::string::npos) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(test::slurp(dir + "/t.json"));
+  EXPECT_FALSE(j["complete"].get<bool>());
+  EXPECT_EQ(j["model"], "nonlinear");
+  EXPECT_GT(j["time"].size(), 100u);
+  const auto lin = run_cli(
+      {"transient", nl, "--input", "src=step:rise=1e-3", "--t-end", "1", "--model", "linear", "--quiet"});
+  EXPECT_EQ(lin.exit_code, 0) << lin.err;
+  const auto drain = run_cli({"transient", nl, "--initial", "pressure.n=1e6", "--t-end", "1", "--outputs",
+                              "pressure.n", "--json", dir + "/d.json", "--quiet"});
+  ASSERT_EQ(drain.exit_code, 0) << drain.err;
+  const nlohmann::json d = nlohmann::json::parse(test::slurp(dir + "/d.json"));
+  const auto& p = d["outputs"]["pressure.n"];
+  EXPECT_EQ(p[0].get<double>(), 1e6);
+  EXPECT_LT(p.back().get<double>(), p[0].get<double>());  // it drains through the orifice
+  EXPECT_GT(p.back().get<double>(), -1e6);
 }
 
 }  // namespace

@@ -68,6 +68,7 @@ TEST(TransientNgspice, PulseIntoRlcNetworkAgreesWithNgspiceTran) {
   TransientInputs in;
   in.sources.emplace_back("src", Waveform::parse("pulse:t0=1e-3,rise=1e-3,width=5e-3,fall=2e-3"));
   TransientOptions opt;
+  opt.model = "linear";  // the frequency domain's model: what the oracle compares with
   opt.t_end = t_end;
   opt.dt_output = 1e-4;
   opt.rtol = 1e-10;

@@ -76,6 +76,7 @@ TEST_P(TransientOracle, BumpResponseEqualsInverseFourierTransformOfTheFrf) {
   in.road.push_back(RoadEvent::parse(std::string("bump:height=20 mm,length=0.5,start=2,track=") + c.track));
   in.speed_kmh = kmh;
   TransientOptions opt;
+  opt.model = "linear";  // the frequency domain's model: what the oracle compares with
   opt.t_end = 3.0;
   opt.dt_output = 0.01;
   opt.rtol = 1e-9;

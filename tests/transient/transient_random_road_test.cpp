@@ -44,6 +44,7 @@ std::map<std::string, double> transient_mean_square(const SystemModel& model, co
   TransientInputs in = parse_transient_inputs({road});
   in.speed_kmh = kKmh;
   TransientOptions opt;
+  opt.model = "linear";  // the frequency domain's model: what the oracle compares with
   opt.t_end = kSettle + kPeriod;
   opt.dt_output = kDt;
   opt.rtol = 1e-8;
