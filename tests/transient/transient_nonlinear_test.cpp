@@ -6,6 +6,7 @@
 // failure (the gas fully compressed) ending the run with its samples kept.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
@@ -198,6 +199,8 @@ TEST(TransientNonlinear, SmallAmplitudesConvergeToTheLinearModel) {
     }
     rel.push_back(diff / peak);
   }
+  std::printf("difference / peak at the three amplitudes: %.3e %.3e %.3e (ratios %.3f, %.3f)\n", rel[0],
+              rel[1], rel[2], rel[0] / rel[1], rel[1] / rel[2]);
   for (std::size_t i = 0; i + 1 < rel.size(); ++i) {
     const double ratio = rel[i] / rel[i + 1];
     EXPECT_GT(ratio, 9.0) << "amplitudes " << i << ", " << i + 1 << ": " << rel[i] << " / " << rel[i + 1];
@@ -388,6 +391,8 @@ TEST(TransientNonlinear, StrutLawConvergesToTheLinearSystemAtSmallBumps) {
     }
     rel.push_back(worst);
   }
+  std::printf("difference / peak at the three amplitudes: %.3e %.3e %.3e (ratios %.3f, %.3f)\n", rel[0],
+              rel[1], rel[2], rel[0] / rel[1], rel[1] / rel[2]);
   for (std::size_t i = 0; i + 1 < rel.size(); ++i) {
     const double ratio = rel[i] / rel[i + 1];
     EXPECT_GT(ratio, 9.0) << rel[i] << " / " << rel[i + 1];
