@@ -426,5 +426,29 @@ TEST(TransientNonlinear, EndStopLimitsTheStrutCompression) {
   EXPECT_GT(extreme(nl.values[0]), 0.005);
 }
 
+// A top chamber of 5 mL over a 40 mm bore has no volume left at 4 mm of
+// compression: a 60 mm bump drives the strut past that, and the run ends
+// there naming the cylinder, the time and the chamber.
+TEST(TransientNonlinear, EmptiedCylinderChamberEndsTheRun) {
+  const SystemModel model =
+      strut_system("strut_empty", {{"chamber_volumes", "stroke"}, {"dead_volume_top", 5e-6}});
+  const TransientInputs in = parse_transient_inputs({"bump:length=0.5,start=1,height=60 mm"});
+  TransientOptions opt;
+  opt.t_end = 1.5;
+  opt.dt_output = 0.002;
+  opt.outputs = {"sws.s"};
+  const TransientResult r = transient(model, in, opt);
+  EXPECT_FALSE(r.complete);
+  EXPECT_NE(r.failure.find("Cylinder 'cyl' at t = "), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("the top chamber's volume is <= 0"), std::string::npos) << r.failure;
+  ASSERT_GT(r.time.size(), 10u);  // the samples up to the failure are kept
+  // The bump starts 1 m ahead of the wheel and lasts 0.5 m: the end is on it.
+  const double speed = model.operating_point.speed_kmh / 3.6;
+  EXPECT_GT(r.time.back(), 1.0 / speed);
+  EXPECT_LT(r.time.back(), 1.5 / speed);
+  opt.model = "linear";
+  EXPECT_TRUE(transient(model, in, opt).complete);
+}
+
 }  // namespace
 }  // namespace hydronet
