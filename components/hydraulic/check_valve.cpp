@@ -24,25 +24,12 @@ law above. Flow q from a to b.
 ComponentType check_valve_type() {
   TypeDecl t("CheckValve", "Non-return valve: opens smoothly above a cracking pressure", kEquations);
   t.port("a", Domain::Hydraulic, "inlet side").port("b", Domain::Hydraulic, "outlet side");
-  const Param<double> cracking =
+  const Param<double> threshold =
       t.real("cracking_pressure", "Pa", "Cracking pressure drop p_c").at_least(0).typical(1e3, 1e7);
-  const Param<double> range = t.real("opening_range", "Pa", "Pressure range w over which it opens")
-                                  .with_default(1e4)
-                                  .greater_than(0)
-                                  .typical(1e2, 1e7);
-  const Param<double> loss =
+  const Param<double> gradient =
       t.real("open_loss_coefficient", "kg s^-1 m^-4", "Loss R_o when open (d dp / dq)").greater_than(0);
-  const Param<double> leak = t.real("leakage_conductance", "m^3 s^-1 Pa^-1", "Leakage G_l when closed")
-                                 .with_default(0.0)
-                                 .at_least(0);
-  const Param<double> drop =
-      t.real("operating_pressure_drop", "Pa", "Operating drop dp0 (linearisation)").with_default(0.0);
-  return t.done([=](ComponentContext& ctx) -> std::unique_ptr<Component> {
-    const ParamValues& p = ctx.params();
-    if (!ctx.check_derived("open conductance 1/R_o", 1.0 / p[loss], {loss.name()})) return nullptr;
-    const OpeningLaw law{p[cracking], p[range], 1.0 / p[loss], p[leak]};
-    return std::make_unique<PressureValve>("CheckValve", ctx.name(), law, p[drop]);
-  });
+  const OpeningParams d = declare_opening(t, threshold, gradient);
+  return t.done([d](ComponentContext& ctx) { return make_pressure_valve("CheckValve", d, ctx); });
 }
 
 }  // namespace hydronet

@@ -10,7 +10,11 @@
 // and linearised at a declared operating pressure drop dp0: G = Q'(dp0).
 #pragma once
 
+#include <memory>
+#include <string>
+
 #include <hydronet/network/component.hpp>
+#include <hydronet/network/registry.hpp>
 
 namespace hydronet {
 
@@ -78,5 +82,35 @@ class PressureValve final : public LumpedComponent {
   double dp0_, q0_ = 0, g0_ = 0;  // operating drop [Pa], Q(dp0), Q'(dp0)
   LocalEntries<3> e_;
 };
+
+// The declarations both valves share, after each valve's own threshold p_c
+// [Pa] and open gradient d(dp)/dq [Pa s m^-3] (declared first, in that
+// order): the opening range, the leakage and the operating drop; and the
+// factory.
+struct OpeningParams {
+  Param<double> threshold, gradient, range, leak, drop;
+};
+
+inline OpeningParams declare_opening(TypeDecl& t, Param<double> threshold, Param<double> gradient) {
+  OpeningParams d{std::move(threshold), std::move(gradient), {}, {}, {}};
+  d.range = t.real("opening_range", "Pa", "Pressure range w over which it opens")
+                .with_default(1e4)
+                .greater_than(0)
+                .typical(1e2, 1e7);
+  d.leak = t.real("leakage_conductance", "m^3 s^-1 Pa^-1", "Leakage G_l when closed")
+               .with_default(0.0)
+               .at_least(0);
+  d.drop = t.real("operating_pressure_drop", "Pa", "Operating drop dp0 (linearisation)").with_default(0.0);
+  return d;
+}
+
+inline std::unique_ptr<Component> make_pressure_valve(const std::string& type, const OpeningParams& d,
+                                                      ComponentContext& ctx) {
+  const ParamValues& p = ctx.params();
+  if (!ctx.check_derived("open conductance dq/d(dp)", 1.0 / p[d.gradient], {d.gradient.name()}))
+    return nullptr;
+  const OpeningLaw law{p[d.threshold], p[d.range], 1.0 / p[d.gradient], p[d.leak]};
+  return std::make_unique<PressureValve>(type, ctx.name(), law, p[d.drop]);
+}
 
 }  // namespace hydronet

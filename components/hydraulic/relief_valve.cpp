@@ -26,25 +26,12 @@ ComponentType relief_valve_type() {
              kEquations);
   t.port("a", Domain::Hydraulic, "protected side")
       .port("b", Domain::Hydraulic, "discharge side (often tank)");
-  const Param<double> set =
+  const Param<double> threshold =
       t.real("set_pressure", "Pa", "Set (cracking) pressure drop p_s").greater_than(0).typical(1e5, 5e7);
   const Param<double> gradient =
       t.real("pressure_flow_gradient", "Pa s m^-3", "Override K = d(dp)/dq when open").greater_than(0);
-  const Param<double> range = t.real("opening_range", "Pa", "Pressure range w over which it opens")
-                                  .with_default(1e4)
-                                  .greater_than(0)
-                                  .typical(1e2, 1e7);
-  const Param<double> leak = t.real("leakage_conductance", "m^3 s^-1 Pa^-1", "Leakage G_l when closed")
-                                 .with_default(0.0)
-                                 .at_least(0);
-  const Param<double> drop =
-      t.real("operating_pressure_drop", "Pa", "Operating drop dp0 (linearisation)").with_default(0.0);
-  return t.done([=](ComponentContext& ctx) -> std::unique_ptr<Component> {
-    const ParamValues& p = ctx.params();
-    if (!ctx.check_derived("open conductance 1/K", 1.0 / p[gradient], {gradient.name()})) return nullptr;
-    const OpeningLaw law{p[set], p[range], 1.0 / p[gradient], p[leak]};
-    return std::make_unique<PressureValve>("ReliefValve", ctx.name(), law, p[drop]);
-  });
+  const OpeningParams d = declare_opening(t, threshold, gradient);
+  return t.done([d](ComponentContext& ctx) { return make_pressure_valve("ReliefValve", d, ctx); });
 }
 
 }  // namespace hydronet
