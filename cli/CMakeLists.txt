@@ -3,7 +3,7 @@ add_library(hydronet_cli STATIC
   draw_command.cpp
   check_command.cpp cli_util.cpp components_command.cpp design_command.cpp entry.cpp frf_command.cpp
   frequency_plot.cpp impedance_command.cpp modes_command.cpp regress_command.cpp response_command.cpp stiffness_command.cpp
-  sweep_command.cpp transfer_command.cpp transient_command.cpp)
+  sweep_command.cpp transfer_command.cpp transient_command.cpp handling_command.cpp)
 target_include_directories(hydronet_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hydronet_cli PUBLIC hydronet::hydronet CLI11::CLI11 PRIVATE hydronet_warnings)
 target_compile_definitions(hydronet_cli PRIVATE HYDRONET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -88,6 +88,7 @@ int main_entry(int argc, char** argv, Distribution distribution) {
   add_response_command(app, commands);
   add_regress_command(app, commands);
   add_transient_command(app, commands);
+  add_handling_command(app, commands);
   add_sweep_commands(app, commands, distribution);  // `distribution` outlives `commands`
   // CLI11 reports a misspelt subcommand as "A subcommand is required" and a
   // misspelt option as a missing required one: name them first.

@@ -20,6 +20,7 @@ void add_design_command(CLI::App& app, CommandSet& commands);
 void add_response_command(CLI::App& app, CommandSet& commands);
 void add_regress_command(CLI::App& app, CommandSet& commands);
 void add_transient_command(CLI::App& app, CommandSet& commands);
+void add_handling_command(CLI::App& app, CommandSet& commands);
 // sweep, merge and select (sweep_command.cpp); `distribution` must outlive `commands`.
 void add_sweep_commands(CLI::App& app, CommandSet& commands, const Distribution& distribution);
 

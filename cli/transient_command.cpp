@@ -21,7 +21,7 @@ struct TransientCliOptions {
   double t_end = 0, dt = 0, rtol = 1e-6, speed_kmh = 0;
   int segments = 0, max_order = 2;
   long max_steps = 10000000;
-  bool quiet = false, list_outputs = false;
+  bool quiet = false, list_outputs = false, lift_off = false;
 };
 
 struct Summary {
@@ -105,6 +105,7 @@ int run(const TransientCliOptions& o) {
   opts.max_order = o.max_order;
   opts.max_steps = o.max_steps;
   opts.outputs = split_list(o.outputs);
+  opts.tyre_lift_off = o.lift_off;
   const std::string plot_data =
       o.plot_dir.empty() ? "" : (std::filesystem::path(o.plot_dir) / "transient.json").string();
   const bool table =
@@ -160,7 +161,8 @@ void add_transient_command(CLI::App& app, CommandSet& commands) {
   cmd->add_option("FILE", o->file, "System (or vehicle) JSON file, or a netlist")->required();
   cmd->add_option("--input", o->inputs,
                   "A road event bump|pothole|ramp:height=H,length=L,start=S,track=left|right|both, "
-                  "table:file=CSV, or SOURCE=step|pulse|sine|table:... (repeatable)");
+                  "table:file=CSV; a lateral acceleration turn|step_steer|sine_dwell|fishhook:ay=A,... or "
+                  "ay_table:file=CSV; or SOURCE=step|pulse|sine|table:... (repeatable)");
   cmd->add_option("--t-end", o->t_end, "End time [s]");
   cmd->add_option("--dt", o->dt, "Output interval [s] (default: t-end/1000)");
   cmd->add_option("--rtol", o->rtol, "Relative tolerance of the integration (default 1e-6)");
@@ -170,6 +172,8 @@ void add_transient_command(CLI::App& app, CommandSet& commands) {
                   "Integration steps before the run is called failed (default 1e7)");
   cmd->add_option("--outputs", o->outputs,
                   "Outputs NAME1,NAME2,... (default: the vehicle's; --list-outputs)");
+  cmd->add_flag("--lift-off", o->lift_off,
+                "Tyres leave the ground when their total load reaches zero (lift.<tyre> outputs)");
   cmd->add_flag("--list-outputs", o->list_outputs, "List the outputs this file can report and stop");
   cmd->add_option("--speed-kmh", o->speed_kmh,
                   "Forward speed [km/h] (default: the system's operating point)");

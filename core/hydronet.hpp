@@ -40,6 +40,7 @@
 #include <hydronet/vehicle/wheel_stations.hpp>
 
 #include <hydronet/analysis/design.hpp>
+#include <hydronet/analysis/handling.hpp>
 #include <hydronet/analysis/iso2631.hpp>
 #include <hydronet/analysis/mode_stiffness.hpp>
 #include <hydronet/analysis/random_response.hpp>

@@ -280,13 +280,15 @@ py::dict transient_dict(const TransientResult& r) {
 
 py::dict transient_system(const System& sys_in, const std::vector<std::string>& inputs, double t_end,
                           double dt, double rtol, const std::optional<std::vector<std::string>>& outputs,
-                          int max_order, long max_steps, std::optional<double> speed_kmh, int segments) {
+                          int max_order, long max_steps, std::optional<double> speed_kmh, int segments,
+                          bool lift_off) {
   System sys = sys_in;
   if (segments > 0) sys.set_lumped_segments(segments);
   TransientInputs in = parse_transient_inputs(inputs);
   in.speed_kmh = speed_kmh.value_or(0.0);
-  const TransientOptions o =
+  TransientOptions o =
       transient_options(t_end, dt, rtol, outputs.value_or(std::vector<std::string>{}), max_order, max_steps);
+  o.tyre_lift_off = lift_off;
   TransientResult r;
   {
     py::gil_scoped_release release;
@@ -311,6 +313,53 @@ py::dict transient_netlist(const Netlist& nl, const std::vector<std::string>& in
     solve_all(nl.file(), [&] { r = transient(net, in, o); });
   }
   return transient_dict(r);
+}
+
+// ---------------------------------------------------------------------------
+// Handling
+
+py::dict handling_dict(const HandlingResult& r) {
+  py::dict out, share, lltr;
+  const auto col = [](const std::vector<double>& v) {
+    return DArray(static_cast<py::ssize_t>(v.size()), v.data());
+  };
+  out["file"] = r.file;
+  out["weight"] = r.weight;
+  out["roll_gradient_deg_per_g"] = r.roll_gradient * standard_gravity * 180.0 / M_PI;
+  for (std::size_t i = 0; i < r.axles.size(); ++i) {
+    share[py::str(r.axles[i])] = r.roll_share[i];
+    lltr[py::str(r.axles[i])] = col(r.lltr[i]);
+  }
+  out["roll_moment_share"] = share;
+  out["ay"] = col(r.ay);
+  out["lltr"] = lltr;
+  out["roll"] = col(r.roll);
+  py::list lifts;
+  for (const auto& l : r.lifts) lifts.append(py::make_tuple(l.tyre, l.ay));
+  out["lifts"] = lifts;
+  out["first_lift_ay"] = r.first_lift_ay;
+  out["rollover_ay"] = r.rollover_ay;
+  out["circuit_convergence"] = r.circuit_convergence;
+  return out;
+}
+
+py::object handling_py(const System& sys, const std::optional<System>& compare, bool p_delta, double ay_max_g,
+                       int points) {
+  HandlingOptions o;
+  o.p_delta = p_delta;
+  o.ay_max = ay_max_g * standard_gravity;
+  o.table_points = points;
+  std::vector<HandlingResult> rs;
+  {
+    py::gil_scoped_release release;
+    for (const System* s : {&sys, compare ? &*compare : nullptr}) {
+      if (!s) continue;
+      const SystemModel model = s->build(default_registry(), SystemBuildOptions::frequency_domain());
+      solve_all(s->file(), [&] { rs.push_back(handling(model, o)); });
+    }
+  }
+  if (rs.size() == 1) return handling_dict(rs[0]);
+  return py::make_tuple(handling_dict(rs[0]), handling_dict(rs[1]));
 }
 
 // ---------------------------------------------------------------------------
@@ -533,13 +582,20 @@ PYBIND11_MODULE(_hydronet, m) {
       "transient", &transient_system, py::arg("system"), py::arg("inputs"), py::arg("t_end"),
       py::arg("dt") = 0.0, py::arg("rtol") = 1e-6, py::arg("outputs") = py::none(), py::arg("max_order") = 2,
       py::arg("max_steps") = 10000000L, py::arg("speed_kmh") = py::none(), py::arg("segments") = 0,
-      "Time-domain response (IDA) to road events, e.g. inputs=['bump:height=50 mm,track=left']: a dict with "
+      py::arg("lift_off") = false,
+      "Time-domain response (IDA) to road events, e.g. inputs=['bump:height=50 mm,track=left'], or lateral "
+      "accelerations, e.g. ['step_steer:ay=3'] (lift_off: tyres may leave the ground): a dict with "
       "'time' [s], 'outputs' (NumPy arrays), 'units', 'complete', 'steps' and, when the integration failed, "
       "'failure' (the samples up to it are kept). docs/transient.md.");
   m.def("transient", &transient_netlist, py::arg("netlist"), py::arg("inputs"), py::arg("t_end"),
         py::arg("dt") = 0.0, py::arg("rtol") = 1e-6, py::arg("outputs") = py::none(),
         py::arg("max_order") = 2, py::arg("max_steps") = 10000000L, py::arg("segments") = 0,
         "Time-domain response of a netlist to its sources' waveforms, e.g. inputs=['src=step:t0=1 ms'].");
+  m.def("handling", &handling_py, py::arg("system"), py::arg("compare") = py::none(),
+        py::arg("p_delta") = true, py::arg("ay_max_g") = 1.0, py::arg("points") = 21,
+        "Steady-state handling (docs/handling.md): a dict with 'roll_gradient_deg_per_g', "
+        "'roll_moment_share' per axle, 'ay' [m s^-2] with 'lltr' per axle and body 'roll' [rad], 'lifts' "
+        "(tyre, a_y) in order, 'first_lift_ay' and 'rollover_ay' [m s^-2]; with compare, a pair of dicts.");
   m.def("_sweep", &sweep, py::arg("system"), py::arg("vary"), py::arg("metrics"), py::arg("jobs"),
         py::arg("sets"), py::arg("speed_kmh"), py::arg("road"), py::arg("coherence"), py::arg("checkpoint"),
         py::arg("resume"));

@@ -420,4 +420,123 @@ std::vector<double> Waveform::breakpoints() const {
   return {};
 }
 
+// Lateral accelerations up to 100 g [m s^-2]; manoeuvre times as the waveforms'.
+constexpr double kMaxLateral = 1e3;
+
+bool LateralInput::is_kind(const std::string& head) {
+  return head == "turn" || head == "step_steer" || head == "sine_dwell" || head == "fishhook" ||
+         head == "ay_table";
+}
+
+LateralInput LateralInput::turn(double ay, double ramp, double t0) {
+  LateralInput l;
+  l.spec_ = "turn:ay=" + format_number(ay) + ",ramp=" + format_number(ramp) + ",t0=" + format_number(t0);
+  l.ay_ = ay;
+  l.ramp_ = ramp;
+  l.t0_ = t0;
+  return l;
+}
+
+LateralInput LateralInput::parse(const std::string& spec) {
+  std::map<std::string, std::string> kv;
+  const std::string kind = split_spec(spec, kv);
+  LateralInput l;
+  l.spec_ = spec;
+  if (kind == "ay_table") {
+    l.kind_ = Kind::Table;
+    auto it = kv.find("file");
+    if (it == kv.end()) fail(spec, "an ay_table needs file=FILE (CSV rows t_s,ay_m_s2)");
+    for (const auto& r : read_table(spec, it->second, "lateral acceleration table", 2, 2)) {
+      l.t_.push_back(r[0]);
+      l.v_.push_back(r[1]);
+    }
+    kv.erase(it);
+    no_leftovers(spec, kv, "file");
+    return l;
+  }
+  if (!is_kind(kind))
+    fail(spec, "unknown lateral input '" + kind + "' (turn, step_steer, sine_dwell, fishhook, ay_table)");
+  if (kv.find("ay") == kv.end())
+    fail(spec, "a " + kind + " needs ay=ACCELERATION (m s^-2, positive to the left)");
+  l.ay_ = number(spec, kv, "ay", "m s^-2", 0.0, -kMaxLateral, kMaxLateral);
+  l.t0_ = number(spec, kv, "t0", "s", 0.0, 0.0, kMaxTime);
+  if (kind == "turn") {
+    l.kind_ = Kind::Turn;
+    l.ramp_ = number(spec, kv, "ramp", "s", 1.0, kMinRise, kMaxTime);
+    no_leftovers(spec, kv, "ay, t0, ramp");
+  } else if (kind == "step_steer") {
+    l.kind_ = Kind::StepSteer;
+    l.ramp_ = number(spec, kv, "rise", "s", 0.15, kMinRise, kMaxTime);
+    no_leftovers(spec, kv, "ay, t0, rise");
+  } else if (kind == "sine_dwell") {
+    l.kind_ = Kind::SineDwell;
+    l.f_ = number(spec, kv, "f", "Hz", 0.7, 1e-3, 1e3);
+    l.dwell_ = number(spec, kv, "dwell", "s", 0.5, 0.0, kMaxTime);
+    no_leftovers(spec, kv, "ay, t0, f, dwell");
+  } else {
+    l.kind_ = Kind::Fishhook;
+    l.ramp_ = number(spec, kv, "ramp", "s", 0.3, kMinRise, kMaxTime);
+    l.hold_ = number(spec, kv, "hold", "s", 0.25, 0.0, kMaxTime);
+    l.dwell_ = number(spec, kv, "dwell", "s", 3.0, 0.0, kMaxTime);
+    no_leftovers(spec, kv, "ay, t0, ramp, hold, dwell");
+  }
+  return l;
+}
+
+double LateralInput::value(double t, double* rate) const {
+  *rate = 0;
+  if (kind_ == Kind::Table) return interpolate(t_, v_, t, rate);
+  const double tau = t - t0_;
+  if (tau <= 0) return 0;
+  switch (kind_) {
+    case Kind::Turn:
+      if (tau >= ramp_) return ay_;
+      *rate = ay_ / ramp_;
+      return ay_ * tau / ramp_;
+    case Kind::StepSteer:
+      if (tau >= ramp_) return ay_;
+      *rate = ay_ * 0.5 * pi / ramp_ * std::sin(pi * tau / ramp_);
+      return ay_ * 0.5 * (1 - std::cos(pi * tau / ramp_));
+    case Kind::SineDwell: {
+      const double w = two_pi * f_, t34 = 0.75 / f_;
+      if (tau >= t34 && tau <= t34 + dwell_) return -ay_;
+      const double s = tau < t34 ? tau : tau - dwell_;  // the sine's own time
+      if (s >= 1 / f_) return 0;
+      *rate = ay_ * w * std::cos(w * s);
+      return ay_ * std::sin(w * s);
+    }
+    case Kind::Fishhook: {
+      // Corners: t1 up, t2 end of hold, t3 at -ay, t4 end of dwell, t5 back at 0.
+      const double t1 = ramp_, t2 = t1 + hold_, t3 = t2 + 2 * ramp_, t4 = t3 + dwell_, t5 = t4 + ramp_;
+      if (tau >= t5) return 0;
+      if (tau >= t1 && tau <= t2) return ay_;
+      if (tau >= t3 && tau <= t4) return -ay_;
+      *rate = (tau < t1 || tau > t4 ? 1.0 : -1.0) * ay_ / ramp_;
+      if (tau < t1) return ay_ * tau / ramp_;
+      if (tau < t3) return ay_ * (1 - (tau - t2) / ramp_);
+      return -ay_ * (1 - (tau - t4) / ramp_);
+    }
+    case Kind::Table:
+      break;
+  }
+  return 0;
+}
+
+std::vector<double> LateralInput::breakpoints() const {
+  switch (kind_) {
+    case Kind::Table:
+      return t_;
+    case Kind::Turn:
+    case Kind::StepSteer:
+      return {t0_, t0_ + ramp_};
+    case Kind::SineDwell:
+      return {t0_, t0_ + 0.75 / f_, t0_ + 0.75 / f_ + dwell_, t0_ + 1 / f_ + dwell_};
+    case Kind::Fishhook: {
+      const double t1 = t0_ + ramp_, t2 = t1 + hold_, t3 = t2 + 2 * ramp_, t4 = t3 + dwell_;
+      return {t0_, t1, t2, t3, t4, t4 + ramp_};
+    }
+  }
+  return {};
+}
+
 }  // namespace hydronet

@@ -92,4 +92,39 @@ class Waveform {
   std::vector<double> t_, v_;
 };
 
+// A lateral acceleration history a_y(t) [m s^-2] (positive to the LEFT: a
+// left turn; core/analysis/handling.hpp for how it loads the DOFs). Spec
+// "KIND:key=value,..." (ay required except for the table; units allowed):
+//   turn        ay, t0 (0 s), ramp (1 s): a linear ramp to ay over `ramp`, then held (a steady turn)
+//   step_steer  ay, t0 (0 s), rise (0.15 s): ISO 7401 step steer as its a_y: a half-cosine
+//               rise 0 -> ay over `rise` (the standard's steering rise time), then held
+//   sine_dwell  ay, t0 (0 s), f (0.7 Hz), dwell (0.5 s): FMVSS 126 shape: ay sin(2 pi f tau) up
+//               to 3/4 of a cycle, held at -ay for `dwell`, the last quarter cycle, then 0
+//   fishhook    ay, t0 (0 s), ramp (0.3 s), hold (0.25 s), dwell (3 s): NHTSA fishhook shape:
+//               linear 0 -> ay over `ramp`, held for `hold`, ay -> -ay over 2 ramp, held at -ay
+//               for `dwell`, back to 0 over `ramp`
+//   ay_table    file=FILE: CSV rows "t_s,ay_m_s2", linear between rows, held outside
+// These are the a_y the vehicle sees, not steering inputs (no tyre or yaw
+// model): the standards' manoeuvre shapes at a chosen level.
+class LateralInput {
+ public:
+  enum class Kind { Turn, StepSteer, SineDwell, Fishhook, Table };
+  // True for the kinds above ("turn", ...): the head of a --input spec.
+  static bool is_kind(const std::string& head);
+  // Throws InputError::for_field("input", ...) naming the key and the rule.
+  static LateralInput parse(const std::string& spec);
+  static LateralInput turn(double ay, double ramp, double t0 = 0.0);
+  // a_y(t) [m s^-2] and da_y/dt [m s^-3].
+  double value(double t, double* rate) const;
+  // Times [s] where the slope (or the curvature) jumps.
+  std::vector<double> breakpoints() const;
+  const std::string& spec() const { return spec_; }
+
+ private:
+  std::string spec_;
+  Kind kind_ = Kind::Turn;
+  double ay_ = 0, t0_ = 0, ramp_ = 1.0, hold_ = 0.25, dwell_ = 0.5, f_ = 0.7;
+  std::vector<double> t_, v_;
+};
+
 }  // namespace hydronet

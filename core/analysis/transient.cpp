@@ -14,6 +14,7 @@
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
+#include <hydronet/analysis/handling.hpp>
 #include <hydronet/base/diagnostics.hpp>
 #include <hydronet/vehicle/outputs.hpp>
 
@@ -46,11 +47,30 @@ struct InputColumn {
   std::function<double(double, double*)> signal;  // value, rate
 };
 
-// One output: sum of coefficients on y and y' plus the inputs' values and rates.
+// One output: sum of coefficients on y and y' plus the inputs' values and rates,
+// or a tyre contact's load or lift flag, or an axle's load transfer ratio.
 struct OutputRow {
   std::string name, unit;
   std::vector<std::pair<int, double>> y, yp;
   std::vector<std::pair<int, double>> u0, u1;  // input column, coefficient
+  int contact = -1;                            // LinearDae::contacts: its load (0 while lifted)
+  bool lift_flag = false;                      // ... or 1 while it is lifted, else 0
+  std::vector<int> left, right;                // contacts: (sum right - sum left) / (sum right + sum left)
+};
+
+// A tyre's contact with the road: its total load
+//   N = N_0 + k_t (w - g^T x) + c_t (w' - g^T x')
+// as coefficients on the states and its road input. With lift-off, while the
+// tyre is lifted the residual carries N_0 + (nothing) instead of its linear
+// force: rows += g N (the linear rows hold -g (N - N_0)), Jacobian += g dN/dy.
+struct Contact {
+  std::string tyre;
+  double n0 = 0;                                       // static load [N]
+  int road = -1;                                       // input column of the road under it
+  double k = 0, c = 0;                                 // [N m^-1], [N s m^-1]
+  std::vector<std::pair<int, double>> y, yp;           // dN/dy, dN/dy'
+  std::vector<std::pair<int, double>> rows;            // (row, g_i): where the force acts
+  std::vector<std::pair<std::size_t, double>> ja, je;  // Jacobian positions: += ja + c_j je while lifted
 };
 
 // The linear DAE E y' + A y = r(t) on one compressed-column pattern.
@@ -62,6 +82,8 @@ struct LinearDae {
   std::vector<std::string> state_name;
   std::vector<InputColumn> inputs;
   std::vector<double> breakpoints;  // [s]
+  std::vector<Contact> contacts;    // one per tyre when its static load is known
+  bool lift_off = false;            // contacts may leave the road (TransientOptions::tyre_lift_off)
 
   // Entries gathered before the pattern is fixed.
   std::map<std::pair<int, int>, std::pair<double, double>> pending;  // (col, row) -> (e, a)
@@ -75,6 +97,14 @@ struct LinearDae {
   }
   void add_a(int row, int col, double v) {
     if (row >= 0 && col >= 0 && v != 0.0) pending[{col, row}].second += v;
+  }
+  void touch(int row, int col) {  // an entry in the pattern (a lifted tyre's Jacobian)
+    if (row >= 0 && col >= 0) pending[{col, row}];
+  }
+  std::size_t position(int row, int col) const {
+    for (auto p = col_ptr[static_cast<std::size_t>(col)]; p < col_ptr[static_cast<std::size_t>(col) + 1]; ++p)
+      if (row_idx[static_cast<std::size_t>(p)] == row) return static_cast<std::size_t>(p);
+    throw std::logic_error("transient: a contact's Jacobian entry is not in the pattern");
   }
   void finish() {
     col_ptr.assign(static_cast<std::size_t>(n) + 1, 0);
@@ -99,8 +129,16 @@ struct Run {
   const LinearDae* dae;
   std::vector<double> u, du;  // input values and rates at the last evaluation
   std::string last_error;
+  std::vector<char> lifted;  // per contact
   void inputs_at(double t) {
     for (std::size_t k = 0; k < dae->inputs.size(); ++k) u[k] = dae->inputs[k].signal(t, &du[k]);
+  }
+  // A contact's total load N [N] (as if on the ground) at y, y' and the last inputs.
+  double load(const Contact& c, const double* y, const double* yp) const {
+    double n = c.n0 + c.k * u[static_cast<std::size_t>(c.road)] + c.c * du[static_cast<std::size_t>(c.road)];
+    for (const auto& [j, a] : c.y) n += a * y[j];
+    for (const auto& [j, a] : c.yp) n += a * yp[j];
+    return n;
   }
 };
 
@@ -121,18 +159,40 @@ int residual(sunrealtype t, N_Vector yy, N_Vector yp, N_Vector rr, void* data) {
     for (const auto& [row, b] : d.inputs[k].b0) r[row] -= b * run.u[k];
     for (const auto& [row, b] : d.inputs[k].b1) r[row] -= b * run.du[k];
   }
+  // Lift-off: a lifted tyre's linear force replaced by none.
+  for (std::size_t c = 0; c < d.contacts.size(); ++c)
+    if (run.lifted[c]) {
+      const double n = run.load(d.contacts[c], y, dy);
+      for (const auto& [row, g] : d.contacts[c].rows) r[row] += g * n;
+    }
+  return 0;
+}
+
+// Lift-off events: each contact's load, which falls through zero as it lifts
+// and rises through zero as it lands.
+int contact_roots(sunrealtype t, N_Vector yy, N_Vector yp, sunrealtype* gout, void* data) {
+  Run& run = *static_cast<Run*>(data);
+  run.inputs_at(t);
+  for (std::size_t c = 0; c < run.dae->contacts.size(); ++c)
+    gout[c] = run.load(run.dae->contacts[c], N_VGetArrayPointer(yy), N_VGetArrayPointer(yp));
   return 0;
 }
 
 int jacobian(sunrealtype, sunrealtype cj, N_Vector, N_Vector, N_Vector, SUNMatrix jac, void* data, N_Vector,
              N_Vector, N_Vector) {
-  const LinearDae& d = *static_cast<Run*>(data)->dae;
+  const Run& run = *static_cast<Run*>(data);
+  const LinearDae& d = *run.dae;
   sunindextype* cp = SUNSparseMatrix_IndexPointers(jac);
   sunindextype* ri = SUNSparseMatrix_IndexValues(jac);
   double* v = SUNSparseMatrix_Data(jac);
   std::copy(d.col_ptr.begin(), d.col_ptr.end(), cp);
   std::copy(d.row_idx.begin(), d.row_idx.end(), ri);
   for (std::size_t q = 0; q < d.e.size(); ++q) v[q] = d.a[q] + cj * d.e[q];
+  for (std::size_t c = 0; c < d.contacts.size(); ++c)
+    if (run.lifted[c]) {
+      for (const auto& [q, a] : d.contacts[c].ja) v[q] += a;
+      for (const auto& [q, e] : d.contacts[c].je) v[q] += cj * e;
+    }
   return 0;
 }
 
@@ -186,7 +246,11 @@ TransientResult integrate(const LinearDae& dae, const std::vector<OutputRow>& ou
   for (auto& v : res.values) v.reserve(static_cast<std::size_t>(samples));
   res.time.reserve(static_cast<std::size_t>(samples));
 
-  Run run{&dae, std::vector<double>(dae.inputs.size()), std::vector<double>(dae.inputs.size()), {}};
+  Run run{&dae,
+          std::vector<double>(dae.inputs.size()),
+          std::vector<double>(dae.inputs.size()),
+          {},
+          std::vector<char>(dae.contacts.size(), 0)};
   Sundials s;
   const auto n = static_cast<sunindextype>(dae.n);
   s.y = N_VNew_Serial(n, s.ctx);
@@ -219,6 +283,16 @@ TransientResult integrate(const LinearDae& dae, const std::vector<OutputRow>& ou
   check_ida(IDASetMaxNumSteps(s.mem, o.max_steps), "IDASetMaxNumSteps", run);
   check_ida(IDASetMaxStep(s.mem, dt), "IDASetMaxStep", run);
   check_ida(IDASetMaxOrd(s.mem, o.max_order), "IDASetMaxOrd", run);
+  const bool roots = dae.lift_off && !dae.contacts.empty();
+  std::vector<int> direction(dae.contacts.size(), -1), found(dae.contacts.size(), 0);
+  auto set_directions = [&] {
+    for (std::size_t c = 0; c < direction.size(); ++c) direction[c] = run.lifted[c] ? 1 : -1;
+    check_ida(IDASetRootDirection(s.mem, direction.data()), "IDASetRootDirection", run);
+  };
+  if (roots) {
+    check_ida(IDARootInit(s.mem, static_cast<int>(dae.contacts.size()), contact_roots), "IDARootInit", run);
+    set_directions();
+  }
 
   // Consistent start: the differential states at rest; the algebraic ones and
   // every rate from the equations (IDACalcIC), needed when an input is not
@@ -232,13 +306,28 @@ TransientResult integrate(const LinearDae& dae, const std::vector<OutputRow>& ou
     const double* y = N_VGetArrayPointer(s.y);
     const double* yp = N_VGetArrayPointer(s.yp);
     res.time.push_back(t);
+    auto load = [&](int c) {
+      return run.lifted[static_cast<std::size_t>(c)]
+                 ? 0.0
+                 : run.load(dae.contacts[static_cast<std::size_t>(c)], y, yp);
+    };
     for (std::size_t i = 0; i < outputs.size(); ++i) {
       const OutputRow& out = outputs[i];
       double v = 0;
-      for (const auto& [j, c] : out.y) v += c * y[j];
-      for (const auto& [j, c] : out.yp) v += c * yp[j];
-      for (const auto& [k, c] : out.u0) v += c * run.u[static_cast<std::size_t>(k)];
-      for (const auto& [k, c] : out.u1) v += c * run.du[static_cast<std::size_t>(k)];
+      if (!out.left.empty()) {
+        double l = 0, r = 0;
+        for (int c : out.left) l += load(c);
+        for (int c : out.right) r += load(c);
+        v = (r - l) / (r + l);
+      } else if (out.contact >= 0) {
+        v = out.lift_flag ? static_cast<double>(run.lifted[static_cast<std::size_t>(out.contact)])
+                          : load(out.contact);
+      } else {
+        for (const auto& [j, c] : out.y) v += c * y[j];
+        for (const auto& [j, c] : out.yp) v += c * yp[j];
+        for (const auto& [k, c] : out.u0) v += c * run.u[static_cast<std::size_t>(k)];
+        for (const auto& [k, c] : out.u1) v += c * run.du[static_cast<std::size_t>(k)];
+      }
       res.values[i].push_back(v);
     }
   };
@@ -305,6 +394,27 @@ TransientResult integrate(const LinearDae& dae, const std::vector<OutputRow>& ou
         return res;
       }
       t = tret;
+      if (flag == IDA_ROOT_RETURN) {
+        // A tyre lifts or lands: switch it and restart from the state here.
+        IDAGetRootInfo(s.mem, found.data());
+        for (std::size_t c = 0; c < found.size(); ++c)
+          if (found[c] != 0) run.lifted[c] = static_cast<char>(!run.lifted[c]);
+        total_steps += nst;
+        long nre = 0, nje = 0;
+        IDAGetNumResEvals(s.mem, &nre);
+        IDAGetNumJacEvals(s.mem, &nje);
+        res.residual_evaluations += nre;
+        res.jacobian_evaluations += nje;
+        check_ida(IDAReInit(s.mem, t, s.y, s.yp), "IDAReInit", run);
+        set_directions();
+        flag = consistent(t, std::min(target, t + dt));
+        if (flag < 0) {
+          fail(t, flag);
+          return res;
+        }
+        if (tout - t <= close) break;
+        continue;
+      }
       if (!stop) break;
       // At a breakpoint: restart from the state there, as after a discontinuity.
       total_steps += nst;
@@ -439,7 +549,13 @@ void network_outputs(const Network& net, const NetworkPart& part, std::vector<Ou
     else
       continue;
     if (infos) infos->push_back({name, unit, u.is_node});
-    if (rows && part.col[i] >= 0) rows->push_back({name, unit, {{part.col[i], 1.0}}, {}, {}, {}});
+    if (rows && part.col[i] >= 0) {
+      OutputRow r;
+      r.name = name;
+      r.unit = unit;
+      r.y = {{part.col[i], 1.0}};
+      rows->push_back(r);
+    }
   }
 }
 
@@ -466,9 +582,114 @@ std::vector<OutputRow> select(std::vector<OutputRow> all, const std::vector<Tran
   return out;
 }
 
-// Builds the DAE of a system; `rows` gets every output.
-LinearDae system_dae(const SystemModel& sys, const TransientInputs& in, std::vector<OutputRow>* rows,
+// Lateral inputs (one column: q a_y(t), handling.hpp) and the tyres' contacts
+// (their total loads; the lift-off block). The static loads come from
+// static_state(); a vehicle whose static stiffness is singular has no
+// contacts, and then refuses lateral inputs and lift-off.
+void add_lateral_and_contacts(const SystemModel& sys, const TransientInputs& in, bool lift_off,
+                              const std::vector<int>& x, const std::vector<int>& vel, int first_road_input,
+                              LinearDae& dae) {
+  const VehicleModel& v = sys.vehicle;
+  if (v.tyres.empty()) {
+    if (lift_off) throw InputError::for_field("tyre_lift_off", v.file + ": the vehicle has no tyres to lift");
+    if (!in.lateral.empty())
+      throw InputError::for_field("input", "'" + in.lateral[0].spec() + "': the vehicle has no tyres");
+    return;
+  }
+  StaticState st;
+  try {
+    st = static_state(sys);
+  } catch (const InputError&) {
+    if (lift_off || !in.lateral.empty()) throw;
+    return;  // no static loads: no tyre_load outputs
+  }
+  if (!in.lateral.empty()) {
+    if (!v.lateral.defined)
+      throw InputError::for_field("input",
+                                  "'" + in.lateral[0].spec() + "': " + v.file +
+                                      " has no \"lateral\" block (docs/vehicle-format.md, Lateral load): "
+                                      "no heights to apply a lateral acceleration with");
+    const LateralLoad lat = lateral_load(v, st.tyre_loads);
+    InputColumn col;
+    for (int i = 0; i < v.num_dofs(); ++i)
+      if (lat.force[i] != 0.0) col.b0.emplace_back(x[static_cast<std::size_t>(i)], lat.force[i]);
+    std::vector<LateralInput> ays = in.lateral;
+    for (const auto& a : ays)
+      for (double b : a.breakpoints()) dae.breakpoints.push_back(b);
+    col.signal = [ays](double t, double* rate) {
+      double ay = 0, r = 0;
+      for (const auto& a : ays) {
+        double da = 0;
+        ay += a.value(t, &da);
+        r += da;
+      }
+      *rate = r;
+      return ay;
+    };
+    dae.inputs.push_back(std::move(col));
+  }
+  dae.lift_off = lift_off;
+  for (std::size_t t = 0; t < v.tyres.size(); ++t) {
+    const VehicleTyre& tyre = v.tyres[t];
+    Contact c;
+    c.tyre = tyre.name;
+    c.n0 = st.tyre_loads[static_cast<Eigen::Index>(t)];
+    c.road = first_road_input + tyre.road;
+    c.k = tyre.stiffness;
+    c.c = tyre.damping;
+    for (int j = 0; j < v.num_dofs(); ++j) {
+      const double g = tyre.g[j];
+      if (g == 0.0) continue;
+      const auto J = static_cast<std::size_t>(j);
+      c.rows.emplace_back(x[J], g);
+      c.y.emplace_back(x[J], -c.k * g);
+      if (c.c != 0.0) (vel[J] >= 0 ? c.y : c.yp).emplace_back(vel[J] >= 0 ? vel[J] : x[J], -c.c * g);
+    }
+    if (lift_off)
+      for (const auto& [row, g] : c.rows) {
+        for (const auto& [j, a] : c.y) dae.touch(row, j);
+        for (const auto& [j, a] : c.yp) dae.touch(row, j);
+      }
+    dae.contacts.push_back(std::move(c));
+  }
+}
+
+// tyre_load.<tyre> [N], lift.<tyre> (with lift-off) and lltr.<axle> (vehicles
+// with a "lateral" block); in the default set when `lateral` (a lateral input).
+void contact_outputs(const VehicleModel& v, const LinearDae& dae, bool lateral, std::vector<OutputRow>* rows,
                      std::vector<TransientOutputInfo>* infos) {
+  if (dae.contacts.empty()) return;
+  auto add = [&](OutputRow r, bool is_default) {
+    if (infos) infos->push_back({r.name, r.unit, is_default});
+    if (rows) rows->push_back(std::move(r));
+  };
+  for (std::size_t c = 0; c < dae.contacts.size(); ++c) {
+    OutputRow r;
+    r.name = "tyre_load." + dae.contacts[c].tyre;
+    r.unit = "N";
+    r.contact = static_cast<int>(c);
+    add(r, lateral);
+    if (dae.lift_off) {
+      r.name = "lift." + dae.contacts[c].tyre;
+      r.unit = "1";
+      r.lift_flag = true;
+      add(r, true);
+    }
+  }
+  if (!v.lateral.defined) return;
+  for (const auto& ax : v.lateral.axles) {
+    OutputRow r;
+    r.name = "lltr." + ax.body;
+    r.unit = "1";
+    r.left = ax.left;
+    r.right = ax.right;
+    add(r, lateral);
+  }
+}
+
+// Builds the DAE of a system; `rows` gets every output.
+LinearDae system_dae(const SystemModel& sys, const TransientInputs& in, bool lift_off,
+                     std::vector<OutputRow>* rows, std::vector<TransientOutputInfo>* infos) {
   const VehicleModel& v = sys.vehicle;
   const int nd = v.num_dofs();
   LinearDae dae;
@@ -593,13 +814,21 @@ LinearDae system_dae(const SystemModel& sys, const TransientInputs& in, std::vec
     };
     dae.inputs.push_back(std::move(col));
   }
+  add_lateral_and_contacts(sys, in, lift_off, x, vel, static_cast<int>(first_road_input), dae);
   dae.finish();
+  for (Contact& c : dae.contacts)  // the Jacobian positions a lifted tyre changes
+    for (const auto& [row, g] : c.rows) {
+      for (const auto& [j, a] : c.y) c.ja.emplace_back(dae.position(row, j), g * a);
+      for (const auto& [j, a] : c.yp) c.je.emplace_back(dae.position(row, j), g * a);
+    }
 
   // Outputs: the vehicle's, then the network's.
   std::vector<OutputRow> all;
   std::vector<TransientOutputInfo> info;
   for (const OutputDef& d : standard_outputs(v)) {
-    OutputRow r{d.name, d.unit, {}, {}, {}, {}};
+    OutputRow r;
+    r.name = d.name;
+    r.unit = d.unit;
     bool usable = true;
     for (int j = 0; j < nd; ++j) {
       const auto J = static_cast<std::size_t>(j);
@@ -631,6 +860,7 @@ LinearDae system_dae(const SystemModel& sys, const TransientInputs& in, std::vec
     network_outputs(*net, part, &all, &info);
     for (std::size_t i = before; i < info.size(); ++i) info[i].is_default = false;
   }
+  contact_outputs(v, dae, !in.lateral.empty(), &all, &info);
   if (rows) *rows = std::move(all);
   if (infos) *infos = std::move(info);
   return dae;
@@ -653,6 +883,8 @@ LinearDae network_dae(const Network& net, const TransientInputs& in, std::vector
   }
   if (!in.road.empty())
     throw InputError::for_field("input", "'" + in.road[0].spec() + "': a netlist has no road");
+  if (!in.lateral.empty())
+    throw InputError::for_field("input", "'" + in.lateral[0].spec() + "': a netlist has no vehicle");
   stamp_network(net, part, part.col, dae);
   add_sources(net, part.col, in, dae);
   dae.finish();
@@ -675,10 +907,15 @@ TransientInputs parse_transient_inputs(const std::vector<std::string>& specs) {
     const auto sep = spec.find_first_of(":=");
     if (sep == std::string::npos || spec[sep] == ':') {
       const std::string head = spec.substr(0, sep);
+      if (LateralInput::is_kind(head)) {
+        in.lateral.push_back(LateralInput::parse(spec));
+        continue;
+      }
       if (head != "bump" && head != "pothole" && head != "ramp" && head != "table" && head != "random")
         throw InputError::for_field("input",
                                     "'" + spec + "': unknown road event '" + head +
-                                        "' (bump, pothole, ramp, table, random); a source's waveform is "
+                                        "' (bump, pothole, ramp, table, random) or lateral input (turn, "
+                                        "step_steer, sine_dwell, fishhook, ay_table); a source's waveform is "
                                         "SOURCE=step|pulse|sine|table:...");
       in.road.push_back(RoadEvent::parse(spec));
       continue;
@@ -718,7 +955,7 @@ void check_transient_options(const TransientOptions& o) {
 
 std::vector<TransientOutputInfo> transient_outputs(const SystemModel& system) {
   std::vector<TransientOutputInfo> info;
-  system_dae(system, {}, nullptr, &info);
+  system_dae(system, {}, true, nullptr, &info);
   return info;
 }
 
@@ -738,7 +975,7 @@ TransientResult transient(const SystemModel& system, const TransientInputs& inpu
                                     " <= speed_kmh <= " + format_number(OperatingPoint::max_speed_kmh));
   std::vector<OutputRow> rows;
   std::vector<TransientOutputInfo> info;
-  const LinearDae dae = system_dae(system, inputs, &rows, &info);
+  const LinearDae dae = system_dae(system, inputs, options.tyre_lift_off, &rows, &info);
   return integrate(dae, select(std::move(rows), info, options.outputs), options);
 }
 
@@ -747,6 +984,8 @@ TransientResult transient(const Network& network, const TransientInputs& inputs,
   check_transient_options(options);
   std::vector<OutputRow> rows;
   std::vector<TransientOutputInfo> info;
+  if (options.tyre_lift_off)
+    throw InputError::for_field("tyre_lift_off", "a netlist alone has no tyres to lift");
   const LinearDae dae = network_dae(network, inputs, &rows, &info);
   if (dae.inputs.empty())
     throw InputError::for_field(

@@ -25,7 +25,17 @@
 //
 // Outputs: the vehicle's named outputs (outputs.hpp; an output with x'' on a
 // massless DOF is refused), pressure.<node> [Pa] for every hydraulic node of
-// the lumped network and flow.<unknown> [m^3 s^-1] for its branch flows.
+// the lumped network and flow.<unknown> [m^3 s^-1] for its branch flows;
+// tyre_load.<tyre> [N] the total tyre load (static, handling.hpp's
+// static_state, plus dynamic), lltr.<axle> [1] the lateral load transfer
+// ratio (N_right - N_left) / (N_right + N_left) of each axle of the "lateral"
+// block and lift.<tyre> [1] (1 while the tyre is off the ground; with
+// tyre_lift_off). They are in the default set when a lateral input is given.
+//
+// Lateral inputs: a_y(t) loads the DOFs with the generalised force q a_y
+// (handling.hpp, lateral_load), q from the static tyre loads. The gravity
+// stiffness of the rolled body (P-delta) is not in the transient (it is not in
+// the frequency domain either): compare with handling(p_delta = false).
 #pragma once
 
 #include <string>
@@ -51,17 +61,25 @@ struct TransientOptions {
   // over them (damping them numerically, like ngspice's gear 2).
   int max_order = 2;
   std::vector<std::string> outputs;  // names; empty: the default set (transient_outputs)
+  // Unilateral tyre contact: a tyre's total load (static + dynamic) cannot go
+  // below zero. IDA locates the instant the load reaches zero (root finding),
+  // the tyre then carries nothing until its spring load k_t (w - z) + N_0 turns
+  // positive again (its damping does not pull it back). Off: linear tyres.
+  bool tyre_lift_off = false;
 };
 
 struct TransientInputs {
   std::vector<RoadEvent> road;                            // summed on each track
   std::vector<std::pair<std::string, Waveform>> sources;  // source component name, waveform
+  std::vector<LateralInput> lateral;                      // a_y(t), summed (the vehicle's "lateral" block)
   double speed_kmh = 0;                                   // 0: the system's operating point
 };
 
 // The inputs as the CLI and Python give them: "bump:...", "pothole:...",
-// "ramp:...", "table:file=..." (KIND or KIND:... is a road event) and
-// "SOURCE=WAVEFORM" (a netlist source's waveform). InputError::for_field("input").
+// "ramp:...", "table:file=..." (KIND or KIND:... is a road event), "turn:...",
+// "step_steer:...", "sine_dwell:...", "fishhook:...", "ay_table:file=..." (a
+// lateral acceleration, road_event.hpp) and "SOURCE=WAVEFORM" (a netlist
+// source's waveform). InputError::for_field("input").
 TransientInputs parse_transient_inputs(const std::vector<std::string>& specs);
 
 struct TransientResult {

@@ -86,10 +86,14 @@ constexpr double kMaxCoordinate = 1e3;  // |x|, |y| [m]
 constexpr double kMaxMass = 1e8;        // [kg]
 constexpr double kMaxInertia = 1e10;    // [kg m^2]
 constexpr double kMaxStiffness = 1e13;  // [N m^-1]
+constexpr double kMaxHeight = 100.0;    // a height above the ground [m] (lateral block)
 constexpr double kMaxDamping = 1e11;    // [N s m^-1]
 
 ParamSpec coordinate(const std::string& name, const std::string& doc) {
   return ParamSpec::real(name, "m", doc).at_least(-kMaxCoordinate).at_most(kMaxCoordinate).typical(0.01, 50);
+}
+ParamSpec height(const std::string& name, const std::string& doc) {
+  return ParamSpec::real(name, "m", doc).at_most(kMaxHeight).typical(0.05, 5);
 }
 ParamList::Builder<double> coordinate(ParamList& p, const std::string& name, const std::string& doc) {
   return p.real(name, "m", doc).at_least(-kMaxCoordinate).at_most(kMaxCoordinate).typical(0.01, 50);
@@ -370,7 +374,7 @@ class Reader final : public BodyContext {
     }
     check_keys(doc_,
                {"$schema", "description", "parameters", "bodies", "elements", "road_inputs", "struts",
-                "wheel_stations"},
+                "wheel_stations", "lateral"},
                file_, "", "", d_);
     if (doc_.contains("description") &&
         check_type(doc_["description"], JsonType::string, file_, "/description", d_, "description"))
@@ -388,6 +392,7 @@ class Reader final : public BodyContext {
     read_elements(m);
     read_struts(m);
     read_wheel_stations(m);
+    read_lateral(m);
     if (n == 0) d_.error(file_, "/bodies", "", "the vehicle has no degrees of freedom");
     check_finite(m);
     return m;
@@ -524,6 +529,7 @@ class Reader final : public BodyContext {
     add_rotary_inertia(p, v, kind.pitch_inertia, k.has_pitch, k.pitch, "pitch");
     add_rotary_inertia(p, v, kind.roll_inertia, k.has_roll, k.roll, "roll");
     bodies_[p.name] = k;
+    body_mass_[p.name] = mass;
     if (kind.spec.name == "axle") axle_rolls_.push_back(k.roll);
     gravity_ -= kStandardGravity * mass * k.heave;
   }
@@ -718,6 +724,86 @@ class Reader final : public BodyContext {
     }
   }
 
+  // A body of `kind` named by obj["body"], or nullptr after an error.
+  const BodyKinematics* lateral_body(const json& obj, const std::string& ptr, const std::string& kind) {
+    const std::string name = obj.is_object() && obj.contains("body") && obj["body"].is_string()
+                                 ? obj["body"].get<std::string>()
+                                 : "";
+    auto it = bodies_.find(name);
+    if (it == bodies_.end() || it->second.kind != kind || (kind == "rigid" && !it->second.has_roll)) {
+      d_.error(file_, ptr + "/body", "lateral",
+               "body = " + show_json(obj.is_object() && obj.contains("body") ? obj["body"] : json()) +
+                   " must name " + (kind == "rigid" ? "a rigid body with a roll DOF" : "an axle body"));
+      return nullptr;
+    }
+    return &it->second;
+  }
+
+  // "lateral": {"sprung": {"body", "cg_height"}, "axles": [{"body", "cg_height",
+  // "roll_centre_height"}]}: heights above the ground [m].
+  void read_lateral(VehicleModel& m) {
+    if (!doc_.contains("lateral")) return;
+    const json& l = doc_["lateral"];
+    const std::string ptr = "/lateral";
+    if (!l.is_object() || !l.contains("sprung") || !l.contains("axles") || !l["axles"].is_array() ||
+        l["axles"].empty()) {
+      d_.error(
+          file_, ptr, "lateral",
+          "lateral must be {\"sprung\": {\"body\", \"cg_height\"}, \"axles\": [{\"body\", \"cg_height\", "
+          "\"roll_centre_height\"}, ...]} (at least one axle)");
+      return;
+    }
+    check_keys(l, {"sprung", "axles"}, file_, ptr, "lateral", d_);
+    VehicleLateral& lat = m.lateral;
+    const json& sp = l["sprung"];
+    if (const BodyKinematics* b = lateral_body(sp, ptr + "/sprung", "rigid")) {
+      check_keys(sp, {"body", "cg_height"}, file_, ptr + "/sprung", "lateral", d_);
+      const ParamValues v =
+          read_fields({height("cg_height", "sprung-mass CG above the ground").greater_than(0)}, sp, file_,
+                      ptr + "/sprung", "lateral", table_, d_);
+      lat.sprung_body = b->name;
+      lat.sprung_roll = b->roll;
+      lat.sprung_mass = body_mass_[b->name];
+      lat.sprung_cg_height = v.real("cg_height");
+    }
+    std::set<int> claimed;
+    for (std::size_t i = 0; i < l["axles"].size(); ++i) {
+      const json& a = l["axles"][i];
+      const std::string ap = ptr + "/axles/" + std::to_string(i);
+      const BodyKinematics* b = lateral_body(a, ap, "axle");
+      if (!b) continue;
+      check_keys(a, {"body", "cg_height", "roll_centre_height"}, file_, ap, "lateral", d_);
+      const ParamValues v =
+          read_fields({height("cg_height", "unsprung CG above the ground (wheel radius)").greater_than(0),
+                       height("roll_centre_height", "roll centre above the ground").at_least(-kMaxHeight)},
+                      a, file_, ap, "lateral", table_, d_);
+      VehicleLateralAxle ax;
+      ax.body = b->name;
+      ax.roll = b->roll;
+      ax.mass = body_mass_[b->name];
+      ax.cg_height = v.real("cg_height");
+      ax.roll_centre_height = v.real("roll_centre_height");
+      // The axle's tyres: contact points that move with this axle's DOFs only.
+      for (std::size_t t = 0; t < m.tyres.size(); ++t) {
+        const Eigen::VectorXd& g = m.tyres[t].g;
+        bool on = !g.isZero(0.0);
+        for (Eigen::Index j = 0; j < g.size() && on; ++j)
+          if (g[j] != 0.0 && b->heave[j] == 0.0 && b->roll[j] == 0.0) on = false;
+        if (!on || m.tyres[t].road < 0) continue;
+        if (!claimed.insert(static_cast<int>(t)).second)
+          d_.error(file_, ap, "lateral", "axle '" + ax.body + "' is listed twice");
+        (m.road_inputs[static_cast<std::size_t>(m.tyres[t].road)].y >= 0 ? ax.left : ax.right)
+            .push_back(static_cast<int>(t));
+      }
+      if (ax.left.empty() || ax.right.empty())
+        d_.error(file_, ap, "lateral",
+                 "axle '" + ax.body +
+                     "' needs a tyre on each side (contact y >= 0 and y < 0) for its load transfer");
+      lat.axles.push_back(ax);
+    }
+    lat.defined = !lat.sprung_body.empty() && !lat.axles.empty();
+  }
+
   void read_wheel_stations(VehicleModel& m) {
     if (!doc_.contains("wheel_stations")) return;
     const json& w = doc_["wheel_stations"];
@@ -777,7 +863,8 @@ class Reader final : public BodyContext {
   Eigen::VectorXd gravity_;
   std::vector<std::string> dof_inertia_;
   std::map<std::string, BodyKinematics> bodies_;
-  std::string label_;  // the body being read, for BodyContext's messages
+  std::map<std::string, double> body_mass_;  // [kg]
+  std::string label_;                        // the body being read, for BodyContext's messages
 
  public:
   std::vector<Eigen::VectorXd> axle_rolls_;

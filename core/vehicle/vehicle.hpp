@@ -48,6 +48,26 @@ struct VehicleStrut {
   double x = 0.0, y = 0.0;  // body point [m]
 };
 
+// The optional "lateral" block (docs/vehicle-format.md, Lateral load): the
+// heights that say how a lateral acceleration loads the DOFs. The analyses
+// turn it into a generalised force per unit a_y (core/analysis/lateral_load.hpp).
+struct VehicleLateralAxle {
+  std::string body;
+  Eigen::VectorXd roll;           // the axle's roll angle map [rad per x]
+  double mass = 0;                // unsprung mass [kg]
+  double cg_height = 0;           // unsprung CG above the ground [m] (the wheel radius)
+  double roll_centre_height = 0;  // where the body's lateral force enters the axle [m]
+  std::vector<int> left, right;   // its tyres (indices into tyres) with contact y >= 0 / y < 0
+};
+struct VehicleLateral {
+  bool defined = false;
+  std::string sprung_body;
+  Eigen::VectorXd sprung_roll;  // the sprung body's roll angle map [rad per x]
+  double sprung_mass = 0;       // [kg]
+  double sprung_cg_height = 0;  // above the ground [m]
+  std::vector<VehicleLateralAxle> axles;
+};
+
 struct VehicleModel {
   std::string file;
   std::string description;
@@ -60,6 +80,7 @@ struct VehicleModel {
   WheelStations wheel_stations;             // optional (tri-axle trucks)
   std::vector<Eigen::VectorXd> axle_rolls;  // roll angle map of each "axle" body [rad per x]
   Eigen::VectorXd gravity_force;            // generalised gravity load, -g sum_b m_b heave_b [N, N m]
+  VehicleLateral lateral;                   // optional heights for lateral acceleration
   ParameterTable parameters;
   // Per DOF, the fields of the body that declares it and give it inertia
   // ("body 'axle': mass = $m_u = 40, roll_inertia = $I_u = 0"), for messages.

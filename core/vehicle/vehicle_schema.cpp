@@ -105,6 +105,30 @@ json wheel_stations_schema() {
             {"b_wr", number_or_reference("pivot to rear axle [m] (> 0)")}}}};
 }
 
+json lateral_schema() {
+  const json sprung = {{"type", "object"},
+                       {"required", {"body", "cg_height"}},
+                       {"additionalProperties", false},
+                       {"properties",
+                        {{"body", {{"type", "string"}, {"description", "a rigid body with a roll DOF"}}},
+                         {"cg_height", number_or_reference("sprung-mass CG above the ground [m] (> 0)")}}}};
+  const json axle = {
+      {"type", "object"},
+      {"required", {"body", "cg_height", "roll_centre_height"}},
+      {"additionalProperties", false},
+      {"properties",
+       {{"body", {{"type", "string"}, {"description", "an axle body"}}},
+        {"cg_height", number_or_reference("unsprung CG above the ground [m] (> 0; the wheel radius)")},
+        {"roll_centre_height", number_or_reference("roll centre above the ground [m]")}}}};
+  return {
+      {"type", "object"},
+      {"required", {"sprung", "axles"}},
+      {"additionalProperties", false},
+      {"description",
+       "heights that say how a lateral acceleration loads the DOFs (docs/vehicle-format.md, Lateral load)"},
+      {"properties", {{"sprung", sprung}, {"axles", {{"type", "array"}, {"minItems", 1}, {"items", axle}}}}}};
+}
+
 }  // namespace
 
 json vehicle_schema() {
@@ -155,7 +179,8 @@ json vehicle_schema() {
             {"elements", {{"type", "array"}, {"items", {{"$ref", "#/definitions/element"}}}}},
             {"road_inputs", {{"type", "array"}, {"items", road_input}}},
             {"struts", {{"type", "array"}, {"items", strut}}},
-            {"wheel_stations", wheel_stations_schema()}}},
+            {"wheel_stations", wheel_stations_schema()},
+            {"lateral", lateral_schema()}}},
           {"definitions", defs}};
 }
 
