@@ -89,7 +89,7 @@ include(HydronetRegression)
 # hydronet::cli executable and hydronet_add_netlist_test().
 install(DIRECTORY netlists/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hydronet/netlists)
 install(FILES tools/plot_common.py tools/plot_frequency.py tools/plot_response.py tools/plot_sweep.py
-              tools/plot_transient.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hydronet/tools)
+              tools/plot_transient.py tools/plot_handling.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hydronet/tools)
 set(HYDRONET_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hydronet)
 install(EXPORT hydronetTargets NAMESPACE hydronet:: DESTINATION ${HYDRONET_CMAKE_DIR})
 configure_package_config_file(cmake/hydronetConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/hydronetConfig.cmake

@@ -96,7 +96,8 @@ nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::js
 nlohmann::json to_json(const std::vector<HandlingResult>& rs, bool p_delta) {
   nlohmann::json out;
   out["p_delta"] = p_delta;
-  out["units"] = {{"ay", "m s^-2"}, {"roll_gradient", "deg/g"}, {"roll", "deg"}, {"weight", "N"}};
+  out["units"] = {
+      {"ay", "m s^-2"}, {"roll_gradient", "deg/g"}, {"roll", "deg"}, {"weight", "N"}, {"tyre_load", "N"}};
   for (const auto& r : rs) {
     nlohmann::json j;
     j["file"] = r.file;
@@ -118,7 +119,13 @@ nlohmann::json to_json(const std::vector<HandlingResult>& rs, bool p_delta) {
     j["circuit_convergence"] = r.circuit_convergence;
     nlohmann::json roll = nlohmann::json::array();
     for (double v : r.roll) roll.push_back(finite_or_null(v * kDegPerRad));
-    j["table"] = {{"ay", r.ay}, {"lltr", lltr}, {"roll", roll}};
+    nlohmann::json loads = nlohmann::json::object();
+    for (std::size_t t = 0; t < r.tyres.size(); ++t) {
+      nlohmann::json col = nlohmann::json::array();
+      for (double v : r.tyre_load[t]) col.push_back(finite_or_null(v));
+      loads[r.tyres[t]] = col;
+    }
+    j["table"] = {{"ay", r.ay}, {"lltr", lltr}, {"roll", roll}, {"tyre_load", loads}};
     out["systems"].push_back(j);
   }
   return out;

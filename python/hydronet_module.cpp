@@ -334,6 +334,9 @@ py::dict handling_dict(const HandlingResult& r) {
   out["ay"] = col(r.ay);
   out["lltr"] = lltr;
   out["roll"] = col(r.roll);
+  py::dict loads;
+  for (std::size_t t = 0; t < r.tyres.size(); ++t) loads[py::str(r.tyres[t])] = col(r.tyre_load[t]);
+  out["tyre_load"] = loads;
   py::list lifts;
   for (const auto& l : r.lifts) lifts.append(py::make_tuple(l.tyre, l.ay));
   out["lifts"] = lifts;

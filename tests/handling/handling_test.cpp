@@ -75,7 +75,9 @@ TEST(Handling, HalfCarRollAndLoadTransferMatchTheTwoDofRollModel) {
       EXPECT_NEAR(r.roll[k], phi_b * r.ay[k], 1e-12);
     }
     // Without P-delta the ground moment is the overturning moment: statics alone.
-    if (!p_delta) EXPECT_NEAR(kt * phi_a, m_s * h_s + m_u * r_w, 1e-9 * kt * phi_a);
+    if (!p_delta) {
+      EXPECT_NEAR(kt * phi_a, m_s * h_s + m_u * r_w, 1e-9 * kt * phi_a);
+    }
     EXPECT_DOUBLE_EQ(r.roll_share[0], 1.0);
   }
 }
