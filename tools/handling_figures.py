@@ -35,7 +35,8 @@ def main(argv):
     hydronet = argv[1] if len(argv) > 1 else os.path.join(ROOT, "build", "hydronet")
     os.makedirs(OUT, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
-        run([hydronet, "handling", TRUCKS[0][1], "--compare", TRUCKS[1][1], "--quiet", "--plot", tmp])
+        run([hydronet, "handling", TRUCKS[0][1], "--compare", TRUCKS[1][1], "--points", "1001", "--ay-max", "0.6",
+             "--quiet", "--plot", tmp])
         for stem in ("handling_lltr", "handling_roll"):
             shutil.copy(os.path.join(tmp, stem + ".png"), os.path.join(OUT, stem + ".png"))
         for name, spec, t_end in MANOEUVRES:

@@ -1,9 +1,9 @@
 // The transient's lateral inputs and tyre lift-off against the static solve of
 // handling() (a different formulation: one dense solve per straight piece, no
 // time integration): a slow turn, held until it settles, must end on the
-// static roll, tyre loads and LLTR; with lift-off past the first wheel lift,
-// on the static piecewise solution with that wheel off the ground. The lift
-// instant against the linear run's zero crossing.
+// static roll, tyre loads and LLTR; with lift-off, the static first wheel
+// lifts and the weight is kept. The lift instant against the linear run's
+// zero crossing.
 #include <cmath>
 #include <string>
 
@@ -72,30 +72,42 @@ TEST_P(SteadyTurn, SettlesOnTheStaticSolve) {
 
 INSTANTIATE_TEST_SUITE_P(Trucks, SteadyTurn, ::testing::Values("tri_axle_tucs.json", "tri_axle_his.json"));
 
-TEST(LiftOff, SlowTurnPastTheFirstLiftEndsOnThePiecewiseStaticSolve) {
-  // TUCS without P-delta: the first wheel lifts at 0.551 g, the second (and
-  // the rollover) at 0.581 g. A slow ramp to 0.565 g, held: one wheel off.
+TEST(LiftOff, SlowTurnLiftsTheStaticFirstWheelAndKeepsTheWeight) {
+  // TUCS without P-delta: the static solve lifts tyre_rl first (0.551 g), then
+  // tyre_fl with the rollover (0.581 g). A slow ramp, held: just below the
+  // first lift nothing lifts and the loads are the static ones; at 0.565 g the
+  // static first wheel is off, no load is below zero and the loads still sum
+  // to the weight. (The settled state past a lift is not compared with the
+  // static solve: when tyre_rl lifts, the walking beam rocks and tyre_ml
+  // lifts too and stays off, an equilibrium the static piecewise solve, which
+  // lifts one wheel at a time, does not take; docs/handling.md.)
   const SystemModel sys = load("tri_axle_tucs.json");
-  const double ay = 0.565 * standard_gravity;
-  const HandlingResult h = static_at(sys, ay);
-  ASSERT_EQ(h.lifts.size(), 2u);
-  ASSERT_LT(h.lifts[0].ay, ay);
-  ASSERT_GT(h.rollover_ay, ay);
+  const HandlingResult h0 = static_at(sys, 0.565 * standard_gravity);
+  ASSERT_EQ(h0.lifts.size(), 2u);
+  const std::string first = h0.lifts[0].tyre;
   TransientOptions o;
   o.t_end = 40;
   o.dt_output = 0.05;
   o.tyre_lift_off = true;
-  const TransientResult r =
-      transient(sys, parse_transient_inputs({"turn:ay=" + test::num(ay) + ",ramp=25"}), o);
-  ASSERT_TRUE(r.complete) << r.failure;
-  EXPECT_EQ(series(r, "lift." + h.lifts[0].tyre).back(), 1.0);
-  for (std::size_t t = 0; t < h.tyres.size(); ++t) {
-    EXPECT_NEAR(series(r, "tyre_load." + h.tyres[t]).back(), h.tyre_load[t].back(), 1e-4 * h.weight)
-        << h.tyres[t];
-    for (double n : series(r, "tyre_load." + h.tyres[t])) ASSERT_GE(n, 0.0) << h.tyres[t];
-    if (h.tyres[t] != h.lifts[0].tyre) EXPECT_EQ(series(r, "lift." + h.tyres[t]).back(), 0.0) << h.tyres[t];
+  for (double fraction : {0.98, 1.0}) {
+    const double ay = fraction < 1 ? fraction * h0.lifts[0].ay : 0.565 * standard_gravity;
+    const HandlingResult h = static_at(sys, ay);
+    const TransientResult r =
+        transient(sys, parse_transient_inputs({"turn:ay=" + test::num(ay) + ",ramp=25"}), o);
+    ASSERT_TRUE(r.complete) << r.failure;
+    double sum = 0;
+    for (std::size_t t = 0; t < h.tyres.size(); ++t) {
+      const auto& n = series(r, "tyre_load." + h.tyres[t]);
+      for (double v : n) ASSERT_GE(v, 0.0) << h.tyres[t];
+      sum += n.back();
+      if (fraction < 1) {
+        EXPECT_NEAR(n.back(), h.tyre_load[t].back(), 1e-5 * h.weight) << h.tyres[t];
+        EXPECT_EQ(series(r, "lift." + h.tyres[t]).back(), 0.0) << h.tyres[t];
+      }
+    }
+    EXPECT_NEAR(sum, h.weight, 1e-5 * h.weight) << "a_y " << ay;
+    if (fraction == 1.0) EXPECT_EQ(series(r, "lift." + first).back(), 1.0);
   }
-  EXPECT_NEAR(series(r, "roll_angle").back(), h.roll.back(), 1e-3 * h.roll.back());
 }
 
 TEST(LiftOff, TheWheelLiftsWhereTheLinearLoadCrossesZero) {
