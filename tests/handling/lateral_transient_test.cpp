@@ -105,8 +105,12 @@ TEST(LiftOff, SlowTurnLiftsTheStaticFirstWheelAndKeepsTheWeight) {
         EXPECT_EQ(series(r, "lift." + h.tyres[t]).back(), 0.0) << h.tyres[t];
       }
     }
-    EXPECT_NEAR(sum, h.weight, 1e-5 * h.weight) << "a_y " << ay;
-    if (fraction == 1.0) EXPECT_EQ(series(r, "lift." + first).back(), 1.0);
+    // Past the lift the hanging wheels still swing at 40 s (sum N = W + the
+    // wheels' inertia): 1e-3 of the weight; before it 1e-5.
+    EXPECT_NEAR(sum, h.weight, (fraction < 1 ? 1e-5 : 1e-3) * h.weight) << "a_y " << ay;
+    if (fraction == 1.0) {
+      EXPECT_EQ(series(r, "lift." + first).back(), 1.0);
+    }
   }
 }
 
