@@ -325,7 +325,7 @@ py::dict handling_dict(const HandlingResult& r) {
   };
   out["file"] = r.file;
   out["weight"] = r.weight;
-  out["roll_gradient_deg_per_g"] = r.roll_gradient * standard_gravity * 180.0 / M_PI;
+  out["roll_gradient_deg_per_g"] = r.roll_gradient * standard_gravity * (180.0 / M_PI);  // as the CLI
   for (std::size_t i = 0; i < r.axles.size(); ++i) {
     share[py::str(r.axles[i])] = r.roll_share[i];
     lltr[py::str(r.axles[i])] = col(r.lltr[i]);

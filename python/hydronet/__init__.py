@@ -13,13 +13,13 @@ See docs/python.md.
 """
 import os as _os
 
-from ._hydronet import (InputError, Netlist, System, __version__, frf, impedance, modes, response,
-                        stiffness, transfer, transient)
+from ._hydronet import (InputError, Netlist, System, __version__, frf, handling, impedance, modes,
+                        response, stiffness, transfer, transient)
 from ._hydronet import _sweep as _sweep_impl
 from ._sweep import SweepResult
 
-__all__ = ["InputError", "Netlist", "System", "SweepResult", "__version__", "frf", "impedance", "modes",
-           "response", "stiffness", "sweep", "transfer", "transient"]
+__all__ = ["InputError", "Netlist", "System", "SweepResult", "__version__", "frf", "handling", "impedance",
+           "modes", "response", "stiffness", "sweep", "transfer", "transient"]
 
 
 def _number(value):

@@ -1,6 +1,6 @@
 # Type stubs for the hydronet module (docs/python.md). SI units; frequencies in Hz.
 import os
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -74,3 +74,5 @@ def sweep(system: Union[_Path, System], vary: Mapping[str, Union[str, Sequence[f
           metrics: Optional[Sequence[str]] = None, jobs: int = 0, sets: Optional[Mapping[str, float]] = None,
           speed_kmh: Optional[float] = None, road: str = "gravel", coherence: str = "isotropic",
           checkpoint: Optional[_Path] = None, resume: bool = False) -> SweepResult: ...
+def handling(system: System, compare: Optional[System] = None, p_delta: bool = True, ay_max_g: float = 1.0,
+             points: int = 21) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Dict[str, Any]]]: ...

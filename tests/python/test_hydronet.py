@@ -207,6 +207,20 @@ def test_transient_failure_keeps_samples_and_bad_input_raises():
         hydronet.transient(nl, [], 1.0)
 
 
+def test_handling_matches_cli_and_lift_off_keyword(tmp_path):
+    tucs = TRUCK_TUCS
+    a, b = hydronet.handling(hydronet.System.load(tucs), compare=hydronet.System.load(TRUCK_HIS), points=11)
+    ref = cli_json(tmp_path, "handling", tucs, "--compare", TRUCK_HIS, "--points", "11")
+    for mine, theirs in ((a, ref["systems"][0]), (b, ref["systems"][1])):
+        assert mine["roll_gradient_deg_per_g"] == theirs["roll_gradient"]
+        assert mine["rollover_ay"] == theirs["rollover_ay"]
+        assert same_bits(mine["lltr"]["front_axle"], np.asarray(theirs["table"]["lltr"]["front_axle"], dtype=float))
+    assert b["roll_gradient_deg_per_g"] < a["roll_gradient_deg_per_g"]  # the HIS stiffens roll
+    r = hydronet.transient(hydronet.System.load(tucs), ["step_steer:ay=6.5,rise=0.3"], 1.0, lift_off=True,
+                           outputs=["lift.tyre_rl", "tyre_load.tyre_rl"])
+    assert r["outputs"]["lift.tyre_rl"].max() == 1.0 and r["outputs"]["tyre_load.tyre_rl"].min() >= 0.0
+
+
 def test_system_set_moves_results():
     a = hydronet.System.load(TRUCK_HIS)
     b = hydronet.System.load(TRUCK_HIS)
