@@ -61,10 +61,11 @@ struct TransientOptions {
   // over them (damping them numerically, like ngspice's gear 2).
   int max_order = 2;
   std::vector<std::string> outputs;  // names; empty: the default set (transient_outputs)
-  // Unilateral tyre contact: a tyre's total load (static + dynamic) cannot go
-  // below zero. IDA locates the instant the load reaches zero (root finding),
-  // the tyre then carries nothing until its spring load k_t (w - z) + N_0 turns
-  // positive again (its damping does not pull it back). Off: linear tyres.
+  // Unilateral tyre contact: a tyre's total load is
+  //   N = max(0, N_0 + k_t (w - z) + c_t (w' - z'))  [N]
+  // (N_0 static, handling.hpp's static_state). IDA locates each instant the
+  // linear load crosses zero (root finding) and switches the tyre there; the
+  // lift.<tyre> outputs are 1 while it is off. Off: linear tyres.
   bool tyre_lift_off = false;
 };
 
