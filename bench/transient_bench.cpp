@@ -16,15 +16,15 @@
 
 namespace {
 
-void BM_Transient_TriAxleHisBump(benchmark::State& state) {
+// Integrates the tri-axle HIS truck over `inputs` once per iteration.
+void run_his(benchmark::State& state, const hydronet::TransientInputs& in, double t_end, double dt_output) {
   const hydronet::System sys =
       hydronet::System::load(std::string(HYDRONET_SOURCE_DIR) + "/netlists/systems/tri_axle_his.json");
   const hydronet::SystemModel model = sys.build(hydronet::default_registry());
-  hydronet::TransientInputs in;
-  in.road.push_back(hydronet::RoadEvent::parse("bump"));
   hydronet::TransientOptions opt;
-  opt.t_end = 3.0;
+  opt.t_end = t_end;
   opt.rtol = 1e-6;
+  opt.dt_output = dt_output;
   long steps = 0;
   for (auto _ : state) {
     const hydronet::TransientResult r = hydronet::transient(model, in, opt);
@@ -34,25 +34,16 @@ void BM_Transient_TriAxleHisBump(benchmark::State& state) {
   }
   state.counters["steps"] = static_cast<double>(steps);
 }
+
+void BM_Transient_TriAxleHisBump(benchmark::State& state) {
+  hydronet::TransientInputs in;
+  in.road.push_back(hydronet::RoadEvent::parse("bump"));
+  run_his(state, in, 3.0, 0.0);  // outputs every t_end / 1000 = 3 ms
+}
 BENCHMARK(BM_Transient_TriAxleHisBump)->Unit(benchmark::kMillisecond);
 
 void BM_Transient_TriAxleHisStepSteer(benchmark::State& state) {
-  const hydronet::System sys =
-      hydronet::System::load(std::string(HYDRONET_SOURCE_DIR) + "/netlists/systems/tri_axle_his.json");
-  const hydronet::SystemModel model = sys.build(hydronet::default_registry());
-  const hydronet::TransientInputs in = hydronet::parse_transient_inputs({"step_steer:ay=2.942"});
-  hydronet::TransientOptions opt;
-  opt.t_end = 10.0;
-  opt.rtol = 1e-6;
-  opt.dt_output = 0.01;
-  long steps = 0;
-  for (auto _ : state) {
-    const hydronet::TransientResult r = hydronet::transient(model, in, opt);
-    if (!r.complete) state.SkipWithError(r.failure.c_str());
-    steps = r.steps;
-    benchmark::DoNotOptimize(r.values.data());
-  }
-  state.counters["steps"] = static_cast<double>(steps);
+  run_his(state, hydronet::parse_transient_inputs({"step_steer:ay=2.942"}), 10.0, 0.01);
 }
 BENCHMARK(BM_Transient_TriAxleHisStepSteer)->Unit(benchmark::kMillisecond);
 
