@@ -16,12 +16,12 @@ namespace hydronet::cli {
 namespace {
 
 struct TransientCliOptions {
-  std::string file, outputs, json_out, csv_out, plot_dir, model = "nonlinear";
+  std::string file, outputs, json_out, csv_out, plot_dir, model = "nonlinear", operating_point = "given";
   std::vector<std::string> inputs, sets, initial;
   double t_end = 0, dt = 0, rtol = 1e-6, speed_kmh = 0;
   int segments = 0, max_order = 2;
   long max_steps = 10000000;
-  bool quiet = false, list_outputs = false;
+  bool quiet = false, list_outputs = false, lift_off = false;
 };
 
 struct Summary {
@@ -109,6 +109,7 @@ int run(const TransientCliOptions& o) {
   opts.outputs = split_list(o.outputs);
   opts.model = o.model;
   opts.initial = o.initial;
+  opts.tyre_lift_off = o.lift_off;
   const std::string plot_data =
       o.plot_dir.empty() ? "" : (std::filesystem::path(o.plot_dir) / "transient.json").string();
   const bool table =
@@ -121,7 +122,7 @@ int run(const TransientCliOptions& o) {
   if (!o.list_outputs) check_transient_options(opts);
   TransientResult r;
   if (system) {
-    const System sys = load_system(o.file, o.sets, o.segments);
+    const System sys = at_operating_point(load_system(o.file, o.sets, o.segments), o.operating_point);
     const SystemModel model = sys.build(default_registry());
     if (o.list_outputs) return list_outputs(transient_outputs(model));
     solve_all(o.file, [&] { r = transient(model, inputs, opts); });
@@ -164,7 +165,8 @@ void add_transient_command(CLI::App& app, CommandSet& commands) {
   cmd->add_option("FILE", o->file, "System (or vehicle) JSON file, or a netlist")->required();
   cmd->add_option("--input", o->inputs,
                   "A road event bump|pothole|ramp:height=H,length=L,start=S,track=left|right|both, "
-                  "table:file=CSV, or SOURCE=step|pulse|sine|table:... (repeatable)");
+                  "table:file=CSV; a lateral acceleration turn|step_steer|sine_dwell|fishhook:ay=A,... or "
+                  "ay_table:file=CSV; or SOURCE=step|pulse|sine|table:... (repeatable)");
   cmd->add_option("--t-end", o->t_end, "End time [s]");
   cmd->add_option("--dt", o->dt, "Output interval [s] (default: t-end/1000)");
   cmd->add_option("--rtol", o->rtol, "Relative tolerance of the integration (default 1e-6)");
@@ -180,6 +182,8 @@ void add_transient_command(CLI::App& app, CommandSet& commands) {
                   "Integration steps before the run is called failed (default 1e7)");
   cmd->add_option("--outputs", o->outputs,
                   "Outputs NAME1,NAME2,... (default: the vehicle's; --list-outputs)");
+  cmd->add_flag("--lift-off", o->lift_off,
+                "Tyres leave the ground when their total load reaches zero (lift.<tyre> outputs)");
   cmd->add_flag("--list-outputs", o->list_outputs, "List the outputs this file can report and stop");
   cmd->add_option("--speed-kmh", o->speed_kmh,
                   "Forward speed [km/h] (default: the system's operating point)");
@@ -187,6 +191,7 @@ void add_transient_command(CLI::App& app, CommandSet& commands) {
                   "Lumped segments per distributed line (default: the system's; 4)")
       ->check(CLI::Range(1, 1000));
   add_set_option(cmd, o->sets);
+  add_operating_point_option(cmd, o->operating_point);
   add_json_option(cmd, o->json_out, "Write the time series as JSON to FILE");
   cmd->add_option("--csv", o->csv_out, "Write the time series as CSV to FILE (a row per sample)");
   cmd->add_option("--plot", o->plot_dir, "Plot the time series (PNG and SVG) into DIR");
