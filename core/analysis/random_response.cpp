@@ -205,8 +205,15 @@ class PsdEvaluator {
     const cplx s(0.0, w);
     for (int i = 0; i < nr_; ++i) e_(i, road_.track(i)) = std::polar(1.0, -w * road_.delays()[i]);
     solver_.compute(s, e_, xe_);
-    cs_ = st_.c0.cast<cplx>() + s * st_.c1.cast<cplx>() + (s * s) * st_.c2.cast<cplx>();
-    ws_ = st_.w0.cast<cplx>() + s * st_.w1.cast<cplx>();
+    // C0 + s C1 + s^2 C2 and W0 + s W1 in real arithmetic (the same values as
+    // the complex products, which would multiply by zero imaginary parts).
+    const double s2r = -w * w;
+    const double *c0 = st_.c0.data(), *c1 = st_.c1.data(), *c2 = st_.c2.data();
+    cplx* cs = cs_.data();
+    for (Eigen::Index e = 0; e < cs_.size(); ++e) cs[e] = cplx(c0[e] + s2r * c2[e], w * c1[e]);
+    const double *w0 = st_.w0.data(), *w1 = st_.w1.data();
+    cplx* ws = ws_.data();
+    for (Eigen::Index e = 0; e < ws_.size(); ++e) ws[e] = cplx(w0[e], w * w1[e]);
     he_.noalias() = cs_.lazyProduct(xe_);
     he_.noalias() += ws_.lazyProduct(e_);
     // PSD = G h Gamma h^H, Gamma = [1 gamma; gamma 1] = L L^T with
@@ -234,6 +241,7 @@ class PsdEvaluator {
 // PSDs on a grid: psd[k * nu + u] is output u at grid[k].
 struct GridPsd {
   std::vector<double> grid, psd;
+  std::vector<double> log_grid;  // ln f of every grid point, computed once for all integrals
   int nu = 0;
 };
 
@@ -250,7 +258,7 @@ double integrate(const GridPsd& gp, int u, double a, double b) {
     if (f0 >= b) break;
     if (f1 <= a) continue;
     const double g0 = gp.psd[k * nu + u] * f0, g1 = gp.psd[(k + 1) * nu + u] * f1;
-    const double l0 = std::log(f0), l1 = std::log(f1);
+    const double l0 = gp.log_grid[k], l1 = gp.log_grid[k + 1];
     const double la = a > f0 ? std::log(a) : l0, lb = b < f1 ? std::log(b) : l1;
     const double ga = g0 + (g1 - g0) * (la - l0) / (l1 - l0), gb = g0 + (g1 - g0) * (lb - l0) / (l1 - l0);
     acc += 0.5 * (ga + gb) * (lb - la);
@@ -273,6 +281,8 @@ GridPsd refine(const GridPsd& prev, double f_lo, double f_hi, int per_band, PsdE
   next.grid = aligned_grid(f_lo, f_hi, per_band);
   const int n = static_cast<int>(next.grid.size());
   next.psd.resize(static_cast<std::size_t>(n) * nu);
+  next.log_grid.resize(next.grid.size());
+  for (std::size_t k = 0; k < next.grid.size(); ++k) next.log_grid[k] = std::log(next.grid[k]);
   for (int k = 0; k < n; ++k) {
     double* out = next.psd.data() + static_cast<std::size_t>(k) * nu;
     if (!prev.grid.empty() && k % 2 == 0)

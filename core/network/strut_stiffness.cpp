@@ -47,6 +47,7 @@ StrutStiffness::StrutStiffness(const Network& network, const std::vector<std::st
       const int r = p.row_idx[k];
       if (row_of_strut_[r] < 0) continue;
       strut_positions_.push_back(k);
+      strut_terms_.push_back({k, c, row_of_strut_[r]});
       if (r == c) diag_position_[row_of_strut_[r]] = k;
     }
   values_.resize(p.nnz());
@@ -77,14 +78,11 @@ void StrutStiffness::compute(cplx s, Eigen::MatrixXcd& k) {
   for (int j = 0; j < ns; ++j) rhs_[static_cast<std::size_t>(j) * n + struts_[j]] = 1.0;
   solver_->solve(rhs_.data(), ns);
   // f_i = (original row of strut i) . x_j
+  // Over the strut rows' entries only, in pattern order (the order of the sum).
   k.setZero();
-  const SparsePattern& p = network_.pattern();
-  for (int c = 0; c < n; ++c)
-    for (int pos = p.col_ptr[c]; pos < p.col_ptr[c + 1]; ++pos) {
-      const int i = row_of_strut_[p.row_idx[pos]];
-      if (i < 0) continue;
-      for (int j = 0; j < ns; ++j) k(i, j) += saved_[pos] * rhs_[static_cast<std::size_t>(j) * n + c];
-    }
+  for (const StrutTerm& t : strut_terms_)
+    for (int j = 0; j < ns; ++j)
+      k(t.strut, j) += saved_[t.position] * rhs_[static_cast<std::size_t>(j) * n + t.column];
   require_finite(k.data(), static_cast<std::size_t>(k.size()), std::abs(s) / (2.0 * M_PI),
                  [&](std::size_t e) {
                    return "strut stiffness K_H(" + network_.unknowns()[struts_[e % ns]].name + ", " +

@@ -40,6 +40,10 @@ class StrutStiffness {
   std::vector<int> row_of_strut_;     // unknown -> strut index or -1
   std::vector<int> strut_positions_;  // pattern positions in strut rows
   std::vector<int> diag_position_;    // per strut
+  struct StrutTerm {
+    int position, column, strut;  // an entry of a strut row: pattern position, its column, the strut
+  };
+  std::vector<StrutTerm> strut_terms_;  // in pattern (column) order
   std::vector<cplx> values_, saved_, rhs_;
 };
 

@@ -19,26 +19,52 @@ CoupledResponse::CoupledResponse(const SystemModel& system) : sys_(system) {
     for (Eigen::Index i = 0; i < ga_.cols(); ++i)
       if (ga_(k, i) != 0.0) ga_nz_[k].emplace_back(static_cast<int>(i), ga_(k, i));
   if (system.network) strut_ = std::make_unique<StrutStiffness>(*system.network, system.strut_nodes());
+  const Eigen::Index nd = v.num_dofs(), na = ga_.rows(), ldk = strut_ ? strut_->num_struts() : 0;
+  // In the order (and with the products) of the sum it replaces: the same bits.
+  for (Eigen::Index i = 0; i < na; ++i)
+    for (Eigen::Index j = 0; j < na; ++j)
+      for (const auto& p : ga_nz_[i])
+        for (const auto& q : ga_nz_[j])
+          coupling_.push_back(
+              {static_cast<int>(q.first * nd + p.first), static_cast<int>(j * ldk + i), p.second, q.second});
   a_.resize(v.num_dofs(), v.num_dofs());
   b_.resize(v.num_dofs(), static_cast<Eigen::Index>(v.road_inputs.size()));
-  lu_ = Eigen::PartialPivLU<Eigen::MatrixXcd>(v.num_dofs());
+  row_swaps_.resize(v.num_dofs());
 }
 
 void CoupledResponse::factor(cplx s) {
   const VehicleModel& v = sys_.vehicle;
-  a_ = (s * s) * v.mass.cast<cplx>() + s * v.damping.cast<cplx>() + v.stiffness.cast<cplx>();
+  // s^2 M + s C + K in real arithmetic: M, C, K are real, so the complex
+  // products would multiply by zeros (for s = j w the same values, 4x fewer
+  // operations).
+  const double sr = s.real(), si = s.imag();
+  const double s2r = sr * sr - si * si, s2i = 2.0 * sr * si;
+  const Eigen::Index size = a_.size();
+  const double* m = v.mass.data();
+  const double* c = v.damping.data();
+  const double* k = v.stiffness.data();
+  cplx* a = a_.data();
+  for (Eigen::Index e = 0; e < size; ++e) a[e] = cplx(s2r * m[e] + sr * c[e] + k[e], s2i * m[e] + si * c[e]);
   if (strut_) {
     strut_->compute(s, kh_);
     // A += G_a^T K_H G_a over the few non-zeros of G_a (no temporaries).
-    for (std::size_t i = 0; i < ga_nz_.size(); ++i)
-      for (std::size_t j = 0; j < ga_nz_.size(); ++j) {
-        const cplx kij = kh_(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-        for (const auto& p : ga_nz_[i])
-          for (const auto& q : ga_nz_[j]) a_(p.first, q.first) += p.second * kij * q.second;
-      }
+    const cplx* kh = kh_.data();
+    for (const CouplingTerm& t : coupling_) a[t.a_index] += t.g_left * kh[t.kh_index] * t.g_right;
   }
-  b_ = v.road_stiffness.cast<cplx>() + s * v.road_damping.cast<cplx>();
-  lu_.compute(a_);
+  const Eigen::Index bsize = b_.size();
+  const double* kw = v.road_stiffness.data();
+  const double* cw = v.road_damping.data();
+  cplx* b = b_.data();
+  for (Eigen::Index e = 0; e < bsize; ++e) b[e] = cplx(kw[e] + sr * cw[e], si * cw[e]);
+  int swaps = 0;
+  Eigen::internal::partial_lu_inplace(a_, row_swaps_, swaps);
+}
+
+// x <- A^-1 x with the factors of factor(): the steps of PartialPivLU::solve.
+void CoupledResponse::solve_in_place(Eigen::MatrixXcd& x) const {
+  x = row_swaps_ * x;
+  a_.triangularView<Eigen::UnitLower>().solveInPlace(x);
+  a_.triangularView<Eigen::Upper>().solveInPlace(x);
 }
 
 namespace {
@@ -58,8 +84,8 @@ void check_finite(const Eigen::MatrixXcd& x, cplx s, const VehicleModel& v, bool
 
 void CoupledResponse::compute(cplx s, Eigen::MatrixXcd& x) {
   factor(s);
-  if (x.rows() != a_.rows() || x.cols() != b_.cols()) x.resize(a_.rows(), b_.cols());
-  x.noalias() = lu_.solve(b_);
+  x = b_;
+  solve_in_place(x);
   check_finite(x, s, sys_.vehicle, true);
 }
 
@@ -67,8 +93,8 @@ void CoupledResponse::compute(cplx s, const Eigen::MatrixXcd& p, Eigen::MatrixXc
   factor(s);
   if (bp_.rows() != a_.rows() || bp_.cols() != p.cols()) bp_.resize(a_.rows(), p.cols());
   bp_.noalias() = b_.lazyProduct(p);
-  if (x.rows() != a_.rows() || x.cols() != p.cols()) x.resize(a_.rows(), p.cols());
-  x.noalias() = lu_.solve(bp_);
+  x = bp_;
+  solve_in_place(x);
   check_finite(x, s, sys_.vehicle, false);
 }
 

@@ -42,8 +42,18 @@ class CoupledResponse {
   Eigen::MatrixXd ga_;  // n_attach x n_dof
   // Non-zeros of each attached strut's row of G_a: (dof, coefficient).
   std::vector<std::vector<std::pair<int, double>>> ga_nz_;
+  // G_a^T K_H G_a as flat terms: A(p, q) += g_ip K_H(i, j) g_jq.
+  struct CouplingTerm {
+    int a_index, kh_index;
+    double g_left, g_right;
+  };
+  std::vector<CouplingTerm> coupling_;
   Eigen::MatrixXcd kh_, a_, b_, bp_;
-  Eigen::PartialPivLU<Eigen::MatrixXcd> lu_;
+  // a_ holds its own partial-pivoting LU after factor(); row_swaps_ its row
+  // interchanges (PartialPivLU's factorisation without its L1 norm, which
+  // costs n^2 complex moduli per frequency and is never used here).
+  Eigen::Transpositions<Eigen::Dynamic, Eigen::Dynamic, int> row_swaps_;
+  void solve_in_place(Eigen::MatrixXcd& x) const;
 };
 
 class MonolithicResponse {

@@ -407,4 +407,38 @@ TEST(Coupled, ConventionalVehicleEqualsDenseSolve) {
   }
 }
 
+// The reduced solve assembles A = s^2 M + s C + K + G_a^T K_H G_a in real
+// arithmetic over G_a's non-zeros and factorises it without PartialPivLU's
+// unused L1 norm: the same bits as the dense expression solved by
+// PartialPivLU (any change of the sum's order or of the LU would show here).
+TEST(Coupled, ReducedSolveIsBitwiseTheDenseExpression) {
+  const SystemModel sys = load_model("netlists/systems/tri_axle_his.json");
+  ASSERT_EQ(sys.attachments.size(), 6u);
+  const VehicleModel& v = sys.vehicle;
+  Eigen::MatrixXd ga(6, v.num_dofs());
+  for (int k = 0; k < 6; ++k) ga.row(k) = v.struts.at(sys.attachments[k].strut).g.transpose();
+  CoupledResponse red(sys);
+  Eigen::MatrixXcd x;
+  for (double f : kFreqsHz) {
+    const cplx s = s_at(f);
+    red.compute(s, x);
+    const Eigen::MatrixXcd& kh = red.strut_stiffness();
+    Eigen::MatrixXcd a =
+        (s * s) * v.mass.cast<cplx>() + s * v.damping.cast<cplx>() + v.stiffness.cast<cplx>();
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j)
+        for (Eigen::Index p = 0; p < ga.cols(); ++p)
+          for (Eigen::Index q = 0; q < ga.cols(); ++q)
+            if (ga(i, p) != 0.0 && ga(j, q) != 0.0) a(p, q) += ga(i, p) * kh(i, j) * ga(j, q);
+    const Eigen::MatrixXcd b = v.road_stiffness.cast<cplx>() + s * v.road_damping.cast<cplx>();
+    const Eigen::MatrixXcd ref = a.partialPivLu().solve(b);
+    ASSERT_EQ(x.rows(), ref.rows());
+    ASSERT_EQ(x.cols(), ref.cols());
+    for (Eigen::Index e = 0; e < ref.size(); ++e) {
+      EXPECT_EQ(x.data()[e].real(), ref.data()[e].real()) << f << " Hz, entry " << e;
+      EXPECT_EQ(x.data()[e].imag(), ref.data()[e].imag()) << f << " Hz, entry " << e;
+    }
+  }
+}
+
 }  // namespace hydronet
