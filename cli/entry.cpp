@@ -141,6 +141,10 @@ int main_entry(int argc, char** argv, Distribution distribution) {
                           {"model", "--model"},
                           {"initial", "--initial"},
                           {"max_steps", "--max-steps"},
+                          {"compare", "--compare"},
+                          {"table_points", "--points"},
+                          {"ay_max", "--ay-max"},
+                          {"tyre_lift_off", "--lift-off"},
                           {"jobs", "--jobs"}});
     return 2;
   } catch (const std::exception& e) {

@@ -1,6 +1,7 @@
 // hydronet transient FILE: the time-domain response of a system to road events
 // (or of a netlist to its sources' waveforms), integrated by SUNDIALS IDA
 // (core/analysis/transient.hpp).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,7 +17,8 @@ namespace hydronet::cli {
 namespace {
 
 struct TransientCliOptions {
-  std::string file, outputs, json_out, csv_out, plot_dir, model = "nonlinear", operating_point = "given";
+  std::string file, compare, outputs, json_out, csv_out, plot_dir, model = "nonlinear",
+                                                                   operating_point = "given";
   std::vector<std::string> inputs, sets, initial;
   double t_end = 0, dt = 0, rtol = 1e-6, speed_kmh = 0;
   int segments = 0, max_order = 2;
@@ -98,6 +100,108 @@ int list_outputs(const std::vector<TransientOutputInfo>& infos) {
   return 0;
 }
 
+std::string stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+
+// The same inputs on two systems: peaks and RMS side by side.
+void print_comparison(const TransientResult& a, const TransientResult& b, const TransientCliOptions& o) {
+  std::printf("# transient of %s vs %s: the same inputs, to t = %g s (%ld and %ld steps)%s\n", o.file.c_str(),
+              o.compare.c_str(), a.time.empty() ? 0.0 : a.time.back(), a.steps, b.steps,
+              a.complete && b.complete ? "" : ", INCOMPLETE");
+  std::printf("%-40s %14s %14s %9s %14s %14s  %s\n", "output", ("peak " + stem(o.file)).c_str(),
+              ("peak " + stem(o.compare)).c_str(), "change", ("rms " + stem(o.file)).c_str(),
+              ("rms " + stem(o.compare)).c_str(), "unit");
+  if (a.time.empty() || b.time.empty()) return;
+  for (std::size_t i = 0; i < a.names.size(); ++i) {
+    const auto it = std::find(b.names.begin(), b.names.end(), a.names[i]);
+    if (it == b.names.end()) continue;
+    const std::size_t j = static_cast<std::size_t>(it - b.names.begin());
+    const Summary sa = summarise(a.time, a.values[i]), sb = summarise(b.time, b.values[j]);
+    const double pa = std::max(std::fabs(sa.min), std::fabs(sa.max)),
+                 pb = std::max(std::fabs(sb.min), std::fabs(sb.max));
+    char change[32] = "-";
+    // A peak at the rounding level of the other (a symmetric output of one system) has no ratio.
+    if (pa > 1e-9 * std::max(pa, pb)) std::snprintf(change, sizeof change, "%+.1f%%", 100.0 * (pb - pa) / pa);
+    std::printf("%-40s %14.6e %14.6e %9s %14.6e %14.6e  %s\n", a.names[i].c_str(), table_value(pa),
+                table_value(pb), change, table_value(sa.rms), table_value(sb.rms), a.units[i].c_str());
+  }
+}
+
+// Both runs' series, as STEM:OUTPUT columns; a run that ended early leaves its cells empty.
+std::string to_csv(const TransientResult& a, const TransientResult& b, const TransientCliOptions& o) {
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "t_s";
+  for (const auto& n : a.names) csv << ',' << stem(o.file) << ':' << n;
+  for (const auto& n : b.names) csv << ',' << stem(o.compare) << ':' << n;
+  csv << '\n';
+  const TransientResult& longer = a.time.size() >= b.time.size() ? a : b;
+  for (std::size_t k = 0; k < longer.time.size(); ++k) {
+    csv << longer.time[k];
+    for (const TransientResult* r : {&a, &b})
+      for (const auto& v : r->values) {
+        csv << ',';
+        if (k < v.size()) csv << v[k];
+      }
+    csv << '\n';
+  }
+  return csv.str();
+}
+
+// A system with the --set overrides that belong to it: with --compare an
+// override may belong to one system only, but to at least one.
+System compare_system(const std::string& path, const TransientCliOptions& o) {
+  System s = System::load(path);
+  for (const auto& a : o.sets) try {
+      s.set_from_string(a);
+    } catch (const InputError&) {
+      System other = System::load(path == o.file ? o.compare : o.file);
+      other.set_from_string(a);  // the standard message when it belongs to neither
+    }
+  if (o.segments > 0) s.set_lumped_segments(o.segments);
+  return at_operating_point(s, o.operating_point);
+}
+
+void plot(const std::string& dir, const std::string& json_text) {
+  // The figures from the JSON document (tools/plot_transient.py), after the
+  // other outputs: a plotting failure leaves them written and says so.
+  make_output_dir(dir, "--plot");
+  const std::string data = (std::filesystem::path(dir) / "transient.json").string();
+  write_outputs({{data, json_text}});
+  const std::vector<std::string> args{python_interpreter(), tool_path("plot_transient.py"), data, dir};
+  if (run_program(args, /*quiet=*/true) != 0)
+    throw InputError("--plot " + dir + ": the plotting script failed (" + args[1] +
+                     "); is python3-matplotlib installed? (tools/setup.sh)");
+}
+
+int run_compare(const TransientCliOptions& o, const TransientInputs& inputs, const TransientOptions& opts,
+                bool table) {
+  if (file_kind(o.compare) == FileKind::Netlist || file_kind(o.file) == FileKind::Netlist)
+    throw InputError::for_field("compare",
+                                o.compare + ": --compare takes two systems (or vehicles), not a netlist");
+  if (o.list_outputs)
+    throw InputError::for_field("compare", "--list-outputs lists one file's outputs: drop --compare");
+  TransientResult a, b;
+  for (auto [path, r] : {std::pair{&o.file, &a}, std::pair{&o.compare, &b}}) {
+    const SystemModel model = compare_system(*path, o).build(default_registry());
+    solve_all(*path, [&, r = r] { *r = transient(model, inputs, opts); });
+  }
+  if (table) print_comparison(a, b, o);
+  TransientCliOptions ob = o;
+  ob.file = o.compare;
+  const std::string ja = dump_json(to_json(a, o, opts)) + "\n", jb = dump_json(to_json(b, ob, opts)) + "\n";
+  nlohmann::json both = {{"systems", {to_json(a, o, opts), to_json(b, ob, opts)}}};
+  write_outputs({{o.json_out, o.json_out.empty() ? "" : dump_json(both) + "\n"},
+                 {o.csv_out, o.csv_out.empty() ? "" : to_csv(a, b, o)}});
+  if (!o.plot_dir.empty()) {
+    plot((std::filesystem::path(o.plot_dir) / stem(o.file)).string(), ja);
+    plot((std::filesystem::path(o.plot_dir) / stem(o.compare)).string(), jb);
+  }
+  std::fflush(stdout);
+  if (!a.complete) throw InputError(o.file + ": transient: " + a.failure);
+  if (!b.complete) throw InputError(o.compare + ": transient: " + b.failure);
+  return 0;
+}
+
 int run(const TransientCliOptions& o) {
   const bool system = file_kind(o.file) != FileKind::Netlist;  // a system or a vehicle
   TransientOptions opts;
@@ -120,6 +224,7 @@ int run(const TransientCliOptions& o) {
   if (!o.list_outputs && o.t_end == 0)
     throw InputError::for_field("t_end", "the end time is required (--t-end T, in s)");
   if (!o.list_outputs) check_transient_options(opts);
+  if (!o.compare.empty()) return run_compare(o, inputs, opts, table);
   TransientResult r;
   if (system) {
     const System sys = at_operating_point(load_system(o.file, o.sets, o.segments), o.operating_point);
@@ -138,17 +243,7 @@ int run(const TransientCliOptions& o) {
   const std::string json_text = dump_json(to_json(r, o, opts)) + "\n";
   const std::string csv_text = o.csv_out.empty() ? "" : to_csv(r);
   write_outputs({{o.json_out, o.json_out.empty() ? "" : json_text}, {o.csv_out, csv_text}});
-  if (!o.plot_dir.empty()) {
-    // The figures from the JSON document (tools/plot_transient.py), after the
-    // other outputs: a plotting failure leaves them written and says so.
-    make_output_dir(o.plot_dir, "--plot");
-    write_outputs({{plot_data, json_text}});
-    const std::vector<std::string> args{python_interpreter(), tool_path("plot_transient.py"), plot_data,
-                                        o.plot_dir};
-    if (run_program(args, /*quiet=*/true) != 0)
-      throw InputError("--plot " + o.plot_dir + ": the plotting script failed (" + args[1] +
-                       "); is python3-matplotlib installed? (tools/setup.sh)");
-  }
+  if (!o.plot_dir.empty()) plot(o.plot_dir, json_text);
   // The samples up to a failure are written (JSON "complete": false), then the error.
   std::fflush(stdout);
   if (!r.complete) throw InputError(o.file + ": transient: " + r.failure);
@@ -167,6 +262,9 @@ void add_transient_command(CLI::App& app, CommandSet& commands) {
                   "A road event bump|pothole|ramp:height=H,length=L,start=S,track=left|right|both, "
                   "table:file=CSV; a lateral acceleration turn|step_steer|sine_dwell|fishhook:ay=A,... or "
                   "ay_table:file=CSV; or SOURCE=step|pulse|sine|table:... (repeatable)");
+  cmd->add_option("--compare", o->compare,
+                  "A second system run with the same inputs: peaks and RMS side by side (--json: both "
+                  "documents under \"systems\"; --csv: STEM:OUTPUT columns; --plot: DIR/STEM/ each)");
   cmd->add_option("--t-end", o->t_end, "End time [s]");
   cmd->add_option("--dt", o->dt, "Output interval [s] (default: t-end/1000)");
   cmd->add_option("--rtol", o->rtol, "Relative tolerance of the integration (default 1e-6)");

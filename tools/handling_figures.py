@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The figures of docs/handling.md: `hydronet handling` TUCS vs THIS (its own
 --plot, tools/plot_handling.py) and the step-steer and fishhook transients of
-both trucks (body roll and the LLTR of each axle, TUCS solid, THIS dashed),
+both trucks (body roll and the LLTR of each axle, TUCS solid, THIS dashed) and
+a left-track bump (body roll and the left struts' compression),
 written to docs/figures/handling/.
 Usage: tools/handling_figures.py [HYDRONET]   (default build/hydronet)
 Needs python3-matplotlib (tools/setup.sh)."""
@@ -23,6 +24,7 @@ OUT = os.path.join(ROOT, "docs", "figures", "handling")
 TRUCKS = [("TUCS", "netlists/systems/tri_axle_tucs.json", "-"), ("THIS", "netlists/systems/tri_axle_his.json", "--")]
 # Manoeuvres at 0.3 g: below the first wheel lift of both trucks.
 AY = 0.3 * 9.80665
+BUMP = "bump:height=50mm,length=0.5,track=left"
 MANOEUVRES = [("step_steer", f"step_steer:ay={AY:.6f}", 4.0), ("fishhook", f"fishhook:ay={AY:.6f}", 6.0)]
 
 
@@ -61,6 +63,30 @@ def main(argv):
             fig.tight_layout()
             fig.savefig(os.path.join(OUT, f"transient_{name}.png"), dpi=110)
             plt.close(fig)
+        # A bump under the left wheels at the systems' 72 km/h: body roll and the left struts.
+        fig, (ax_r, ax_s) = plt.subplots(2, 1, figsize=(8.0, 6.0), sharex=True)
+        for label, system, style in TRUCKS:
+            path = os.path.join(tmp, f"bump_{label}.json")
+            run([hydronet, "transient", system, "--input", BUMP, "--t-end", "3", "--dt", "0.002", "--quiet",
+                 "--outputs", "roll_angle,sws.fl,sws.ml,sws.rl", "--json", path])
+            with open(path) as fh:
+                d = json.load(fh)
+            t = np.asarray(d["time"])
+            ax_r.plot(t, np.degrees(d["outputs"]["roll_angle"]), style, color="C0", label=label)
+            for j, strut in enumerate(("fl", "ml", "rl")):
+                ax_s.plot(t, 1e3 * np.asarray(d["outputs"]["sws." + strut]), style, color=f"C{j}",
+                          label=f"{label}: sws.{strut}")
+        ax_r.set_ylabel("body roll [deg]")
+        ax_s.set_ylabel("strut compression [mm]")
+        ax_s.set_xlabel("t [s]")
+        for ax in (ax_r, ax_s):
+            ax.grid(True, alpha=0.3)
+            ax.legend(fontsize=7, ncol=2)
+        fig.suptitle("50 mm x 0.5 m bump under the left wheels at 72 km/h: TUCS (solid) vs THIS (dashed)",
+                     fontsize=9)
+        fig.tight_layout()
+        fig.savefig(os.path.join(OUT, "transient_bump.png"), dpi=110)
+        plt.close(fig)
     return 0
 
 

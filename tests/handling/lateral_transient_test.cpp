@@ -47,6 +47,7 @@ TEST_P(SteadyTurn, SettlesOnTheStaticSolve) {
   TransientOptions o;
   o.t_end = 12;
   o.dt_output = 0.05;
+  o.model = "linear";  // the static solve is the linear model's; the gas law's own limit is tested apart
   const TransientResult r = transient(sys, parse_transient_inputs({"turn:ay=3,ramp=2"}), o);
   ASSERT_TRUE(r.complete) << r.failure;
   const HandlingResult h = static_at(sys, ay);

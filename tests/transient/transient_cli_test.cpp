@@ -1,6 +1,9 @@
 // hydronet transient: outputs, the failure path (samples kept and marked),
 // and bad input (exit 2 naming the flag, the key and the rule).
+#include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -170,6 +173,42 @@ TEST(TransientCli, LawFailureEndsTheRunNamingTheComponent) {
   EXPECT_EQ(p[0].get<double>(), 1e6);
   EXPECT_LT(p.back().get<double>(), p[0].get<double>());  // it drains through the orifice
   EXPECT_GT(p.back().get<double>(), -1e6);
+}
+
+TEST(TransientCli, CompareRunsTheSameInputsOnBothSystems) {
+  // The conventional and the HIS truck in one step steer: the table puts each
+  // output's peaks side by side; each system's series equals its own run.
+  const std::string dir = test::fresh_dir("transient_cli_compare");
+  const std::string tucs = source_path("netlists/systems/tri_axle_tucs.json");
+  const std::vector<std::string> common{
+      "--input",   "step_steer:ay=2",           "--t-end", "2", "--dt", "0.02",
+      "--outputs", "roll_angle,lltr.front_axle"};
+  std::vector<std::string> both{"transient",        tucs,    "--compare",      his(), "--json",
+                                dir + "/both.json", "--csv", dir + "/both.csv"};
+  both.insert(both.end(), common.begin(), common.end());
+  const auto r = run_cli(both);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("peak tri_axle_tucs"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("roll_angle"), std::string::npos) << r.out;
+  std::vector<std::string> one{"transient", his(), "--json", dir + "/his.json", "--quiet"};
+  one.insert(one.end(), common.begin(), common.end());
+  ASSERT_EQ(run_cli(one).exit_code, 0);
+  const nlohmann::json j = nlohmann::json::parse(test::slurp(dir + "/both.json"));
+  const nlohmann::json h = nlohmann::json::parse(test::slurp(dir + "/his.json"));
+  ASSERT_EQ(j["systems"].size(), 2u);
+  EXPECT_EQ(j["systems"][1]["outputs"], h["outputs"]);
+  // The HIS rolls less than the conventional truck.
+  double peak_tucs = 0, peak_his = 0;
+  for (double v : j["systems"][0]["outputs"]["roll_angle"]) peak_tucs = std::max(peak_tucs, std::fabs(v));
+  for (double v : j["systems"][1]["outputs"]["roll_angle"]) peak_his = std::max(peak_his, std::fabs(v));
+  EXPECT_LT(peak_his, peak_tucs);
+  EXPECT_EQ(test::slurp(dir + "/both.csv").substr(0, 31), "t_s,tri_axle_tucs:roll_angle,tr");
+  // A netlist is not a system to compare.
+  const auto bad =
+      run_cli({"transient", tucs, "--compare", source_path("netlists/circuits/quarter_car_strut.json"),
+               "--input", "bump", "--t-end", "1"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--compare"), std::string::npos) << bad.err;
 }
 
 }  // namespace
