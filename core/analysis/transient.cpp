@@ -490,6 +490,14 @@ TransientResult integrate(const LinearDae& dae, const std::vector<OutputRow>& ou
     }
     N_VDestroy(ele);
     N_VDestroy(ewt);
+    // A singular iteration matrix (KLU found a zero pivot): the state of that
+    // column is not determined by the equations there, whatever the step.
+    const sun_klu_common* kc = SUNLinSol_KLUGetCommon(s.ls);
+    if (kc && kc->status == KLU_SINGULAR && kc->singular_col >= 0 && kc->singular_col < dae.n)
+      where = "; the iteration matrix is singular: nothing determines " +
+              dae.state_name[static_cast<std::size_t>(kc->singular_col)] +
+              " there (a square-law Orifice at zero flow has no slope: give it a laminar region, "
+              "transition_pressure_drop)";
     res.failure = "the integration failed at t = " + format_number(t) + " s (IDA flag " +
                   std::to_string(flag) + (run.last_error.empty() ? "" : ": " + run.last_error) + ")" +
                   (run.law_failure.empty() ? where : "; " + run.law_failure);

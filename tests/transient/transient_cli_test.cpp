@@ -211,5 +211,24 @@ TEST(TransientCli, CompareRunsTheSameInputsOnBothSystems) {
   EXPECT_NE(bad.err.find("--compare"), std::string::npos) << bad.err;
 }
 
+TEST(TransientCli, SingularStartNamesTheUndeterminedState) {
+  // A pressure step across a pure square-law orifice: at zero flow dp/dq = 0,
+  // so the consistent start after the step has a singular iteration matrix.
+  const std::string net = test::write_temp("square_orifice.json", R"({
+    "fluid": {"density": 900, "kinematic_viscosity": 3.2e-5, "bulk_modulus": 1e9},
+    "components": [
+      {"name": "src", "type": "PressureSource", "ports": {"a": "tank", "b": "n"}, "params": {"pressure": 1e6}},
+      {"name": "o", "type": "Orifice", "ports": {"a": "n", "b": "tank"}, "params": {"area": 1e-6, "operating_flow": 0}}]})");
+  const std::string dir = test::fresh_dir("transient_cli_singular");
+  const auto r =
+      run_cli({"transient", net, "--input", "src=step:t0=0.01", "--t-end", "0.1", "--json", dir + "/t.json"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("the integration failed at t = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the iteration matrix is singular"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("transition_pressure_drop"), std::string::npos) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(test::slurp(dir + "/t.json"));
+  EXPECT_FALSE(j["complete"].get<bool>());
+}
+
 }  // namespace
 }  // namespace hydronet
