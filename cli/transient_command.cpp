@@ -188,13 +188,13 @@ int run_compare(const TransientCliOptions& o, const TransientInputs& inputs, con
   if (table) print_comparison(a, b, o);
   TransientCliOptions ob = o;
   ob.file = o.compare;
-  const std::string ja = dump_json(to_json(a, o, opts)) + "\n", jb = dump_json(to_json(b, ob, opts)) + "\n";
-  nlohmann::json both = {{"systems", {to_json(a, o, opts), to_json(b, ob, opts)}}};
-  write_outputs({{o.json_out, o.json_out.empty() ? "" : dump_json(both) + "\n"},
+  // Each document once: both go under "systems", and each is its own plot's data.
+  const nlohmann::json da = to_json(a, o, opts), db = to_json(b, ob, opts);
+  write_outputs({{o.json_out, o.json_out.empty() ? "" : dump_json({{"systems", {da, db}}}) + "\n"},
                  {o.csv_out, o.csv_out.empty() ? "" : to_csv(a, b, o)}});
   if (!o.plot_dir.empty()) {
-    plot((std::filesystem::path(o.plot_dir) / stem(o.file)).string(), ja);
-    plot((std::filesystem::path(o.plot_dir) / stem(o.compare)).string(), jb);
+    plot((std::filesystem::path(o.plot_dir) / stem(o.file)).string(), dump_json(da) + "\n");
+    plot((std::filesystem::path(o.plot_dir) / stem(o.compare)).string(), dump_json(db) + "\n");
   }
   std::fflush(stdout);
   if (!a.complete) throw InputError(o.file + ": transient: " + a.failure);

@@ -274,9 +274,10 @@ Equilibrium static_equilibrium(const System& system, const Registry& registry,
   // Report.
   const VehicleModel& vm = m.vehicle;
   for (int j = 0; j < nd; ++j) eq.dofs.push_back({vm.dofs[static_cast<std::size_t>(j)], x[j]});
-  std::map<int, std::string> node_of_strut;
-  for (const auto& a : m.attachments) node_of_strut[a.strut] = a.node;
+  // Compressions of the attached struts, then each strut's circuit force f = preload + K_H delta.
   std::vector<double> delta_att(m.attachments.size());
+  for (std::size_t a = 0; a < m.attachments.size(); ++a)
+    delta_att[a] = vm.struts[static_cast<std::size_t>(m.attachments[a].strut)].g.dot(x);
   for (std::size_t s = 0; s < vm.struts.size(); ++s) {
     Equilibrium::Strut st;
     st.name = vm.struts[s].name;
@@ -284,19 +285,13 @@ Equilibrium static_equilibrium(const System& system, const Registry& registry,
     for (std::size_t a = 0; a < m.attachments.size(); ++a)
       if (m.attachments[a].strut == static_cast<int>(s)) {
         st.node = m.attachments[a].node;
-        delta_att[a] = st.compression;
         st.preload = preload[a];
+        st.force = preload[a];
+        for (std::size_t b = 0; b < m.attachments.size(); ++b)
+          st.force += kh(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) * delta_att[b];
       }
     eq.struts.push_back(st);
   }
-  for (std::size_t s = 0; s < vm.struts.size(); ++s)
-    for (std::size_t a = 0; a < m.attachments.size(); ++a)
-      if (m.attachments[a].strut == static_cast<int>(s)) {
-        double f = preload[a];
-        for (std::size_t b = 0; b < m.attachments.size(); ++b)
-          f += kh(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) * delta_att[b];
-        eq.struts[s].force = f;
-      }
   for (const VehicleTyre& t : vm.tyres) eq.tyres.push_back({t.name, -t.stiffness * t.g.dot(x)});
   if (m.network) {
     const Network& net = *m.network;
