@@ -166,17 +166,17 @@ class CheckedDomBuilder {
   bool start_object(std::size_t n) { return open(false) && dom_.start_object(n); }
   bool start_array(std::size_t n) { return open(true) && dom_.start_array(n); }
   bool end_object() {
-    frames_.pop_back();
+    --depth_;
     return dom_.end_object();
   }
   bool end_array() {
-    frames_.pop_back();
+    --depth_;
     return dom_.end_array();
   }
   bool key(string_t& k) {
-    Frame& f = frames_.back();
+    Frame& f = frames_[depth_ - 1];
     f.key = k;
-    if (!f.keys.insert(k).second) duplicates_.push_back(pointer());
+    if (f.is_duplicate(k)) duplicates_.push_back(pointer());
     return dom_.key(k);
   }
   bool parse_error(std::size_t pos, const std::string& token, const nlohmann::detail::exception& e) {
@@ -197,10 +197,11 @@ class CheckedDomBuilder {
   // The JSON Pointer of the current position ("/components/3/params/length").
   std::string pointer() const {
     std::string p;
-    for (const auto& f : frames_) {
+    for (std::size_t d = 0; d < depth_; ++d) {
+      const Frame& f = frames_[d];
       if (f.is_array) {
         if (f.index >= 0) p += "/" + std::to_string(f.index);
-      } else if (!f.key.empty() || !f.keys.empty()) {
+      } else if (!f.key.empty() || f.count > 0) {
         p += "/" + json_pointer_escape(f.key);
       }
     }
@@ -208,20 +209,51 @@ class CheckedDomBuilder {
   }
 
  private:
+  // One open array or object. Frames are kept when closed and reused, with
+  // their strings' capacity, so a document of many small objects allocates
+  // little per object. An object's keys are compared in a list up to
+  // kListedKeys (no allocation for the short keys of a component), then in a
+  // tree: linear in the document, with no hash to flood.
+  static constexpr std::size_t kListedKeys = 16;
   struct Frame {
     bool is_array = false;
     long index = -1;
     std::string key;
-    std::set<std::string> keys;
+    std::size_t count = 0;          // keys seen in this object
+    std::vector<std::string> list;  // the first kListedKeys of them (capacity reused)
+    std::set<std::string> tree;     // all of them, once there are more
+    void reset(bool array) {
+      is_array = array;
+      index = -1;
+      key.clear();
+      count = 0;
+      tree.clear();
+    }
+    bool is_duplicate(const std::string& k) {
+      if (count < kListedKeys) {
+        for (std::size_t i = 0; i < count; ++i)
+          if (list[i] == k) return true;
+        if (count == list.size())
+          list.push_back(k);
+        else
+          list[count] = k;
+        if (++count == kListedKeys) tree.insert(list.begin(), list.end());
+        return false;
+      }
+      if (!tree.insert(k).second) return true;
+      ++count;
+      return false;
+    }
   };
   bool element() {
-    if (!frames_.empty() && frames_.back().is_array) ++frames_.back().index;
+    if (depth_ > 0 && frames_[depth_ - 1].is_array) ++frames_[depth_ - 1].index;
     return true;
   }
   bool open(bool is_array) {
     element();
-    frames_.push_back({is_array, -1, {}, {}});
-    if (frames_.size() > kMaxNesting) {
+    if (depth_ == frames_.size()) frames_.emplace_back();
+    frames_[depth_++].reset(is_array);
+    if (depth_ > kMaxNesting) {
       too_deep_ = true;
       return false;
     }
@@ -231,7 +263,8 @@ class CheckedDomBuilder {
   // nlohmann-json's DOM builder (sets parents for JSON_DIAGNOSTICS); its
   // error path is never used: parse_error above stops the parse first.
   nlohmann::detail::json_sax_dom_parser<json> dom_;
-  std::vector<Frame> frames_;
+  std::vector<Frame> frames_;  // frames_[0, depth_) are open
+  std::size_t depth_ = 0;
   std::vector<std::string> duplicates_;
   bool too_deep_ = false;
   int error_id_ = 0;

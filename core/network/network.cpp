@@ -29,9 +29,10 @@ std::vector<std::string> Network::node_names() const {
 }
 
 void Network::assemble(cplx s, cplx* values) const {
-  std::fill(values, values + pattern_.nnz(), cplx(0.0));
+  const std::size_t nnz = lumped_g_.size();
+  for (std::size_t k = 0; k < nnz; ++k) values[k] = lumped_g_[k] + s * lumped_c_[k];
   Stamp st(values, slot_to_value_.data());
-  for (const auto& c : components_) c->stamp(s, st);
+  for (const Component* c : dynamic_) c->stamp(s, st);
 }
 
 void Network::assemble_sources(cplx* rhs) const {
@@ -214,6 +215,13 @@ Network NetworkBuilder::finish(const std::string& file) {
     auto last = pat.row_idx.begin() + pat.col_ptr[c + 1];
     net.slot_to_value_[k] = static_cast<int>(std::lower_bound(first, last, r) - pat.row_idx.begin());
   }
+
+  // 5. The lumped part of Y(s) = G + sC, summed once for every frequency.
+  net.lumped_g_.assign(static_cast<std::size_t>(pat.nnz()), 0.0);
+  net.lumped_c_.assign(static_cast<std::size_t>(pat.nnz()), 0.0);
+  GCStamp gc(net.lumped_g_.data(), net.lumped_c_.data(), net.slot_to_value_.data());
+  for (const auto& c : net.components_)
+    if (!c->stamp_gc(gc)) net.dynamic_.push_back(c.get());
   return net;
 }
 

@@ -50,7 +50,10 @@ class Network {
   int node_index(const std::string& node) const;
   std::vector<std::string> node_names() const;  // named nodes, in index order (no tank)
 
-  // values[k] = Y(s) at pattern position k (size nnz). Zeroes first.
+  // values[k] = Y(s) at pattern position k (size nnz); overwrites them. The
+  // lumped components' G + sC is summed once at build, so a frequency costs
+  // one pass over the pattern plus the stamps of the components whose Y(s)
+  // is not G + sC (distributed lines, condensed lumped pipes).
   void assemble(cplx s, cplx* values) const;
   // rhs (size n) = independent-source excitation. Zeroes first.
   void assemble_sources(cplx* rhs) const;
@@ -64,6 +67,8 @@ class Network {
   // A real stamp into pattern-sized g and c (one component's stamp_gc or
   // law_jacobian); does not zero them.
   GCStamp real_stamp(double* g, double* c) const { return GCStamp(g, c, slot_to_value_.data()); }
+  // A complex stamp into pattern-sized values (one component's stamp(s)); does not zero them.
+  Stamp complex_stamp(cplx* values) const { return Stamp(values, slot_to_value_.data()); }
 
  private:
   friend class NetworkBuilder;
@@ -75,6 +80,8 @@ class Network {
   SparsePattern pattern_;
   std::vector<int> slot_to_value_;                    // reserved slot -> position in pattern values
   std::vector<std::pair<int, int>> component_slots_;  // component -> [first, last) of its slots
+  std::vector<double> lumped_g_, lumped_c_;           // sum of every lumped component's stamp_gc (size nnz)
+  std::vector<const Component*> dynamic_;             // components whose stamp depends on s otherwise
 };
 
 // Assembles a Network. Nodes are named by the ports that meet there; "tank" is

@@ -123,6 +123,36 @@ TEST(Network, AssembleEqualsGPlusSCForALumpedNetwork) {
   }
 }
 
+// Oracle: the definition. assemble() sums the lumped G + sC once at build and
+// stamps the rest per frequency; the sum of every component's own stamp(s)
+// is the same matrix (to the rounding of a different order of the sum).
+TEST(Network, AssembleIsTheSumOfEveryComponentsStamp) {
+  const std::string text = R"({"components": [
+    {"name": "v1", "type": "Valve", "ports": {"a": "a", "b": "b"}, "params": {"loss_coefficient": 2e9}},
+    {"name": "pd", "type": "Pipe", "ports": {"a": "b", "b": "c"}, "params": {"length": 3, "diameter": 0.012}},
+    {"name": "l1", "type": "Inertance", "ports": {"a": "c", "b": "d"}, "params": {"inertance": 1e7}},
+    {"name": "pl", "type": "Pipe", "ports": {"a": "d", "b": "tank"},
+     "params": {"length": 1, "diameter": 0.01, "model": "lumped", "segments": 4}},
+    {"name": "vol", "type": "Volume", "ports": {"a": "a"}, "params": {"volume": 1e-3}}]})";
+  for (const bool condensed : {false, true}) {
+    BuildOptions options;
+    options.condense_lumped_lines = condensed;  // the lumped pipe's sections, or their two-port
+    const Network net = build_text(text, {}, options);
+    for (double f : {0.1, 10.0, 1000.0}) {
+      const cplx s = test::s_at(f);
+      std::vector<cplx> sum(static_cast<std::size_t>(net.pattern().nnz()), cplx(0.0));
+      for (const auto& c : net.components()) {
+        std::vector<cplx> one(sum.size(), cplx(0.0));
+        Stamp st = net.complex_stamp(one.data());
+        c->stamp(s, st);
+        for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += one[k];
+      }
+      const Eigen::MatrixXcd y = assembled(net, s), y_sum = dense(net, sum);
+      EXPECT_LT((y - y_sum).norm(), 1e-15 * y.norm()) << f << (condensed ? " condensed" : "");
+    }
+  }
+}
+
 TEST(Network, SourcesAssembleIntoTheRightHandSide) {
   const Network passive = build_text(kLadder);
   EXPECT_FALSE(passive.has_sources());

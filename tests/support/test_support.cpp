@@ -20,13 +20,14 @@ std::string source_path(const std::string& relative) {
   return std::string(HYDRONET_SOURCE_DIR) + "/" + relative;
 }
 
-Network build_text(const std::string& json_text, const std::vector<std::string>& sets) {
+Network build_text(const std::string& json_text, const std::vector<std::string>& sets,
+                   const BuildOptions& options) {
   nlohmann::json doc = nlohmann::json::parse(json_text);
   if (!doc.contains("fluid"))
     doc["fluid"] = {{"density", 870.0}, {"kinematic_viscosity", 3.2e-5}, {"bulk_modulus", 1.1e9}};
   Netlist nl = Netlist::parse(doc.dump(), "test.json");
   for (const auto& s : sets) nl.set_from_string(s);
-  return nl.build(default_registry());
+  return nl.build(default_registry(), options);
 }
 
 namespace {

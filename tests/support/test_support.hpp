@@ -18,7 +18,8 @@ std::string source_path(const std::string& relative);
 
 // Builds a network from netlist JSON text (default registry). The text may omit
 // "fluid": a standard oil (rho 870, nu 3.2e-5, beta 1.1e9) is added.
-Network build_text(const std::string& json_text, const std::vector<std::string>& sets = {});
+Network build_text(const std::string& json_text, const std::vector<std::string>& sets = {},
+                   const BuildOptions& options = {});
 
 #ifdef HYDRONET_CLI
 // Only in the CLI test executable (tests/CMakeLists.txt): a library test that
