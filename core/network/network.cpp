@@ -46,15 +46,14 @@ bool Network::has_sources() const {
 }
 
 bool Network::assemble_gc(double* g, double* c, std::string* culprit) const {
-  std::fill(g, g + pattern_.nnz(), 0.0);
-  std::fill(c, c + pattern_.nnz(), 0.0);
-  GCStamp st(g, c, slot_to_value_.data());
-  for (const auto& comp : components_) {
-    if (!comp->stamp_gc(st)) {
-      if (culprit) *culprit = comp->label();
-      return false;
-    }
+  // The sums were formed at build (finish, step 5); dynamic_ lists, in order,
+  // the components without a G + sC form.
+  if (!dynamic_.empty()) {
+    if (culprit) *culprit = dynamic_.front()->label();
+    return false;
   }
+  std::copy(lumped_g_.begin(), lumped_g_.end(), g);
+  std::copy(lumped_c_.begin(), lumped_c_.end(), c);
   return true;
 }
 
