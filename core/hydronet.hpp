@@ -29,6 +29,7 @@
 #include <hydronet/network/network.hpp>
 #include <hydronet/network/reference_docs.hpp>
 #include <hydronet/network/registry.hpp>
+#include <hydronet/network/series_parallel.hpp>
 #include <hydronet/network/strut_stiffness.hpp>
 
 #include <hydronet/vehicle/coupled_response.hpp>

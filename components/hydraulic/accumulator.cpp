@@ -96,6 +96,11 @@ class Accumulator final : public LumpedComponent {
     return true;
   }
   Topology topology() const override { return {true, true}; }
+  bool two_terminal_elements(std::vector<TwoTerminalElement>& out) const override {
+    out.push_back({e_.unknown(gas_), kGround, false, 0.0, c_});
+    if (has_neck()) out.push_back({e_.unknown(kA), e_.unknown(kG), true, r_, l_});
+    return true;
+  }
   std::optional<GasCharge> gas_charge() const override { return charge_; }
   bool has_law() const override { return true; }
   // Row gas: C(P_W + u_gas) u_gas'; the neck as in the linear stamp.

@@ -29,6 +29,8 @@ class FlowSource final : public LumpedComponent {
   }
   bool is_source() const override { return true; }
   Topology topology() const override { return {false, false}; }
+  // Zeroed: an open circuit, no element.
+  bool two_terminal_elements(std::vector<TwoTerminalElement>&) const override { return true; }
 
  private:
   cplx q_;

@@ -73,6 +73,10 @@ class Orifice final : public LumpedComponent {
     stamp_series_branch(out, e_, r_, 0.0);
     return true;
   }
+  bool two_terminal_elements(std::vector<TwoTerminalElement>& out) const override {
+    out.push_back({e_.unknown(kA), e_.unknown(kB), true, r_, 0.0});
+    return true;
+  }
   bool has_law() const override { return true; }
   // Rows a, b: +q, -q; row q: p_a - p_b - (h(q0 + q) - h(q0)) (deviations).
   bool law_residual(const LawState& s, LawResidual& out, std::string* failure) const override {

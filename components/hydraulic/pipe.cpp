@@ -110,6 +110,16 @@ class LumpedPipe final : public LumpedComponent {
     }
     return true;
   }
+  // Each section: C/2N at both of its nodes, (R + sL)/N between them.
+  bool two_terminal_elements(std::vector<TwoTerminalElement>& out) const override {
+    const double rs = r_ / n_, ls = l_ / n_, cs = c_ / (2.0 * n_);
+    for (const LocalEntries<3>& e : seg_) {
+      out.push_back({e.unknown(kI), kGround, false, 0.0, cs});
+      out.push_back({e.unknown(kJ), kGround, false, 0.0, cs});
+      out.push_back({e.unknown(kI), e.unknown(kJ), true, rs, ls});
+    }
+    return true;
+  }
   Topology topology() const override { return {true, true}; }
 
  private:

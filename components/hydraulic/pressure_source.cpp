@@ -33,6 +33,10 @@ class PressureSource final : public LumpedComponent {
   void stamp_source(SourceStamp& out) const override { out.add(q_, p_); }
   bool is_source() const override { return true; }
   Topology topology() const override { return {true, false}; }
+  bool two_terminal_elements(std::vector<TwoTerminalElement>& out) const override {
+    out.push_back({e_.unknown(kA), e_.unknown(kB), true, 0.0, 0.0});  // zeroed: a short
+    return true;
+  }
 
  private:
   enum : std::size_t { kA, kB, kQ };  // local unknowns: ports a, b, then the flow q

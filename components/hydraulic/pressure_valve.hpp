@@ -52,6 +52,10 @@ class PressureValve final : public LumpedComponent {
     stamp_rows(out, g0_);
     return true;
   }
+  bool two_terminal_elements(std::vector<TwoTerminalElement>& out) const override {
+    out.push_back({e_.unknown(kA), e_.unknown(kB), false, g0_, 0.0});
+    return true;
+  }
   bool has_law() const override { return true; }
   bool law_residual(const LawState& s, LawResidual& out, std::string* failure) const override {
     (void)failure;

@@ -37,6 +37,10 @@ class SeriesBranch : public LumpedComponent {
     stamp_series_branch(out, e_, r_, l_);
     return true;
   }
+  bool two_terminal_elements(std::vector<TwoTerminalElement>& out) const override {
+    out.push_back({e_.unknown(kA), e_.unknown(kB), true, r_, l_});
+    return true;
+  }
 
  private:
   enum : std::size_t { kA, kB, kQ };  // local unknowns: ports a, b, then the flow q

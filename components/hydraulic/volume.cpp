@@ -22,6 +22,10 @@ class Volume final : public LumpedComponent {
     return true;
   }
   Topology topology() const override { return {true, c_ > 0.0}; }
+  bool two_terminal_elements(std::vector<TwoTerminalElement>& out) const override {
+    out.push_back({e_.unknown(0), kGround, false, 0.0, c_});
+    return true;
+  }
 
  private:
   double c_;  // V / beta [m^3 Pa^-1]

@@ -72,23 +72,41 @@ std::vector<int> resolve_hydraulic_nodes(const Network& network, const std::vect
 }
 
 PortImpedance::PortImpedance(const Network& network, const std::vector<std::string>& ports, SolverKind kind)
-    : ac_(network, kind),
-      ports_(resolve_hydraulic_nodes(network, ports)),
-      rhs_(static_cast<std::size_t>(network.size()) * ports_.size()) {}
+    : network_(network), kind_(kind), ports_(resolve_hydraulic_nodes(network, ports)) {
+  if (kind_ == SolverKind::Auto && ports_.size() == 1)
+    reduction_ = SeriesParallelImpedance::plan(network, ports_.front());
+  if (!reduction_) solver();
+}
+
+AcSolver& PortImpedance::solver() {
+  if (!ac_) {
+    ac_ = std::make_unique<AcSolver>(network_, kind_);
+    rhs_.assign(static_cast<std::size_t>(network_.size()) * ports_.size(), cplx(0.0));
+  }
+  return *ac_;
+}
 
 void PortImpedance::compute(cplx s, Eigen::MatrixXcd& z) {
   const int np = num_ports();
-  const int n = ac_.size();
   if (z.rows() != np || z.cols() != np) z.resize(np, np);
-  ac_.factor(s);
+  if (reduction_) {
+    const cplx zr = reduction_->evaluate(s);
+    if (std::isfinite(zr.real()) && std::isfinite(zr.imag())) {
+      z(0, 0) = zr;
+      return;
+    }
+  }
+  AcSolver& ac = solver();
+  const int n = ac.size();
+  ac.factor(s);
   std::fill(rhs_.begin(), rhs_.end(), cplx(0.0));
   for (int j = 0; j < np; ++j) rhs_[static_cast<std::size_t>(j) * n + ports_[j]] = 1.0;
-  ac_.solve(rhs_.data(), np);
+  ac.solve(rhs_.data(), np);
   for (int j = 0; j < np; ++j)
     for (int i = 0; i < np; ++i) z(i, j) = rhs_[static_cast<std::size_t>(j) * n + ports_[i]];
   require_finite(z.data(), static_cast<std::size_t>(z.size()), std::abs(s) / (2.0 * M_PI),
                  [&](std::size_t k) {
-                   const auto& u = ac_.network().unknowns();
+                   const auto& u = network_.unknowns();
                    return "impedance Z(" + u[ports_[k % np]].name + ", " + u[ports_[k / np]].name + ")";
                  });
 }

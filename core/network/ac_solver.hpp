@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@
 
 #include <hydronet/network/linear_solver.hpp>
 #include <hydronet/network/network.hpp>
+#include <hydronet/network/series_parallel.hpp>
 
 namespace hydronet {
 
@@ -98,6 +100,10 @@ class TransferRatio {
 std::vector<int> resolve_hydraulic_nodes(const Network& network, const std::vector<std::string>& names,
                                          const std::string& field = "ports");
 
+// With SolverKind::Auto and one port, a network of two-terminal elements is
+// reduced series-parallel (network/series_parallel.hpp) instead of solved;
+// the sparse solve is the fallback (built at the first frequency the reduction
+// cannot give, which then allocates once) and what every other case uses.
 class PortImpedance {
  public:
   PortImpedance(const Network& network, const std::vector<std::string>& ports,
@@ -105,11 +111,17 @@ class PortImpedance {
   int num_ports() const { return static_cast<int>(ports_.size()); }
   // Z is resized once to num_ports x num_ports; afterwards no allocation.
   void compute(cplx s, Eigen::MatrixXcd& z);
-  AcSolver& solver() { return ac_; }
+  // The sparse solver (built on first use).
+  AcSolver& solver();
+  // Whether Z comes from the series-parallel reduction.
+  bool reduced() const { return reduction_.has_value(); }
 
  private:
-  AcSolver ac_;
+  const Network& network_;
+  SolverKind kind_;
   std::vector<int> ports_;
+  std::optional<SeriesParallelImpedance> reduction_;
+  std::unique_ptr<AcSolver> ac_;
   std::vector<cplx> rhs_;
 };
 

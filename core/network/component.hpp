@@ -195,6 +195,19 @@ struct GasCharge {
   bool polytropic_law = false;
 };
 
+// One two-terminal element of a component's Y(s), between the network
+// unknowns a and b (pressures; kGround for the reference), with the flow q from
+// a to b. `series`: p_a - p_b = (constant + s per_s) q, an impedance [Pa s m^-3]
+// (a valve R, an inertance s L). Otherwise q = (constant + s per_s)(p_a - p_b),
+// an admittance [m^3 s^-1 Pa^-1] (a volume's s V/beta, a linearised valve's
+// conductance). A zero impedance is an ideal connection, a zero admittance no
+// connection. Used by the series-parallel reduction (network/series_parallel.hpp).
+struct TwoTerminalElement {
+  int a = kGround, b = kGround;
+  bool series = true;
+  double constant = 0.0, per_s = 0.0;
+};
+
 class Component {
  public:
   Component(std::string type, std::string name) : type_(std::move(type)), name_(std::move(name)) {}
@@ -230,6 +243,15 @@ class Component {
   }
   // Gas-charged accumulators give their charge; every other component none.
   virtual std::optional<GasCharge> gas_charge() const { return std::nullopt; }
+  // When the component's Y(s), with its independent sources zeroed (a flow
+  // source open, a pressure source shorted), is exactly a set of two-terminal
+  // elements: appends them (in terms of network unknowns, valid after setup)
+  // and returns true. The default, false, is for everything else (distributed
+  // lines, transducers): their networks keep the sparse solve.
+  virtual bool two_terminal_elements(std::vector<TwoTerminalElement>& out) const {
+    (void)out;
+    return false;
+  }
 
   // Nonlinear components (issue 16): the time-domain law F(u_op + u, u') of
   // their rows, whose derivatives at the operating point are their own

@@ -94,6 +94,29 @@ TEST(NoAllocation, ImpedanceSweepAllocatesNothingPerFrequency) {
     if (kind == SolverKind::Klu) klu_full_factorizations = pz.solver().full_factorizations();
   }
 
+  // The series-parallel reduction of a one-port of lumped elements.
+  const Network lumped = test::build_text(R"({"components": [
+    {"name": "v1", "type": "Valve", "ports": {"a": "p1", "b": "n1"}, "params": {"loss_coefficient": 1e9}},
+    {"name": "l1", "type": "Inertance", "ports": {"a": "n1", "b": "n2"}, "params": {"inertance": 1e7}},
+    {"name": "pl", "type": "Pipe", "ports": {"a": "n2", "b": "n3"}, "params": {"length": 2, "diameter": 0.016, "model": "lumped", "segments": 8}},
+    {"name": "vol", "type": "Volume", "ports": {"a": "p1"}, "params": {"volume": 3e-4}},
+    {"name": "acc", "type": "Accumulator", "ports": {"a": "n3"}, "params": {"precharge_pressure": 2e6, "precharge_volume": 3e-3, "working_pressure": 3.5e6, "neck_loss_coefficient": 1e8}}
+  ]})");
+  {
+    PortImpedance pz(lumped, {"p1"});
+    ASSERT_TRUE(pz.reduced());
+    Eigen::MatrixXcd z;
+    pz.compute(cplx(0.0, 2.0 * M_PI * 0.5), z);
+    g_allocations = 0;
+    g_counting = true;
+    for (int k = 0; k < 200; ++k) {
+      pz.compute(cplx(0.0, 2.0 * M_PI * 0.5 * std::pow(10.0, 3.0 * k / 199.0)), z);
+      checksum += std::abs(z(0, 0));
+    }
+    g_counting = false;
+    in_loop += g_allocations.load();
+  }
+
   // The counters see both kinds of allocation (so the zero above can fail):
   // a fresh solver allocates its KLU symbolic analysis and its vectors.
   g_allocations = 0;

@@ -1,0 +1,59 @@
+// Port impedance by series-parallel reduction: for a network whose every
+// component is a set of two-terminal elements (Component::two_terminal_elements:
+// valves, orifices, inertances, volumes, accumulators, lumped pipe sections,
+// linearised pressure valves, zeroed sources), seen from one node against the
+// reference.
+//
+// The order of reduction comes from the topology, once: an unobserved node
+// joining two elements merges them in series (impedances add), two elements
+// between the same nodes merge in parallel (admittances add), an element to a
+// dead end is dropped (it carries no flow). Per frequency it evaluates the
+// elements and runs the recorded sums. Only sums of passive impedances or
+// admittances are formed, never the nodal form's difference y - y^2/(y + sC),
+// so it is as exact as the LU of the branch form: for the explicit ladder it is
+// the continued fraction Z_k = z_k + 1/(y_k + 1/Z_(k+1)), a few flops a section
+// against the band LU's ~40 per unknown (docs/performance.md). A network that
+// does not reduce (a bridge, a cylinder, a distributed line) has no plan and
+// keeps the sparse solve.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <hydronet/network/network.hpp>
+
+namespace hydronet {
+
+class SeriesParallelImpedance {
+ public:
+  // The reduction seen from network unknown `port` (a hydraulic node), or
+  // nullopt when a component is not made of two-terminal elements, the elements
+  // do not reduce to one between `port` and the reference, or an ideal
+  // connection joins `port` to the reference.
+  static std::optional<SeriesParallelImpedance> plan(const Network& network, int port);
+
+  // Z(port, port) at s [Pa s m^-3], p = Z q with q injected into the network.
+  // Not finite when a sum vanished (a resonance of lossless elements): the
+  // caller then solves the sparse system, which names the cause. No allocation.
+  cplx evaluate(cplx s);
+
+  std::size_t elements() const { return constant_.size(); }
+  std::size_t operations() const { return ops_.size(); }
+
+ private:
+  SeriesParallelImpedance() = default;
+  // values[dst] <- f(values[dst]) + f(values[src]), f the reciprocal where the
+  // flag says the operand is held in the other form (impedance vs admittance).
+  struct Op {
+    std::int32_t dst, src;
+    bool invert_dst, invert_src;
+  };
+  std::vector<double> constant_, per_s_;  // element k's value constant + s per_s
+  std::vector<Op> ops_;
+  int result_ = 0;                  // the value slot holding the port's element at the end
+  bool result_admittance_ = false;  // it is held as an admittance
+  std::vector<cplx> values_;        // workspace, one per element
+};
+
+}  // namespace hydronet
