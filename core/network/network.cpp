@@ -119,30 +119,35 @@ Network NetworkBuilder::finish(const std::string& file) {
   Network net;
   Diagnostics diags;
 
-  // 1. Nodes, in order of first appearance; a node keeps one domain.
-  std::map<std::string, std::string> first_user;  // node -> "Type 'name'.port" for messages
-  for (const auto& p : pending_) {
+  // 1. Nodes, in order of first appearance; a node keeps one domain. Each
+  // port's node is looked up once (port_index, kGround for the tank).
+  std::vector<std::vector<int>> port_index(pending_.size());
+  std::vector<std::size_t> first_user;  // node -> the pending component that used it first (messages)
+  for (std::size_t c = 0; c < pending_.size(); ++c) {
+    const Pending& p = pending_[c];
+    std::vector<int>& idx = port_index[c];
+    idx.reserve(p.port_nodes.size());
     for (std::size_t i = 0; i < p.port_nodes.size(); ++i) {
       const std::string& node = p.port_nodes[i];
       if (node == kTankNode) {
         if (p.port_domains[i] != Domain::Hydraulic)
           diags.error(file, "", p.component->label(),
                       "a mechanical port cannot connect to the hydraulic reference 'tank'");
+        idx.push_back(kGround);
         continue;
       }
-      auto it = net.node_index_.find(node);
-      if (it == net.node_index_.end()) {
-        const int idx = static_cast<int>(net.unknowns_.size());
-        net.node_index_[node] = idx;
+      const auto [it, fresh] = net.node_index_.try_emplace(node, static_cast<int>(net.unknowns_.size()));
+      if (fresh) {
         const bool mech = p.port_domains[i] == Domain::Mechanical;
         net.unknowns_.push_back(
             {node, mech ? UnknownKind::Displacement : UnknownKind::Pressure, p.port_domains[i], true});
-        first_user[node] = p.component->label();
+        first_user.push_back(c);
       } else if (net.unknowns_[it->second].domain != p.port_domains[i]) {
         diags.error(file, "", p.component->label(),
                     "node '" + node + "' joins a mechanical and a hydraulic port (first used by " +
-                        first_user[node] + ")");
+                        pending_[first_user[it->second]].component->label() + ")");
       }
+      idx.push_back(it->second);
     }
   }
   diags.throw_if_any();
@@ -151,13 +156,13 @@ Network NetworkBuilder::finish(const std::string& file) {
   const int n_nodes = static_cast<int>(net.unknowns_.size());
   DisjointSets sets(n_nodes + 1);
   const int ref = n_nodes;
-  for (const auto& p : pending_) {
-    const Topology t = p.component->topology();
-    std::vector<int> idx;
-    for (const auto& node : p.port_nodes) idx.push_back(node == kTankNode ? ref : net.node_index_[node]);
+  for (std::size_t c = 0; c < pending_.size(); ++c) {
+    const Topology t = pending_[c].component->topology();
+    const std::vector<int>& idx = port_index[c];
+    auto at = [&](std::size_t i) { return idx[i] == kGround ? ref : idx[i]; };
     if (t.joins_ports)
-      for (std::size_t i = 1; i < idx.size(); ++i) sets.unite(idx[0], idx[i]);
-    if (t.shunts_to_reference && !idx.empty()) sets.unite(idx[0], ref);
+      for (std::size_t i = 1; i < idx.size(); ++i) sets.unite(at(0), at(i));
+    if (t.shunts_to_reference && !idx.empty()) sets.unite(at(0), ref);
   }
   std::map<int, std::vector<std::string>> floating;
   for (int i = 0; i < n_nodes; ++i) {
@@ -176,15 +181,18 @@ Network NetworkBuilder::finish(const std::string& file) {
   // 3. Setup: internal unknowns and reserved entries.
   std::vector<std::pair<int, int>> entries;
   BuilderContext ctx(net.unknowns_, entries);
-  for (auto& p : pending_) {
-    std::vector<int> ports;
-    for (const auto& node : p.port_nodes) ports.push_back(net.node_index(node));
+  net.components_.reserve(pending_.size());
+  net.component_ports_.reserve(pending_.size());
+  net.component_slots_.reserve(pending_.size());
+  for (std::size_t c = 0; c < pending_.size(); ++c) {
+    Pending& p = pending_[c];
+    std::vector<int> ports = std::move(port_index[c]);
     ctx.bind(p.component.get(), &ports);
     const auto first_slot = static_cast<int>(entries.size());
     p.component->setup(ctx);
     net.component_slots_.emplace_back(first_slot, static_cast<int>(entries.size()));
     net.components_.push_back(std::move(p.component));
-    net.component_ports_.push_back(ports);
+    net.component_ports_.push_back(std::move(ports));
   }
   pending_.clear();
 
@@ -194,18 +202,25 @@ Network NetworkBuilder::finish(const std::string& file) {
     if (net.unknowns_[i].is_node && net.unknowns_[i].domain == Domain::Mechanical) entries.emplace_back(i, i);
 
   // 4. Fixed CSC pattern; map each reserved slot to its value position.
+  // The entries bucketed by column (a counting sort), then each column's rows
+  // sorted and made unique.
   const int n = static_cast<int>(net.unknowns_.size());
-  std::vector<std::vector<int>> rows_of_col(n);
-  for (const auto& e : entries) rows_of_col[e.second].push_back(e.first);
+  std::vector<int> start(static_cast<std::size_t>(n) + 1, 0), rows(entries.size());
+  for (const auto& e : entries) ++start[e.second + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (const auto& e : entries) rows[fill[e.second]++] = e.first;
+  }
   SparsePattern& pat = net.pattern_;
   pat.n = n;
   pat.col_ptr.assign(n + 1, 0);
+  pat.row_idx.reserve(entries.size());
   for (int c = 0; c < n; ++c) {
-    auto& rows = rows_of_col[c];
-    std::sort(rows.begin(), rows.end());
-    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
-    pat.col_ptr[c + 1] = pat.col_ptr[c] + static_cast<int>(rows.size());
-    pat.row_idx.insert(pat.row_idx.end(), rows.begin(), rows.end());
+    const auto first = rows.begin() + start[c], last = rows.begin() + start[c + 1];
+    std::sort(first, last);
+    pat.row_idx.insert(pat.row_idx.end(), first, std::unique(first, last));
+    pat.col_ptr[c + 1] = static_cast<int>(pat.row_idx.size());
   }
   net.slot_to_value_.resize(entries.size());
   for (std::size_t k = 0; k < entries.size(); ++k) {

@@ -8,10 +8,16 @@ namespace hydronet {
 
 namespace {
 
-// 1/z by Smith's method: no overflow or underflow of |z|^2; 0 gives NaN,
-// which evaluate() reports as not finite.
+// 1/z = conj(z)/|z|^2 where |z|^2 is well inside the double range (every
+// impedance and admittance of a hydraulic network), else by Smith's method
+// (no overflow or underflow of |z|^2). 0 gives NaN, which evaluate() reports
+// as not finite.
 inline cplx reciprocal(cplx z) {
-  const double a = z.real(), b = z.imag();
+  const double a = z.real(), b = z.imag(), d = a * a + b * b;
+  if (d > 1e-290 && d < 1e290) {
+    const double r = 1.0 / d;
+    return {a * r, -b * r};
+  }
   if (std::fabs(a) >= std::fabs(b)) {
     const double t = b / a, r = 1.0 / (a + b * t);
     return {r, -t * r};
