@@ -860,11 +860,13 @@ Network Netlist::build_network(const Registry& registry, const BuildOptions& opt
       d.error(kv.second.file, kv.second.pointer, "sub-circuit '" + kv.first + "'",
               "the name is a component type; rename the sub-circuit");
   Expansion expansion;
+  expansion.out.reserve(components_.size());  // more only with sub-circuit instances
   expand(components_, "", {}, &parameters_, expansion, d, registry);
   if (expansion.stopped) d.throw_if_any();  // the components are incomplete: build nothing
   const std::map<std::string, std::map<std::string, json>> overrides =
       resolve_overrides(overrides_, expansion, registry, file_, parameters_);
 
+  builder.reserve(expansion.out.size());
   for (const auto& entry : expansion.out) {
     const json& c = entry.c();
     const std::string& file = entry.file();

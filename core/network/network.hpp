@@ -92,6 +92,8 @@ class NetworkBuilder {
   // port_nodes[i] is the node of the component type's i-th port.
   void add(std::unique_ptr<Component> component, std::vector<std::string> port_nodes,
            std::vector<Domain> port_domains);
+  // Room for `components` adds (a large netlist is not copied while it grows).
+  void reserve(std::size_t components) { pending_.reserve(components); }
   // Returns the network, or throws InputError with all problems found.
   Network finish(const std::string& file = "");
 

@@ -106,9 +106,12 @@ std::optional<SeriesParallelImpedance> SeriesParallelImpedance::plan(const Netwo
 
   // combine(keep, gone, as_admittance): slot keep <- keep + gone, in the form
   // the merge adds in (impedances in series, admittances in parallel).
+  std::vector<char> summed(m, 0);  // the slot holds a sum, not its element's value
   auto combine = [&](int keep, int gone, bool as_admittance) {
-    sp.ops_.push_back({keep, gone, admittance[keep] != as_admittance, admittance[gone] != as_admittance});
+    sp.ops_.push_back({keep, gone, admittance[keep] != as_admittance, admittance[gone] != as_admittance,
+                       !summed[keep], !summed[gone]});
     admittance[keep] = as_admittance;
+    summed[keep] = 1;
     forward[gone] = keep;
   };
   std::vector<int> degree(static_cast<std::size_t>(n) + 1, 0);
@@ -183,21 +186,22 @@ std::optional<SeriesParallelImpedance> SeriesParallelImpedance::plan(const Netwo
   if (result < 0 || degree[root_port] != 1) return std::nullopt;
   sp.result_ = result;
   sp.result_admittance_ = admittance[result] != 0;
+  sp.result_leaf_ = !summed[result];
   sp.values_.assign(static_cast<std::size_t>(m), cplx(0.0));
   return sp;
 }
 
 cplx SeriesParallelImpedance::evaluate(cplx s) {
-  const std::size_t m = constant_.size();
-  for (std::size_t k = 0; k < m; ++k)
-    values_[k] = {constant_[k] + s.real() * per_s_[k], s.imag() * per_s_[k]};
+  const double sr = s.real(), si = s.imag();
+  auto element = [&](std::int32_t k) { return cplx(constant_[k] + sr * per_s_[k], si * per_s_[k]); };
   for (const Op& op : ops_) {
-    cplx a = values_[op.dst], b = values_[op.src];
+    cplx a = op.leaf_dst ? element(op.dst) : values_[op.dst];
+    cplx b = op.leaf_src ? element(op.src) : values_[op.src];
     if (op.invert_dst) a = reciprocal(a);
     if (op.invert_src) b = reciprocal(b);
     values_[op.dst] = a + b;
   }
-  const cplx v = values_[result_];
+  const cplx v = result_leaf_ ? element(result_) : values_[result_];
   return result_admittance_ ? reciprocal(v) : v;
 }
 

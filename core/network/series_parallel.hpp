@@ -45,14 +45,17 @@ class SeriesParallelImpedance {
   SeriesParallelImpedance() = default;
   // values[dst] <- f(values[dst]) + f(values[src]), f the reciprocal where the
   // flag says the operand is held in the other form (impedance vs admittance).
+  // An operand read for the first time is its element's own value, computed
+  // in place (leaf_dst, leaf_src) instead of in a pass of its own.
   struct Op {
     std::int32_t dst, src;
-    bool invert_dst, invert_src;
+    bool invert_dst, invert_src, leaf_dst, leaf_src;
   };
   std::vector<double> constant_, per_s_;  // element k's value constant + s per_s
   std::vector<Op> ops_;
   int result_ = 0;                  // the value slot holding the port's element at the end
   bool result_admittance_ = false;  // it is held as an admittance
+  bool result_leaf_ = false;        // it is an element no sum has touched
   std::vector<cplx> values_;        // workspace, one per element
 };
 
