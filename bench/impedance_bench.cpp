@@ -83,8 +83,9 @@ hydronet::Network ladder_network(int sections) {
 
 // The ladder of docs/performance.md: a 10 m, 12 mm line as one lumped Pipe of
 // N Pi sections (2N + 1 unknowns). The figure that matters is ns per unknown
-// per frequency (counter "ns_per_unknown"), for the band LU that Auto picks
-// and for KLU, side by side.
+// per frequency (counter "ns_per_unknown"), side by side for Auto (a one-port
+// of two-terminal elements: the series-parallel reduction), the band LU and
+// KLU.
 void ladder(benchmark::State& state, hydronet::SolverKind kind) {
   const hydronet::Network net = ladder_network(static_cast<int>(state.range(0)));
   hydronet::PortImpedance pz(net, {"in"}, kind);
@@ -102,6 +103,7 @@ void ladder(benchmark::State& state, hydronet::SolverKind kind) {
   state.SetItemsProcessed(state.iterations());
 }
 void BM_Ladder_Auto(benchmark::State& state) { ladder(state, hydronet::SolverKind::Auto); }
+void BM_Ladder_Banded(benchmark::State& state) { ladder(state, hydronet::SolverKind::Banded); }
 
 // The floor the issue names: LAPACK's band LU (zgbtrf + zgbtrs, partial
 // pivoting) on the same matrix in the same order, assembled the same way.
@@ -149,5 +151,6 @@ BENCHMARK(BM_PortImpedance_Klu)->Arg(7)->Arg(28)->Arg(112)->Arg(448);
 BENCHMARK(BM_PortImpedance_Dense)->Arg(7)->Arg(28)->Arg(112);
 BENCHMARK(BM_PortImpedance_Auto)->Arg(7)->Arg(28)->Arg(112)->Arg(448);
 BENCHMARK(BM_Ladder_Auto)->Arg(1000)->Arg(10000)->Arg(100000);
+BENCHMARK(BM_Ladder_Banded)->Arg(1000)->Arg(10000)->Arg(100000);
 BENCHMARK(BM_Ladder_Klu)->Arg(1000)->Arg(10000)->Arg(100000);
 BENCHMARK(BM_Ladder_Lapack)->Arg(1000)->Arg(10000)->Arg(100000);

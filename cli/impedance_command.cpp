@@ -72,18 +72,12 @@ int run(const ImpedanceOptions& o) {
                        {"--csv", o.csv_out},
                        {"--plot", o.plot.dir.empty() ? "" : FrequencyPlot::data_path(o.plot.dir)}},
                       o.quiet);
+  const Netlist nl = load_with_overrides(o.netlist, o.sets);
   const std::vector<double> freqs = frequencies(o.freq);
-  // The netlist's document is let go once the network is built (the solve
-  // then reuses its memory); only its parameters are kept, for --json.
-  nlohmann::json parameters;
-  const Network net = [&] {
-    const Netlist nl = load_with_overrides(o.netlist, o.sets);
-    parameters = parameters_json(nl);
-    // Only the named nodes are solved for: lumped pipes stamp their exact condensed two-port.
-    BuildOptions build_options;
-    build_options.condense_lumped_lines = true;
-    return nl.build(default_registry(), build_options);
-  }();
+  // Only the named nodes are solved for: lumped pipes stamp their exact condensed two-port.
+  BuildOptions build_options;
+  build_options.condense_lumped_lines = true;
+  const Network net = nl.build(default_registry(), build_options);
   // Solve everything first: a failure leaves no output file behind.
   ImpedanceResult r;
   solve_all(o.netlist, [&] { r = port_impedance(net, split_list(o.ports), freqs, o.jobs); });
@@ -92,7 +86,7 @@ int run(const ImpedanceOptions& o) {
   if (!o.json_out.empty()) {
     nlohmann::json out = to_json(r);
     out["netlist"] = o.netlist;
-    out["parameters"] = parameters;
+    out["parameters"] = parameters_json(nl);
     out["units"] = {{"frequencies_hz", "Hz"}, {"impedance", "Pa s m^-3"}};
     json_text = dump_json(out) + "\n";
   }
