@@ -113,20 +113,42 @@ void PortImpedance::compute(cplx s, Eigen::MatrixXcd& z) {
 
 TransferRatio::TransferRatio(const Network& network, const std::string& from,
                              const std::vector<std::string>& to, SolverKind kind)
-    : ac_(network, kind),
+    : network_(network),
+      kind_(kind),
       from_(resolve_hydraulic_nodes(network, {from}, "from").front()),
-      to_(resolve_hydraulic_nodes(network, to, "to")),
-      rhs_(network.size()) {}
+      to_(resolve_hydraulic_nodes(network, to, "to")) {
+  if (kind_ == SolverKind::Auto) reduction_ = SeriesParallelImpedance::plan(network, from_, true);
+  if (!reduction_) solver();
+}
+
+AcSolver& TransferRatio::solver() {
+  if (!ac_) {
+    ac_ = std::make_unique<AcSolver>(network_, kind_);
+    rhs_.assign(static_cast<std::size_t>(network_.size()), cplx(0.0));
+  }
+  return *ac_;
+}
 
 void TransferRatio::compute(cplx s, Eigen::VectorXcd& h) {
   if (h.size() != static_cast<Eigen::Index>(to_.size())) h.resize(to_.size());
-  ac_.factor(s);
+  auto finite = [](cplx v) { return std::isfinite(v.real()) && std::isfinite(v.imag()); };
+  if (reduction_) {
+    const cplx z = reduction_->evaluate(s);  // p_from for a unit flow injected there
+    bool ok = finite(z) && z != cplx(0.0);
+    for (std::size_t k = 0; ok && k < to_.size(); ++k) {
+      h[k] = reduction_->pressure(to_[k]) / z;
+      ok = finite(h[k]);
+    }
+    if (ok) return;
+  }
+  AcSolver& ac = solver();
+  ac.factor(s);
   std::fill(rhs_.begin(), rhs_.end(), cplx(0.0));
   rhs_[from_] = 1.0;
-  ac_.solve(rhs_.data(), 1);
+  ac.solve(rhs_.data(), 1);
   for (std::size_t k = 0; k < to_.size(); ++k) h[k] = rhs_[to_[k]] / rhs_[from_];
   require_finite(h.data(), to_.size(), std::abs(s) / (2.0 * M_PI), [&](std::size_t k) {
-    const auto& u = ac_.network().unknowns();
+    const auto& u = network_.unknowns();
     return "transfer ratio p(" + u[to_[k]].name + ")/p(" + u[from_].name + ")";
   });
 }

@@ -81,17 +81,26 @@ class AcSolver {
 // mechanical node.
 // Pressure transfer ratios p_to / p_from when a flow is injected at `from`
 // (all other nodes unexcited, sources zeroed): H_k = Z(to_k, from) / Z(from, from).
+// With SolverKind::Auto, a network of two-terminal elements is reduced
+// series-parallel from `from`, the node pressures recovered by the dividers
+// back from it; the sparse solve as for PortImpedance otherwise.
 class TransferRatio {
  public:
   TransferRatio(const Network& network, const std::string& from, const std::vector<std::string>& to,
                 SolverKind kind = SolverKind::Auto);
   // h is resized once to to.size().
   void compute(cplx s, Eigen::VectorXcd& h);
+  // Whether h comes from the series-parallel reduction.
+  bool reduced() const { return reduction_.has_value(); }
 
  private:
-  AcSolver ac_;
+  AcSolver& solver();
+  const Network& network_;
+  SolverKind kind_;
   int from_;
   std::vector<int> to_;
+  std::optional<SeriesParallelImpedance> reduction_;
+  std::unique_ptr<AcSolver> ac_;
   std::vector<cplx> rhs_;
 };
 

@@ -42,7 +42,8 @@ std::uint64_t pair_key(int u, int v) {
 
 }  // namespace
 
-std::optional<SeriesParallelImpedance> SeriesParallelImpedance::plan(const Network& network, int port) {
+std::optional<SeriesParallelImpedance> SeriesParallelImpedance::plan(const Network& network, int port,
+                                                                     bool pressures) {
   const int n = network.size();
   if (port < 0 || port >= n) return std::nullopt;
   std::vector<TwoTerminalElement> elements;
@@ -151,6 +152,7 @@ std::optional<SeriesParallelImpedance> SeriesParallelImpedance::plan(const Netwo
     degree[x] = 0;
     if (found == 1) {  // a dead end: its edge carries no flow
       const int y = other_end(edge[0], x);
+      if (pressures) sp.eliminated_.push_back({x, -1, y, y});
       dead[edge[0]] = 1;
       between.erase(pair_key(x, y));
       --degree[y];
@@ -161,7 +163,8 @@ std::optional<SeriesParallelImpedance> SeriesParallelImpedance::plan(const Netwo
     between.erase(pair_key(x, u));
     between.erase(pair_key(x, w));
     combine(edge[0], edge[1], false);  // in series through x
-    if (u == w) {                      // a loop through x (parallel edges merge first, so not reached)
+    if (pressures) sp.eliminated_.push_back({x, static_cast<std::int32_t>(sp.ops_.size() - 1), u, w});
+    if (u == w) {  // a loop through x (parallel edges merge first, so not reached)
       dead[edge[0]] = 1;
       degree[u] -= 2;
       consider(u);
@@ -188,21 +191,47 @@ std::optional<SeriesParallelImpedance> SeriesParallelImpedance::plan(const Netwo
   sp.result_admittance_ = admittance[result] != 0;
   sp.result_leaf_ = !summed[result];
   sp.values_.assign(static_cast<std::size_t>(m), cplx(0.0));
+  if (pressures) {
+    sp.pressures_ = true;
+    sp.port_node_ = root_port;
+    sp.root_.resize(static_cast<std::size_t>(n) + 1);
+    for (int x = 0; x <= n; ++x) sp.root_[x] = find_root(parent, x);
+    sp.summand_a_.assign(sp.ops_.size(), cplx(0.0));
+    sp.summand_b_.assign(sp.ops_.size(), cplx(0.0));
+    sp.node_pressure_.assign(static_cast<std::size_t>(n) + 1, cplx(0.0));
+  }
   return sp;
 }
 
 cplx SeriesParallelImpedance::evaluate(cplx s) {
   const double sr = s.real(), si = s.imag();
   auto element = [&](std::int32_t k) { return cplx(constant_[k] + sr * per_s_[k], si * per_s_[k]); };
-  for (const Op& op : ops_) {
+  const std::size_t count = ops_.size();
+  for (std::size_t k = 0; k < count; ++k) {
+    const Op& op = ops_[k];
     cplx a = op.leaf_dst ? element(op.dst) : values_[op.dst];
     cplx b = op.leaf_src ? element(op.src) : values_[op.src];
     if (op.invert_dst) a = reciprocal(a);
     if (op.invert_src) b = reciprocal(b);
     values_[op.dst] = a + b;
+    if (pressures_) summand_a_[k] = a, summand_b_[k] = b;
   }
   const cplx v = result_leaf_ ? element(result_) : values_[result_];
-  return result_admittance_ ? reciprocal(v) : v;
+  const cplx z = result_admittance_ ? reciprocal(v) : v;
+  if (pressures_) {
+    // Back from the port: every node was eliminated between two that outlived it.
+    node_pressure_[port_node_] = z;
+    for (auto e = eliminated_.rbegin(); e != eliminated_.rend(); ++e) {
+      const cplx pu = node_pressure_[e->u];
+      if (e->op < 0) {
+        node_pressure_[e->node] = pu;
+        continue;
+      }
+      const cplx a = summand_a_[e->op], b = summand_b_[e->op];  // impedances to u and to w
+      node_pressure_[e->node] = (b * pu + a * node_pressure_[e->w]) * reciprocal(a + b);
+    }
+  }
+  return z;
 }
 
 }  // namespace hydronet

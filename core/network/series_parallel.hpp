@@ -31,12 +31,22 @@ class SeriesParallelImpedance {
   // nullopt when a component is not made of two-terminal elements, the elements
   // do not reduce to one between `port` and the reference, or an ideal
   // connection joins `port` to the reference.
-  static std::optional<SeriesParallelImpedance> plan(const Network& network, int port);
+  // With `pressures`, the plan also keeps what recovers every node's pressure
+  // (pressure()), for transfer ratios: each eliminated node's pressure is the
+  // divider between the two it joined, p_x = (z_w p_u + z_u p_w)/(z_u + z_w),
+  // run back from the port after the sums.
+  static std::optional<SeriesParallelImpedance> plan(const Network& network, int port,
+                                                     bool pressures = false);
 
   // Z(port, port) at s [Pa s m^-3], p = Z q with q injected into the network.
   // Not finite when a sum vanished (a resonance of lossless elements): the
   // caller then solves the sparse system, which names the cause. No allocation.
   cplx evaluate(cplx s);
+
+  // After evaluate(s), on a plan with pressures: the pressure [Pa] of hydraulic
+  // node `node` (a network unknown) per unit flow [m^3 s^-1] injected at the
+  // port (the port's own is evaluate(s)).
+  cplx pressure(int node) const { return node_pressure_[root_[node]]; }
 
   std::size_t elements() const { return constant_.size(); }
   std::size_t operations() const { return ops_.size(); }
@@ -56,7 +66,19 @@ class SeriesParallelImpedance {
   int result_ = 0;                  // the value slot holding the port's element at the end
   bool result_admittance_ = false;  // it is held as an admittance
   bool result_leaf_ = false;        // it is an element no sum has touched
-  std::vector<cplx> values_;        // workspace, one per element
+  // Pressure recovery (plan with pressures): the eliminated nodes in order,
+  // each with the op that summed its two elements (to u and to w), or op -1
+  // for a dead end (its pressure is u's).
+  struct Elimination {
+    std::int32_t node, op, u, w;
+  };
+  bool pressures_ = false;
+  int port_node_ = 0;
+  std::vector<Elimination> eliminated_;
+  std::vector<int> root_;                    // network unknown (the reference: size()) -> graph node
+  std::vector<cplx> summand_a_, summand_b_;  // each op's two summands at the last evaluate
+  std::vector<cplx> node_pressure_;          // per graph node; 0 where no flow reaches
+  std::vector<cplx> values_;                 // workspace, one per element
 };
 
 }  // namespace hydronet

@@ -103,18 +103,27 @@ TEST(NoAllocation, ImpedanceSweepAllocatesNothingPerFrequency) {
     {"name": "acc", "type": "Accumulator", "ports": {"a": "n3"}, "params": {"precharge_pressure": 2e6, "precharge_volume": 3e-3, "working_pressure": 3.5e6, "neck_loss_coefficient": 1e8}}
   ]})");
   {
+    // Counts the allocations of 200 frequencies of compute(s) after a first one.
+    auto sweep = [&](auto& solver, auto& out, auto&& value) {
+      solver.compute(cplx(0.0, 2.0 * M_PI * 0.5), out);
+      g_allocations = 0;
+      g_counting = true;
+      for (int k = 0; k < 200; ++k) {
+        solver.compute(cplx(0.0, 2.0 * M_PI * 0.5 * std::pow(10.0, 3.0 * k / 199.0)), out);
+        checksum += std::abs(value(out));
+      }
+      g_counting = false;
+      in_loop += g_allocations.load();
+    };
     PortImpedance pz(lumped, {"p1"});
     ASSERT_TRUE(pz.reduced());
     Eigen::MatrixXcd z;
-    pz.compute(cplx(0.0, 2.0 * M_PI * 0.5), z);
-    g_allocations = 0;
-    g_counting = true;
-    for (int k = 0; k < 200; ++k) {
-      pz.compute(cplx(0.0, 2.0 * M_PI * 0.5 * std::pow(10.0, 3.0 * k / 199.0)), z);
-      checksum += std::abs(z(0, 0));
-    }
-    g_counting = false;
-    in_loop += g_allocations.load();
+    sweep(pz, z, [](const Eigen::MatrixXcd& m) { return m(0, 0); });
+    // Transfer ratios by the same reduction, the pressures run back from the port.
+    TransferRatio tr(lumped, "p1", {"n1", "n3"});
+    ASSERT_TRUE(tr.reduced());
+    Eigen::VectorXcd h;
+    sweep(tr, h, [](const Eigen::VectorXcd& v) { return v[1]; });
   }
 
   // The counters see both kinds of allocation (so the zero above can fail):

@@ -78,6 +78,38 @@ TEST(SeriesParallel, ExplicitLadderIsTheExactDiscreteLadder) {
   EXPECT_LT(worst, 1e-11);
 }
 
+TEST(SeriesParallel, ExplicitLadderTransferIsOneOverCoshNg) {
+  // The far end of N symmetric sections, open: p_N / p_0 = 1 / cosh(N g).
+  const double r = 1.3e9, l = 7.7e7, c = 1.0e-12, beta = 1.1e9;
+  const int n = 2000;
+  const Network net = test::build_text(explicit_ladder(n, r, l, c, beta));
+  const std::string far = "n" + std::to_string(n), mid = "n" + std::to_string(n / 2);
+  TransferRatio red(net, "n0", {far, mid, "n0"});
+  TransferRatio klu(net, "n0", {far, mid, "n0"}, SolverKind::Klu);
+  ASSERT_TRUE(red.reduced());
+  EXPECT_FALSE(klu.reduced());
+  double worst = 0, worst_klu = 0, worst_mid = 0;
+  Eigen::VectorXcd h, hk;
+  for (double f_hz : {0.1, 1.0, 13.0, 170.0, 1000.0}) {
+    const cplx s = s_at(f_hz);
+    const cplx zs = (r + s * l) / double(n), ys = s * c / double(n);
+    const cplx g = 2.0 * std::asinh(std::sqrt(zs * ys) / 2.0);  // cosh g = 1 + zy/2
+    const cplx exact = 1.0 / std::cosh(double(n) * g);
+    red.compute(s, h);
+    klu.compute(s, hk);
+    worst = std::max(worst, std::abs(h[0] - exact) / std::abs(exact));
+    worst_klu = std::max(worst_klu, std::abs(hk[0] - exact) / std::abs(exact));
+    // Half way along: cosh((N - k) g) / cosh(N g) for k = N/2.
+    const cplx exact_mid = std::cosh(double(n - n / 2) * g) / std::cosh(double(n) * g);
+    worst_mid = std::max(worst_mid, std::abs(h[1] - exact_mid) / std::abs(exact_mid));
+    EXPECT_LT(std::abs(h[2] - 1.0), 1e-15);  // p_0 / p_0
+  }
+  std::cout << "[series-parallel] " << n << "-section ladder, p_N/p_0: max relative error to 1/cosh(Ng) "
+            << worst << " (the sparse solve's: " << worst_klu << "); half way: " << worst_mid << "\n";
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_LT(worst_mid, 1e-10);
+}
+
 // Every component with two-terminal elements, nested in series and parallel,
 // with a dead-end branch, a loop through an ideal connection and a part that
 // meets the rest only at the tank.
@@ -113,6 +145,27 @@ TEST(SeriesParallel, EveryTwoTerminalComponentAgreesWithTheSparseSolves) {
         EXPECT_LT(std::abs(z.reduced - z.sparse), 1e-12 * std::abs(z.sparse))
             << "port " << port << " at " << f_hz << " Hz: " << z.reduced << " vs " << z.sparse;
       }
+}
+
+TEST(SeriesParallel, TransferRatiosAgreeWithTheSparseSolves) {
+  // From several nodes to every node: in series, on a dead end (x, y), behind an
+  // ideal connection (f), shorted to the tank by a zeroed source (g), and on a
+  // part that meets the rest only at the tank (h).
+  const Network net = test::build_text(kMixed);
+  const std::vector<std::string> to = {"p", "a", "b", "c", "d", "e", "f", "x", "y", "g", "h"};
+  for (const std::string from : {"p", "c", "e", "y"}) {
+    TransferRatio red(net, from, to);
+    TransferRatio klu(net, from, to, SolverKind::Klu);
+    ASSERT_TRUE(red.reduced()) << from;
+    Eigen::VectorXcd h, hk;
+    for (double f_hz : {0.01, 0.7, 9.0, 120.0, 3000.0}) {
+      red.compute(s_at(f_hz), h);
+      klu.compute(s_at(f_hz), hk);
+      for (Eigen::Index k = 0; k < h.size(); ++k)
+        EXPECT_LT(std::abs(h[k] - hk[k]), 1e-12 * std::max(1.0, std::abs(hk[k])))
+            << "p(" << to[k] << ")/p(" << from << ") at " << f_hz << " Hz: " << h[k] << " vs " << hk[k];
+    }
+  }
 }
 
 TEST(SeriesParallel, OnlyOnePortOfTwoTerminalElementsIsReduced) {
