@@ -10,7 +10,8 @@ section), closed at the far end; the port impedance at the inlet at 201 log-spac
             current source, with ngspice's best settings (.options pivrel=1e-8 noopac, .save v(1)).
 Each run is a fresh process, timed by its wall clock and rusage (CPU, peak RSS). The runs are
 interleaved (pipe, explicit, ngspice, pipe, ...) and the medians of --repeat runs are shown, with
-the ratios ngspice / hydronet.
+the ratios ngspice / hydronet of wall time, CPU time and peak RSS, and issue 15's targets at each
+size (explicit form >= 10x ngspice's CPU and <= 1/10 of its RSS, pipe form >= 20x at 1e5).
 
 Accuracy: each result against the exact port impedance of the same discrete ladder,
 Z = Zc coth(N gamma) with cosh gamma = 1 + ZY/2 and Zc = sqrt(Z / (Y (1 + ZY/4))) for one section
@@ -212,8 +213,9 @@ def main():
     r_t, l_t, c_t = totals_exact()
     print("# %s; load %.2f %.2f %.2f; medians of %d interleaved runs (one run above 1e5)" %
           (os.uname().nodename, *os.getloadavg(), args.repeat))
-    print("%-6s %-9s %9s %9s %9s %11s %12s" % ("N", "form", "wall [s]", "CPU [s]", "RSS [MB]", "max rel err",
-                                               "ngspice/x CPU"))
+    # The ratios are ngspice's over this form's (> 1: this form is faster or smaller).
+    print("%-6s %-9s %9s %9s %9s %11s %8s %8s %8s" % ("N", "form", "wall [s]", "CPU [s]", "RSS [MB]",
+                                                      "max rel err", "wall x", "CPU x", "RSS x"))
     for n in sizes:
         forms = {}
         write_pipe(os.path.join(work, "pipe_%d.json" % n), n)
@@ -246,9 +248,10 @@ def main():
         result = {"pipe": ("pipe_%d.csv", read_hydronet_csv, exact_pipe),
                   "explicit": ("explicit_%d.csv", read_hydronet_csv, exact_written),
                   "ngspice": ("ngspice_%d.txt", read_ngspice, exact_written)}
-        ng_cpu = None
+        ng = None  # ngspice's median wall, CPU, RSS
         if "ngspice" in times and "ngspice" not in failed:
-            ng_cpu = statistics.median(t[1] for t in times["ngspice"])
+            ng = [statistics.median(t[i] for t in times["ngspice"]) for i in range(3)]
+        ratios = {}
         for k in forms:
             runs = times[k]
             if k in failed:
@@ -261,11 +264,24 @@ def main():
             rss = statistics.median(t[2] for t in runs)
             pattern, reader, exact = result[k]
             err = max_rel_error(reader(os.path.join(work, pattern % n)), exact)
-            # GNU time counts CPU in 10 ms ticks: a run below one tick is shown as "> ratio at 10 ms".
-            ratio = ""
-            if ng_cpu and k != "ngspice":
-                ratio = ("> %.0f" % (ng_cpu / 0.01)) if cpu < 0.01 else "%.2f" % (ng_cpu / cpu)
-            print("%-6s %-9s %9.3f %9.3f %9.1f %11.2e %12s" % (fmt_size(n), k, wall, cpu, rss, err, ratio))
+            # GNU time counts in 10 ms ticks: a time below one tick is shown as "> ratio at 10 ms".
+            shown = ["", "", ""]
+            if ng and k != "ngspice":
+                for i, mine in enumerate((wall, cpu, rss)):
+                    tick = 0.01 if i < 2 else 0.0
+                    shown[i] = ("> %.0f" % (ng[i] / tick)) if mine < 0.01 and tick else "%.2f" % (ng[i] / mine)
+                ratios[k] = [ng[i] / max(m, 0.01 if i < 2 else 1e-9) for i, m in enumerate((wall, cpu, rss))]
+            print("%-6s %-9s %9.3f %9.3f %9.1f %11.2e %8s %8s %8s" % (fmt_size(n), k, wall, cpu, rss, err, *shown))
+        # Issue 15's targets at this size, where ngspice ran beside.
+        if ratios:
+            checks = []
+            if "explicit" in ratios and n >= 10000:
+                checks.append("explicit CPU >= 10x: %s" % ("met" if ratios["explicit"][1] >= 10 else "not met"))
+                checks.append("explicit RSS <= 1/10: %s" % ("met" if ratios["explicit"][2] >= 10 else "not met"))
+            if "pipe" in ratios and n >= 100000:
+                checks.append("pipe CPU >= 20x: %s" % ("met" if ratios["pipe"][1] >= 20 else "not met"))
+            if checks:
+                print("       targets: " + "; ".join(checks))
         sys.stdout.flush()
     if not args.keep:
         shutil.rmtree(work)
