@@ -111,6 +111,29 @@ def test_impedance_bit_for_bit_with_cli(tmp_path, path, ports, sets):
     assert same_bits(z, as_complex(ref["impedance"]))
 
 
+def test_lumped_and_explicit_lines_bit_for_bit_with_cli(tmp_path):
+    # A lumped Pipe (condensed by both) and a chain of explicit elements (reduced
+    # series-parallel by both): the same netlist build and the same path.
+    path = tmp_path / "lines.json"
+    path.write_text(json.dumps({
+        "fluid": {"density": 870, "kinematic_viscosity": 3.2e-5, "bulk_modulus": 1.1e9},
+        "components": [
+            {"name": "line", "type": "Pipe", "ports": {"a": "in", "b": "mid"},
+             "params": {"length": 3, "diameter": 0.012, "model": "lumped", "segments": 40}},
+            {"name": "v", "type": "Valve", "ports": {"a": "mid", "b": "m2"}, "params": {"loss_coefficient": 2e9}},
+            {"name": "l", "type": "Inertance", "ports": {"a": "m2", "b": "end"}, "params": {"inertance": 3e7}},
+            {"name": "c", "type": "Volume", "ports": {"a": "end"}, "params": {"volume": 2e-4}}]}))
+    nl = hydronet.Netlist.load(str(path))
+    freqs = [0.1, 1.0, 7.3, 40.0, 333.0]
+    fs = ",".join(repr(f) for f in freqs)
+    for port in ("in", "end"):
+        ref = cli_json(tmp_path, "impedance", str(path), "--ports", port, "--freq-hz", fs)
+        assert same_bits(hydronet.impedance(nl, [port], np.array(freqs)), as_complex(ref["impedance"]))
+    ref = cli_json(tmp_path, "transfer", str(path), "--from", "end", "--to", "mid,in", "--freq-hz", fs)
+    key = next(k for k in ("transfer", "ratios", "h") if k in ref)
+    assert same_bits(hydronet.transfer(nl, "end", ["mid", "in"], freqs), as_complex(ref[key]))
+
+
 def test_transfer_bit_for_bit_with_cli(tmp_path):
     nl = hydronet.Netlist.load(EXAMPLE)
     freqs = list(np.logspace(-1, 2, 7))
