@@ -22,7 +22,8 @@ inline void stamp_series_branch(GCStamp& out, const LocalEntries<3>& e, double r
   out.c(e(2, 2), -l);
 }
 
-class SeriesBranch : public LumpedComponent {
+// final: a subclass with a stamp of its own would inherit two_terminal_elements.
+class SeriesBranch final : public LumpedComponent {
  public:
   SeriesBranch(std::string type, std::string name, double resistance, double inertance)
       : LumpedComponent(std::move(type), std::move(name)), r_(resistance), l_(inertance) {}

@@ -95,6 +95,9 @@ void PortImpedance::compute(cplx s, Eigen::MatrixXcd& z) {
       z(0, 0) = zr;
       return;
     }
+    // A fresh factorisation at each such frequency: no pivots carried over from
+    // another, so the numbers do not depend on which thread met which first.
+    ac_.reset();
   }
   AcSolver& ac = solver();
   const int n = ac.size();
@@ -140,6 +143,7 @@ void TransferRatio::compute(cplx s, Eigen::VectorXcd& h) {
       ok = finite(h[k]);
     }
     if (ok) return;
+    ac_.reset();  // a fresh factorisation, as in PortImpedance::compute
   }
   AcSolver& ac = solver();
   ac.factor(s);

@@ -111,8 +111,8 @@ std::vector<int> resolve_hydraulic_nodes(const Network& network, const std::vect
 
 // With SolverKind::Auto and one port, a network of two-terminal elements is
 // reduced series-parallel (network/series_parallel.hpp) instead of solved;
-// the sparse solve is the fallback (built at the first frequency the reduction
-// cannot give, which then allocates once) and what every other case uses.
+// the sparse solve is the fallback (built afresh at each frequency the
+// reduction cannot give, which then allocates) and what every other case uses.
 class PortImpedance {
  public:
   PortImpedance(const Network& network, const std::vector<std::string>& ports,

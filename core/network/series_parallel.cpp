@@ -80,8 +80,20 @@ std::optional<SeriesParallelImpedance> SeriesParallelImpedance::plan(const Netwo
     end_v.push_back(v);
     admittance.push_back(e.series ? 0 : 1);
   }
-  elements = {};
   const int m = static_cast<int>(end_u.size());
+  // Every node an element touches must reach the reference through the edges
+  // kept: one joined to the rest only by zero admittances (a closed valve
+  // without leakage) has no defined pressure, and the sparse solve says so.
+  {
+    std::vector<int> reach(parent.size());
+    std::iota(reach.begin(), reach.end(), 0);
+    for (int e = 0; e < m; ++e) reach[find_root(reach, end_u[e])] = find_root(reach, end_v[e]);
+    const int grounded = find_root(reach, root_ground);
+    for (const TwoTerminalElement& e : elements)
+      for (const int t : {e.a, e.b})
+        if (find_root(reach, find_root(parent, node(t))) != grounded) return std::nullopt;
+  }
+  elements = {};
 
   // Each node's incident edges (CSR, the initial edges). A merged edge keeps
   // the slot of one operand and the other forwards to it, so these lists stay

@@ -39,7 +39,8 @@ class SeriesParallelImpedance {
                                                      bool pressures = false);
 
   // Z(port, port) at s [Pa s m^-3], p = Z q with q injected into the network.
-  // Not finite when a sum vanished (a resonance of lossless elements): the
+  // Not finite when a sum that is then inverted vanished (a resonance of
+  // lossless elements; a vanishing series sum stays finite and is right): the
   // caller then solves the sparse system, which names the cause. No allocation.
   cplx evaluate(cplx s);
 

@@ -205,6 +205,44 @@ TEST(SeriesParallel, ABridgeKeepsTheSparseSolve) {
   const Both z = impedances(beside, "p", s_at(3.0), SolverKind::Klu);
   EXPECT_EQ(z.reduced, cplx(1e9, 0.0));
   EXPECT_LT(std::abs(z.sparse - 1e9), 1e-6);
+  // No flow from p reaches the bridge: its pressures are 0, as the sparse solve says.
+  TransferRatio red(beside, "p", {"a", "b", "k"}), klu(beside, "p", {"a", "b", "k"}, SolverKind::Klu);
+  ASSERT_TRUE(red.reduced());
+  Eigen::VectorXcd h, hk;
+  red.compute(s_at(3.0), h);
+  klu.compute(s_at(3.0), hk);
+  for (Eigen::Index k = 0; k < h.size(); ++k) {
+    EXPECT_EQ(h[k], cplx(0.0));
+    EXPECT_LT(std::abs(hk[k]), 1e-15);
+  }
+}
+
+TEST(SeriesParallel, ZeroValuedElementsJoinOrDropTheirNodes) {
+  // An orifice at zero flow (R = 0: an ideal connection) and a closed check
+  // valve without leakage (no connection), each beside elements that keep
+  // every node defined.
+  const Network net = test::build_text(R"({"components": [
+    {"name": "vp", "type": "Volume", "ports": {"a": "p"}, "params": {"volume": 1e-4}},
+    {"name": "o0", "type": "Orifice", "ports": {"a": "p", "b": "a"}, "params": {"area": 2e-5, "operating_flow": 0}},
+    {"name": "ra", "type": "Valve", "ports": {"a": "a", "b": "tank"}, "params": {"loss_coefficient": 1e9}},
+    {"name": "shut", "type": "CheckValve", "ports": {"a": "a", "b": "b"}, "params": {"cracking_pressure": 1e5, "open_loss_coefficient": 4e9}},
+    {"name": "rb", "type": "Valve", "ports": {"a": "a", "b": "b"}, "params": {"loss_coefficient": 3e9}},
+    {"name": "vb", "type": "Volume", "ports": {"a": "b"}, "params": {"volume": 2e-4}}]})");
+  for (double f_hz : {0.3, 30.0}) {
+    const Both z = impedances(net, "p", s_at(f_hz), SolverKind::Klu);
+    EXPECT_LT(std::abs(z.reduced - z.sparse), 1e-12 * std::abs(z.sparse)) << f_hz << " Hz";
+  }
+  // A closed relief valve (no leakage) as the only way to r and s: their
+  // pressures are undefined. Not reduced; the sparse solve reports it.
+  const Network floating = test::build_text(R"({"components": [
+    {"name": "vp", "type": "Volume", "ports": {"a": "p"}, "params": {"volume": 1e-4}},
+    {"name": "shut", "type": "ReliefValve", "ports": {"a": "p", "b": "r"}, "params": {"set_pressure": 5e6, "pressure_flow_gradient": 1e10}},
+    {"name": "rs", "type": "Valve", "ports": {"a": "r", "b": "s"}, "params": {"loss_coefficient": 1e9}}]})");
+  PortImpedance pz(floating, {"p"});
+  EXPECT_FALSE(pz.reduced());
+  Eigen::MatrixXcd z;
+  EXPECT_THROW(pz.compute(s_at(1.0), z), SingularError);
+  EXPECT_FALSE(TransferRatio(floating, "p", {"r"}).reduced());
 }
 
 TEST(SeriesParallel, WhereTheReductionHasNoValueTheSparseSolveNamesTheCause) {

@@ -28,26 +28,6 @@ bool graphviz_installed() {
   return std::system("command -v dot >/dev/null 2>&1") == 0;  // NOLINT: a test probe
 }
 
-// Sets an environment variable for the test's hydronet runs, restored after.
-class ScopedEnv {
- public:
-  ScopedEnv(const char* name, const std::string& value) : name_(name) {
-    if (const char* old = std::getenv(name)) old_ = old, had_ = true;
-    ::setenv(name, value.c_str(), 1);
-  }
-  ~ScopedEnv() {
-    if (had_)
-      ::setenv(name_, old_.c_str(), 1);
-    else
-      ::unsetenv(name_);
-  }
-
- private:
-  const char* name_;
-  std::string old_;
-  bool had_ = false;
-};
-
 // Runs the test's hydronet in `dir` (a fresh directory), restored after.
 class ScopedCwd {
  public:

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <complex>
+#include <cstddef>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,32 @@ struct CliResult {
 };
 // Runs the hydronet executable with the given arguments (each shell-quoted).
 CliResult run_cli(const std::vector<std::string>& args);
+
+// Sets (or, given nullptr, unsets) an environment variable for the test's
+// hydronet runs, restored after.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const std::string& value) : ScopedEnv(name) {
+    ::setenv(name, value.c_str(), 1);
+  }
+  ScopedEnv(const char* name, std::nullptr_t) : ScopedEnv(name) { ::unsetenv(name); }
+  ~ScopedEnv() {
+    if (had_)
+      ::setenv(name_, old_.c_str(), 1);
+    else
+      ::unsetenv(name_);
+  }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  explicit ScopedEnv(const char* name) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old, had_ = true;
+  }
+  const char* name_;
+  std::string old_;
+  bool had_ = false;
+};
 #endif
 
 // Writes text to a fresh file under the test temp dir; returns its path.
