@@ -75,9 +75,7 @@ int run(const ImpedanceOptions& o) {
   const Netlist nl = load_with_overrides(o.netlist, o.sets);
   const std::vector<double> freqs = frequencies(o.freq);
   // Only the named nodes are solved for: lumped pipes stamp their exact condensed two-port.
-  BuildOptions build_options;
-  build_options.condense_lumped_lines = true;
-  const Network net = nl.build(default_registry(), build_options);
+  const Network net = nl.build(default_registry(), BuildOptions::port_analyses());
   // Solve everything first: a failure leaves no output file behind.
   ImpedanceResult r;
   solve_all(o.netlist, [&] { r = port_impedance(net, split_list(o.ports), freqs, o.jobs); });

@@ -73,9 +73,7 @@ int run(const TransferOptions& o) {
   const Netlist nl = load_with_overrides(o.netlist, o.sets);
   const std::vector<double> freqs = frequencies(o.freq);
   // Only the named nodes are solved for: lumped pipes stamp their exact condensed two-port.
-  BuildOptions build_options;
-  build_options.condense_lumped_lines = true;
-  const Network net = nl.build(default_registry(), build_options);
+  const Network net = nl.build(default_registry(), BuildOptions::port_analyses());
   TransferResult r;
   solve_all(o.netlist, [&] { r = transfer_ratios(net, o.from, split_list(o.to), freqs, o.jobs); });
   if (table) print_table(r);

@@ -52,21 +52,13 @@ CArray complex_array(const std::vector<py::ssize_t>& shape) { return CArray(shap
 // ---------------------------------------------------------------------------
 // Netlist-level analyses
 
-// As the CLI's impedance and transfer: only the named nodes are solved for, so
-// lumped pipes stamp their exact condensed two-port (the same numbers, bit for bit).
-BuildOptions port_build_options() {
-  BuildOptions o;
-  o.condense_lumped_lines = true;
-  return o;
-}
-
 CArray impedance(const Netlist& nl, const std::vector<std::string>& ports,
                  const std::vector<double>& freqs_hz) {
   const std::vector<double> freqs = frequencies(freqs_hz);
   ImpedanceResult r;
   {
     py::gil_scoped_release release;
-    const Network net = nl.build(default_registry(), port_build_options());
+    const Network net = nl.build(default_registry(), BuildOptions::port_analyses());
     solve_all(nl.file(), [&] { r = port_impedance(net, ports, freqs); });
   }
   const auto nf = static_cast<py::ssize_t>(freqs.size()), np = static_cast<py::ssize_t>(ports.size());
@@ -84,7 +76,7 @@ CArray transfer(const Netlist& nl, const std::string& from, const std::vector<st
   TransferResult r;
   {
     py::gil_scoped_release release;
-    const Network net = nl.build(default_registry(), port_build_options());
+    const Network net = nl.build(default_registry(), BuildOptions::port_analyses());
     solve_all(nl.file(), [&] { r = transfer_ratios(net, from, to, freqs); });
   }
   const auto nf = static_cast<py::ssize_t>(freqs.size()), nt = static_cast<py::ssize_t>(to.size());

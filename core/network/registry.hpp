@@ -40,6 +40,15 @@ struct BuildOptions {
   // independent of N) instead of the 2N unknowns of its sections. Modal and
   // time-domain analyses need the sections' G and C and leave this off.
   bool condense_lumped_lines = false;
+
+  // For port impedances and transfer ratios only (condensed lumped lines): what
+  // the CLI's impedance and transfer and the Python functions build, so they
+  // give the same numbers.
+  static BuildOptions port_analyses() {
+    BuildOptions o;
+    o.condense_lumped_lines = true;
+    return o;
+  }
 };
 
 // What a factory gets: the resolved parameters, the fluid, and a way to report
